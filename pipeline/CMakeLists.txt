@@ -1,8 +1,9 @@
-# Orchestration over core/: the catalog, (later) job specs, planner, flow graph
-# and reports, and the CLI.
-add_library(nefbm_pipeline STATIC catalog.cpp table_cache.cpp scene_assembly.cpp render_output.cpp
-  job_spec.cpp plan.cpp tile_store.cpp run_graph.cpp energy_report.cpp
-  resource_caps.cpp time_budget.cpp)
+# Orchestration over core/: the catalog, job specs, planner, flow graph and
+# reports (pipeline/reports/), and the CLI (pipeline/cli/). Every .cpp here
+# and under reports/ belongs to the library; the CLI is its own target.
+file(GLOB NEFBM_PIPELINE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reports/*.cpp)
+add_library(nefbm_pipeline STATIC ${NEFBM_PIPELINE_SOURCES})
 target_include_directories(nefbm_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nefbm_pipeline PUBLIC nefbm_core PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(nefbm_pipeline PRIVATE NEFBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,9 +10,9 @@ target_link_libraries(nefbm_core_tests PRIVATE nefbm_core GTest::gtest_main)
 target_compile_definitions(nefbm_core_tests PRIVATE NEFBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(nefbm_core_tests DISCOVERY_TIMEOUT 60)
 
-# The CLI driven as a user would: the real binary, real catalog.
-add_executable(nefbm_cli_tests pipeline/cli_test.cpp pipeline/catalog_test.cpp pipeline/table_cache_test.cpp
-  pipeline/render_cli_test.cpp pipeline/job_test.cpp)
+# pipeline/ and the CLI driven as a user would: the real binary, real catalog.
+file(GLOB NEFBM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*_test.cpp)
+add_executable(nefbm_cli_tests ${NEFBM_CLI_TESTS})
 target_include_directories(nefbm_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nefbm_cli_tests PRIVATE nefbm_pipeline GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(nefbm_cli_tests PRIVATE

@@ -1,5 +1,6 @@
-add_executable(nefbm main.cpp spectral_option.cpp cmd_materials.cpp cmd_eval.cpp cmd_energy.cpp
-  cmd_tabulate.cpp cmd_sweep.cpp cmd_render.cpp cmd_job.cpp)
+# One file a subcommand (cmd_*.cpp), registered in main.cpp.
+file(GLOB NEFBM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(nefbm ${NEFBM_CLI_SOURCES})
 target_include_directories(nefbm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nefbm PRIVATE nefbm_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(nefbm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
