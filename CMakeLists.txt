@@ -17,6 +17,20 @@ endif()
 # -Wno-restrict: GCC 12 warns falsely on std::string concatenation (GCC bug 105329).
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
 
+# -DNEFBM_SANITIZE=address,undefined or =thread: tests/run's sanitizer builds
+# (build/asan, build/tsan). -O1 -g keeps stacks readable and the suite quick.
+# -fno-sanitize=vptr: oneTBB's flow-graph headers trip UBSan's vptr check
+# falsely. The benchmarks are left out (tests/CMakeLists.txt).
+set(NEFBM_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread (empty: none)")
+if(NEFBM_SANITIZE)
+  add_compile_options(-fsanitize=${NEFBM_SANITIZE} -O1 -g -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${NEFBM_SANITIZE})
+  if(NEFBM_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize=vptr -fno-sanitize-recover=undefined)
+    add_link_options(-fno-sanitize=vptr)
+  endif()
+endif()
+
 find_package(TBB REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -7,8 +7,15 @@ nefbm_packages=(
   cmake g++ make pkg-config ccache
   libembree-dev libopenexr-dev libtbb-dev libyaml-cpp-dev
   libcli11-dev nlohmann-json3-dev libpng-dev libxxhash-dev libtinyobjloader-dev
+  libcairo2-dev fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+# Added by tests/run (not ./nefbm) and tests/fuzz/run.sh: clang and compiler-rt
+# for the libFuzzer harnesses; GCC's ASan, UBSan and TSan runtimes come with g++.
+nefbm_fuzz_packages=(clang libclang-rt-14-dev)
+# Added by tests/run (not ./nefbm): the one-node Slurm tests/slurm/slurm_test.sh brings up,
+# and the headless browser tests/pipeline/html_browser_test.cpp opens report.html in.
+nefbm_test_packages=(slurm-wlm munge chromium)
 
 nefbm_ensure_packages() {
   local missing=() p

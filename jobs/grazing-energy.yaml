@@ -15,4 +15,4 @@ scenes:
     spp: 64
     sampling: mis
     max_depth: 3
-reports: [energy]
+reports: [energy, stability]

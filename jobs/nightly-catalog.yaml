@@ -12,4 +12,4 @@ scenes:
     sampling: mis
     max_depth: 5
     tile: 32
-reports: [energy]
+reports: [energy, stability, catalog, brdf]

@@ -1,5 +1,7 @@
 # A first job: two materials, the white furnace and the standard object,
-# and the energy report. Under a minute on 2 cores from a cold cache.
+# and four reports: energy, stability, convergence of the furnace (against
+# its analytic answer) and the BRDF views. Under a minute on 2 cores from a
+# cold cache; open <results>/quickstart/latest/report.html.
 job: quickstart
 seed: 1
 materials:
@@ -17,4 +19,10 @@ scenes:
     spp: 32
     sampling: mis
     max_depth: 4
-reports: [energy]
+reports:
+  - energy
+  - stability
+  - brdf
+  - kind: convergence
+    scenes: [furnace]
+    max_spp: 32

@@ -12,3 +12,7 @@ scenes:
 sweep:
   resolution: [20x20x40, 40x40x80, 80x80x160]
   spp: [16, 64]
+# What resolution is enough: table and albedo errors, build time and bytes,
+# and the renders' error at equal spp, with a recommendation per channel
+# (albedo within 1 percent up to 85 deg); resolution: auto takes the same rule.
+reports: [sweep, stability]

@@ -6,6 +6,9 @@ file(GLOB NEFBM_PIPELINE_SOURCES CONFIGURE_DEPENDS
 add_library(nefbm_pipeline STATIC ${NEFBM_PIPELINE_SOURCES})
 target_include_directories(nefbm_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nefbm_pipeline PUBLIC nefbm_core PRIVATE nlohmann_json::nlohmann_json)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # labels and heat maps (reports/)
+target_link_libraries(nefbm_pipeline PRIVATE PkgConfig::CAIRO)
 target_compile_definitions(nefbm_pipeline PRIVATE NEFBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(cli)

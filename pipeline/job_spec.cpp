@@ -1,9 +1,11 @@
 #include "job_spec.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "catalog.h"
+#include "io/path_rules.h"
 #include "io/yaml_field.h"
 #include "render/scene_file.h"
 
@@ -13,8 +15,8 @@ namespace {
 
 const std::vector<std::string> kRootKeys{"job", "seed", "materials", "scenes", "sweep", "reports"};
 const std::vector<std::string> kMaterialKeys{"id", "all", "resolution"};
-const std::vector<std::string> kSceneKeys{"scene", "spp", "time_budget_s", "sampling", "max_depth", "tile", "reference",
-                                          "for_each_material"};
+const std::vector<std::string> kSceneKeys{"scene", "name", "spp", "time_budget_s", "target_rel_error", "max_spp", "sampling",
+                                          "max_depth", "tile", "reference", "clamp", "for_each_material"};
 const std::vector<std::string> kSweepKeys{"resolution", "spp"};
 const std::vector<std::string> kChannels{"R", "G", "B"};
 
@@ -72,7 +74,14 @@ MaterialSelection material(const YamlField& f, const std::string& catalog_dir) {
     if (all->text() != "true") all->fail("only all: true is meaningful");
     m.all = true;
   }
-  m.resolution = channel_resolutions(f.require("resolution"));
+  const YamlField res = f.require("resolution");
+  if (res.is_scalar() && res.text() == "auto") {
+    m.auto_resolution = true;
+    const Resolution d{40, 40, 80};  // until resolve_auto_resolutions chooses
+    m.resolution = {d, d, d};
+  } else {
+    m.resolution = channel_resolutions(res);
+  }
   return m;
 }
 
@@ -82,9 +91,9 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
   SceneJob s;
   s.where = f.location();
   const YamlField file = f.require("scene");
-  std::filesystem::path p(file.text());
-  // Paths in a spec are relative to the spec's own folder.
-  if (p.is_relative()) p = std::filesystem::path(job_dir) / p;
+  // Paths in a spec are relative to the spec's own folder; a relative one
+  // stays within the spec's repository (io/path_rules.h).
+  const std::filesystem::path p = spec_input_path(job_dir, file.text(), file.location(), file.path());
   // With an error_code: a path the system refuses to look up (too long, a
   // symlink loop, no permission) is bad input too, not a filesystem_error.
   std::error_code ec;
@@ -93,14 +102,31 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
   if (!std::filesystem::is_regular_file(p, ec)) file.fail("not a regular file: " + p.string());
   s.file = p.string();
   s.name = p.stem().string();
+  if (const auto n = f.find("name")) {
+    s.name = n->text();
+    if (s.name.empty() || s.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") !=
+                              std::string::npos)
+      n->fail("must be a name of letters, digits, '-' and '_' (it names the scene's output folder)");
+  }
+  require_plain_name(s.name, file.location(), file.path(), "the scene's name (its file name less .yaml)");
   s.spec = load_scene_file(s.file);
   for (const ObjectSpec& o : s.spec.objects)
     if (!o.material.catalog_id.empty())
       shared_catalog(catalog_dir).find(o.material.catalog_id, o.material.where.str() + " material");
   const auto budget = f.find("time_budget_s");
   const auto spp = f.find("spp");
-  if (budget && spp) budget->fail("give spp or time_budget_s, not both");
-  if (budget) {
+  const auto target = f.find("target_rel_error");
+  if ((budget ? 1 : 0) + (spp ? 1 : 0) + (target ? 1 : 0) > 1)
+    (budget ? *budget : *target).fail("give one of spp, time_budget_s and target_rel_error");
+  if (const auto cap = f.find("max_spp")) {
+    if (!target) cap->fail("max_spp caps target_rel_error; with spp or time_budget_s it has no meaning");
+    s.max_spp = integer(*cap, 1, 1 << 24);
+  }
+  if (target) {
+    s.target_rel_error = target->number();
+    if (!(s.target_rel_error > 0.0) || s.target_rel_error >= 1.0) target->fail("must lie in (0, 1), e.g. 0.01");
+    s.spp = s.max_spp;  // the cap: what the plan and the resource estimate assume
+  } else if (budget) {
     s.time_budget_s = budget->number();
     if (!(s.time_budget_s > 0.0) || s.time_budget_s > 7 * 86400.0) budget->fail("must lie in (0, 604800] seconds");
     s.spp = 0;  // chosen by the run (see time_budget.h)
@@ -115,6 +141,10 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
     }
   if (const auto v = f.find("max_depth")) s.max_depth = integer(*v, 1, 64);
   if (const auto v = f.find("tile")) s.tile = integer(*v, 1, 4096);
+  if (const auto v = f.find("clamp")) {
+    s.clamp_luminance = v->number();
+    if (!(s.clamp_luminance > 0.0) || !std::isfinite(s.clamp_luminance)) v->fail("must be a luminance > 0 in W/(sr m^2)");
+  }
   if (const auto r = f.find("reference")) {
     r->expect_map();
     refuse_unknown_keys(*r, {"spp"});
@@ -150,9 +180,88 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
 }  // namespace
 
 const std::vector<std::string>& report_kinds() {
-  static const std::vector<std::string> k{"energy"};
+  static const std::vector<std::string> k{"energy", "convergence", "sweep", "stability", "catalog", "brdf"};
   return k;
 }
+
+namespace {
+
+// The options each report kind reads, besides `kind`.
+std::vector<std::string> report_keys(const std::string& kind) {
+  if (kind == "convergence") return {"kind", "scenes", "strategies", "max_spp", "reference_spp"};
+  if (kind == "sweep") return {"kind", "albedo_error", "max_theta_deg"};
+  return {"kind"};
+}
+
+ReportSpec report(const YamlField& f) {
+  ReportSpec r;
+  r.where = f.location();
+  const YamlField kind = f.is_scalar() ? f : f.require("kind");
+  r.kind = kind.text();
+  const auto& kinds = report_kinds();
+  if (std::find(kinds.begin(), kinds.end(), r.kind) == kinds.end()) {
+    std::string list, hint;
+    for (const std::string& k : kinds) list += (list.empty() ? "" : ", ") + k;
+    if (auto like = resembles(r.kind, kinds)) hint = "; did you mean '" + *like + "'?";
+    kind.fail("unknown report '" + r.kind + "' (known: " + list + ")" + hint);
+  }
+  if (f.is_scalar()) return r;
+  f.expect_map();
+  refuse_unknown_keys(f, report_keys(r.kind));
+  if (const auto v = f.find("scenes")) {
+    v->expect_sequence(true);
+    for (size_t i = 0; i < v->size(); ++i) r.scenes.push_back((*v)[i].text());
+  }
+  if (const auto v = f.find("strategies")) {
+    v->expect_sequence(true);
+    r.strategies.clear();
+    for (size_t i = 0; i < v->size(); ++i) {
+      Strategy st;
+      if (!parse_strategy((*v)[i].text(), st)) (*v)[i].fail("one of mis, brdf, light, cosine");
+      if (std::find(r.strategies.begin(), r.strategies.end(), st) != r.strategies.end()) (*v)[i].fail("given twice");
+      r.strategies.push_back(st);
+    }
+  }
+  if (const auto v = f.find("max_spp")) {
+    r.max_spp = integer(*v, 1, 1 << 16);
+    if ((r.max_spp & (r.max_spp - 1)) != 0) v->fail("must be a power of two (the levels are 1, 2, 4, ..., max_spp)");
+  }
+  if (const auto v = f.find("reference_spp")) r.reference_spp = integer(*v, 1, 1 << 24);
+  if (const auto v = f.find("albedo_error")) {
+    r.albedo_error = v->number();
+    if (!(r.albedo_error > 0.0) || r.albedo_error >= 1.0) v->fail("must lie in (0, 1), e.g. 0.01 for 1 percent");
+  }
+  if (const auto v = f.find("max_theta_deg")) {
+    r.max_theta_deg = v->number();
+    if (!(r.max_theta_deg >= 0.0) || r.max_theta_deg > 89.9) v->fail("must lie in [0, 89.9] degrees");
+  }
+  return r;
+}
+
+}  // namespace
+
+namespace {
+
+// What a report needs from the rest of the job.
+void check_reports(const JobSpec& j) {
+  for (const ReportSpec& r : j.reports) {
+    const auto fail = [&](const std::string& why) { throw InputError(r.where, "reports." + r.kind, why); };
+    if (r.kind == "sweep" && j.sweep_resolution.empty()) fail("needs a sweep over resolution (sweep: {resolution: [...]})");
+    if (r.kind == "catalog" && std::none_of(j.scenes.begin(), j.scenes.end(), [](const SceneJob& s) { return !s.material_override.empty(); }))
+      fail("needs a scene with for_each_material (the contact sheet shows its renders)");
+    if ((r.kind == "stability" || r.kind == "convergence") && j.scenes.empty()) fail("needs at least one scene");
+    for (const std::string& name : r.scenes) {
+      std::vector<std::string> names;
+      for (const SceneJob& s : j.scenes) names.push_back(s.name);
+      if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+      std::string hint;
+      if (auto like = resembles(name, names)) hint = "; did you mean '" + *like + "'?";
+      fail("no scene '" + name + "' in this job" + hint);
+    }
+  }
+}
+
+}  // namespace
 
 JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
   const YamlField root = load_yaml_file(path);
@@ -173,7 +282,12 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
   const YamlField scenes = root.require("scenes");
   scenes.expect_sequence(false);
   for (size_t i = 0; i < scenes.size(); ++i)
-    for (SceneJob& s : scenes_of(scenes[i], dir, catalog_dir)) j.scenes.push_back(std::move(s));
+    for (SceneJob& s : scenes_of(scenes[i], dir, catalog_dir)) {
+      for (const SceneJob& other : j.scenes)
+        if (other.name == s.name)
+          scenes[i].fail("a second scene named '" + s.name + "' (its output folder); give one of them name: ...");
+      j.scenes.push_back(std::move(s));
+    }
   if (const auto sw = root.find("sweep")) {
     sw->expect_map();
     refuse_unknown_keys(*sw, kSweepKeys);
@@ -189,17 +303,13 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
   if (const auto r = root.find("reports")) {
     r->expect_sequence(false);
     for (size_t i = 0; i < r->size(); ++i) {
-      const YamlField f = (*r)[i];
-      const std::string k = f.text();
-      const auto& kinds = report_kinds();
-      if (std::find(kinds.begin(), kinds.end(), k) == kinds.end()) {
-        std::string hint;
-        if (auto like = resembles(k, {"energy", "convergence", "sweep", "stability", "catalog"})) hint = " (did you mean '" + *like + "'?)";
-        f.fail("report '" + k + "' is not available; available: energy" + hint);
-      }
-      j.reports.push_back(k);
+      ReportSpec rep = report((*r)[i]);
+      for (const ReportSpec& other : j.reports)
+        if (other.kind == rep.kind) (*r)[i].fail("report '" + rep.kind + "' is given twice");
+      j.reports.push_back(std::move(rep));
     }
   }
+  check_reports(j);
   if (j.scenes.empty() && j.reports.empty()) scenes.fail("a job needs at least one scene or report");
   return j;
 }

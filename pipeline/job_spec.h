@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,10 @@ struct MaterialSelection {
   std::string id;    // a catalog id; empty with all = true
   bool all = false;  // every catalog material
   ChannelResolutions resolution;
+  // resolution: auto: the smallest resolution per channel whose albedo error
+  // meets kAutoResolutionTarget; chosen by resolve_auto_resolutions
+  // (auto_resolution.h) before planning, which fills `resolution`.
+  bool auto_resolution = false;
   FileLocation where;
 };
 
@@ -32,6 +37,11 @@ struct SceneJob {
   SceneSpec spec;    // as read and checked
   int spp = 16;               // 0 while a time budget has not been turned into spp
   double time_budget_s = 0.0;  // > 0: spp chosen by the run from this budget (time_budget.h)
+  // > 0: each tile renders until the relative error of its pixels' means
+  // (estimated from their variance) is at most this, or max_spp is reached.
+  double target_rel_error = 0.0;
+  int max_spp = 4096;
+  double clamp_luminance = 0.0;  // > 0: samples clamped to this luminance (RenderSettings)
   Strategy sampling = Strategy::mis;
   int max_depth = 5;
   int tile = 32;
@@ -42,6 +52,25 @@ struct SceneJob {
   std::string material_override;  // catalog id, or "" for the scene as written
 };
 
+// A report the job asks for. Options not given keep their defaults; each
+// kind reads only its own options (the loader refuses the others).
+struct ReportSpec {
+  std::string kind;  // one of report_kinds()
+  FileLocation where;
+  // convergence: which scenes (names as in the run folder; empty: every scene
+  // that is not one of a for_each_material set), which strategies, spp levels
+  // 1, 2, 4, ..., max_spp, and the reference's spp (0: the scene's
+  // reference.spp, else 16 x max_spp).
+  std::vector<std::string> scenes;
+  std::vector<Strategy> strategies{Strategy::mis, Strategy::brdf, Strategy::light, Strategy::cosine};
+  int max_spp = 64;
+  int reference_spp = 0;
+  // sweep: a resolution is recommended when its albedo error stays under
+  // albedo_error at every theta_i up to max_theta_deg.
+  double albedo_error = 0.01;
+  double max_theta_deg = 85.0;
+};
+
 struct JobSpec {
   std::string file;
   std::string job;  // output goes to <results>/<job>/<run-id>/
@@ -50,7 +79,10 @@ struct JobSpec {
   std::vector<SceneJob> scenes;
   std::vector<Resolution> sweep_resolution;  // empty: no sweep over resolution
   std::vector<int> sweep_spp;                // empty: no sweep over spp
-  std::vector<std::string> reports;
+  std::vector<ReportSpec> reports;
+  // Filled by resolve_auto_resolutions (auto_resolution.h): the resolutions
+  // chosen for the materials of `resolution: auto` selections, by id.
+  std::map<std::string, ChannelResolutions> auto_resolutions;
 };
 
 // Every report kind a job may name.

@@ -23,6 +23,7 @@ const char* kind_name(ArtifactKind k) {
 
 ChannelResolutions resolution_for(const JobSpec& job, const SweepPoint& p, const std::string& material_id) {
   if (p.has_resolution) return {p.resolution, p.resolution, p.resolution};
+  if (auto it = job.auto_resolutions.find(material_id); it != job.auto_resolutions.end()) return it->second;
   const MaterialSelection* all = nullptr;
   for (const MaterialSelection& m : job.materials) {
     if (m.id == material_id) return m.resolution;
@@ -83,7 +84,7 @@ class Builder {
     int tile_counter = 0;
     for (size_t s = 0; s < job_.scenes.size(); ++s)
       for (size_t p = 0; p < plan_.points.size(); ++p) add_scene_point(static_cast<int>(s), static_cast<int>(p), tile_counter);
-    for (const std::string& r : job_.reports) add_report(r);
+    for (size_t r = 0; r < job_.reports.size(); ++r) add_report(job_.reports[r], static_cast<int>(r));
     return std::move(plan_);
   }
 
@@ -137,22 +138,22 @@ class Builder {
     return ids;
   }
 
-  void add_scene_point(int s, int p, int& tile_counter) {
+  // The scene geometry (with its tables, and alias maps when asked) of scene
+  // s at sweep point p.
+  int geometry(int s, int p, bool alias) {
     const SceneJob& sj = job_.scenes[s];
     const SweepPoint& pt = plan_.points[p];
-    const bool alias = needs_alias_maps(sj.sampling);
     Artifact bvh;
     bvh.kind = ArtifactKind::bvh;
     bvh.scene = sj.name;
     bvh.scene_index = s;
     bvh.point_index = p;
+    bvh.alias = alias;
     Hasher h;
     h.add(std::string_view("bvh")).add(std::string_view(read_text_file(sj.file))).add(static_cast<uint64_t>(alias));
     for (const ObjectSpec& o : sj.spec.objects) {
       if (o.material.lambert) continue;
-      const std::string file = o.material.catalog_id.empty() ? o.material.file
-                                                             : catalog().find(o.material.catalog_id, "material").path;
-      const MaterialInfoLite& m = material_by_file(file);
+      const MaterialInfoLite& m = material_by_file(material_file(o.material));
       const std::vector<int> deps = tabulate(m, resolution_for(job_, pt, m.id), alias);
       for (int d : deps) {
         bvh.deps.push_back(d);
@@ -162,9 +163,18 @@ class Builder {
     std::sort(bvh.deps.begin(), bvh.deps.end());
     bvh.deps.erase(std::unique(bvh.deps.begin(), bvh.deps.end()), bvh.deps.end());
     bvh.key = h.digest();
-    bvh.label = "bvh " + sj.name + (pt.name.empty() ? "" : "/" + pt.name);
-    const int bvh_id = add(bvh);
+    bvh.label = "bvh " + sj.name + (pt.name.empty() ? "" : "/" + pt.name) + (alias ? "" : " (no alias maps)");
+    return add(bvh);
+  }
 
+  std::string material_file(const MaterialRef& ref) {
+    return ref.catalog_id.empty() ? ref.file : catalog().find(ref.catalog_id, "material").path;
+  }
+
+  void add_scene_point(int s, int p, int& tile_counter) {
+    const SceneJob& sj = job_.scenes[s];
+    const SweepPoint& pt = plan_.points[p];
+    const int bvh_id = geometry(s, p, needs_alias_maps(sj.sampling));
     const int spp = pt.spp > 0 ? pt.spp : sj.spp;
     const std::string where = sj.name + (pt.name.empty() ? "" : "/" + pt.name);
     // What a merge and its tiles share: the scene, the sweep point, the geometry.
@@ -190,7 +200,7 @@ class Builder {
       Hasher th;
       th.add(std::string_view("tile")).add(plan_.nodes[bvh_id].key.lo).add(plan_.nodes[bvh_id].key.hi);
       th.add(static_cast<uint64_t>(spp)).add(static_cast<uint64_t>(sj.sampling)).add(static_cast<uint64_t>(sj.max_depth));
-      th.add(job_.seed);
+      th.add(job_.seed).add(sj.target_rel_error).add(static_cast<uint64_t>(sj.max_spp)).add(sj.clamp_luminance);
       for (const TileRect& r : groups[t])
         for (int v : {r.x0, r.y0, r.x1, r.y1}) th.add(static_cast<uint64_t>(v));
       tile.key = th.digest();
@@ -202,16 +212,11 @@ class Builder {
     }
     merge.key = mh.digest();
     // A shard renders its tiles only; `nefbm merge` assembles the images.
-    if (o_.shard_count == 1) add(merge);
+    if (o_.shard_count == 1) merges_[{s, p}] = add(merge);
   }
 
-  void add_report(const std::string& kind) {
-    Artifact r;
-    r.kind = ArtifactKind::report;
-    r.label = "report " + kind;
-    r.scene = kind;  // the report's kind
-    Hasher h;
-    h.add(std::string_view("report")).add(std::string_view(kind));
+  // Every material the job names (its materials: entries), by file.
+  std::vector<std::string> job_material_files() {
     std::vector<std::string> files;
     for (const MaterialSelection& m : job_.materials) {
       if (m.all)
@@ -221,16 +226,102 @@ class Builder {
     }
     std::sort(files.begin(), files.end());
     files.erase(std::unique(files.begin(), files.end()), files.end());
+    return files;
+  }
+
+  std::vector<std::string> material_files_of(const SceneJob& sj) {
+    std::vector<std::string> files;
+    for (const ObjectSpec& o : sj.spec.objects)
+      if (!o.material.lambert) files.push_back(material_file(o.material));
+    return files;
+  }
+
+  // Every tabulated material the job's scenes render.
+  std::vector<std::string> scene_material_files() {
+    std::vector<std::string> files;
+    for (const SceneJob& sj : job_.scenes)
+      for (const std::string& f : material_files_of(sj)) files.push_back(f);
+    std::sort(files.begin(), files.end());
+    files.erase(std::unique(files.begin(), files.end()), files.end());
+    return files;
+  }
+
+  // What each report kind reads:
+  //   energy, brdf: the tables of the job's materials (else of its scenes');
+  //   stability:    every render, and the tables and alias maps of the scenes' materials;
+  //   convergence:  the geometry, with alias maps, of its scenes;
+  //   sweep:        the tables at every swept resolution, and every render;
+  //   catalog:      the renders of the for_each_material scenes.
+  // Reports read renders, so a sharded run writes none: `nefbm merge` does.
+  void add_report(const ReportSpec& spec, int index) {
+    if (o_.shard_count != 1) return;
+    Artifact r;
+    r.kind = ArtifactKind::report;
+    r.label = "report " + spec.kind;
+    r.scene = spec.kind;
+    r.report_index = index;
+    Hasher h;
+    h.add(std::string_view("report")).add(std::string_view(spec.kind)).add(report_options(spec));
     const SweepPoint none;
-    for (const std::string& f : files) {
-      const MaterialInfoLite& m = material_by_file(f);
-      for (int d : tabulate(m, resolution_for(job_, none, m.id), false)) {
-        r.deps.push_back(d);
-        h.add(plan_.nodes[d].key.lo).add(plan_.nodes[d].key.hi);
+    const auto tables_of = [&](const std::vector<std::string>& files, bool alias, const SweepPoint& pt) {
+      for (const std::string& f : files) {
+        const MaterialInfoLite& m = material_by_file(f);
+        const std::vector<int> ids = tabulate(m, resolution_for(job_, pt, m.id), alias);
+        r.deps.insert(r.deps.end(), ids.begin(), ids.end());
+        // tabulate lists R, G, B, each table followed by its alias map when asked.
+        const size_t step = alias ? 2 : 1, last = alias ? 1 : 0;
+        const std::array<int, 3> set{ids[last], ids[step + last], ids[2 * step + last]};
+        if (std::find(r.table_sets.begin(), r.table_sets.end(), set) == r.table_sets.end()) r.table_sets.push_back(set);
       }
+    };
+    std::vector<std::string> materials = job_material_files();
+    if (materials.empty()) materials = scene_material_files();
+    if (spec.kind == "energy") {
+      tables_of(materials, true, none);
+      for (const auto& [sp, id] : merges_) r.deps.push_back(id);  // the renders' energy balance
     }
+    if (spec.kind == "brdf") tables_of(materials, false, none);
+    if (spec.kind == "stability") {
+      tables_of(scene_material_files(), true, none);
+      for (const auto& [sp, id] : merges_) r.deps.push_back(id);
+    }
+    if (spec.kind == "sweep") {
+      for (const SweepPoint& pt : plan_.points) tables_of(scene_material_files(), false, pt);
+      for (const auto& [sp, id] : merges_) r.deps.push_back(id);
+    }
+    if (spec.kind == "catalog")
+      for (const auto& [sp, id] : merges_)
+        if (!job_.scenes[sp.first].material_override.empty() && sp.second == 0) r.deps.push_back(id);
+    if (spec.kind == "convergence")
+      for (int s : convergence_scenes(spec)) {
+        r.deps.push_back(geometry(s, 0, true));
+        tables_of(material_files_of(job_.scenes[s]), false, plan_.points[0]);  // a furnace's analytic answer
+      }
+    std::sort(r.deps.begin(), r.deps.end());
+    r.deps.erase(std::unique(r.deps.begin(), r.deps.end()), r.deps.end());
+    for (int d : r.deps) h.add(plan_.nodes[d].key.lo).add(plan_.nodes[d].key.hi);
     r.key = h.digest();
-    if (o_.shard_count == 1 || o_.shard_index == 0) add(r);
+    add(r);
+  }
+
+  std::vector<int> convergence_scenes(const ReportSpec& spec) const {
+    std::vector<int> out;
+    for (size_t s = 0; s < job_.scenes.size(); ++s) {
+      const SceneJob& sj = job_.scenes[s];
+      const bool listed = std::find(spec.scenes.begin(), spec.scenes.end(), sj.name) != spec.scenes.end();
+      if (spec.scenes.empty() ? sj.material_override.empty() : listed) out.push_back(static_cast<int>(s));
+    }
+    return out;
+  }
+
+  static std::string report_options(const ReportSpec& r) {
+    std::string o;
+    for (const std::string& s : r.scenes) o += s + ",";
+    for (Strategy s : r.strategies) o += std::string(strategy_name(s)) + ",";
+    o += std::to_string(r.max_spp) + "," + std::to_string(r.reference_spp) + ",";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g,%.17g", r.albedo_error, r.max_theta_deg);
+    return o + buf;
   }
 
   const JobSpec& job_;
@@ -240,6 +331,7 @@ class Builder {
   Plan plan_;
   std::map<std::string, int> by_key_;
   std::map<std::string, MaterialInfoLite> materials_;
+  std::map<std::pair<int, int>, int> merges_;  // (scene, point) -> merge id
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 // exactly what it depends on); equal keys are one artifact, so nothing is
 // computed twice across scenes or sweep points.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -34,11 +35,14 @@ struct Artifact {
   std::vector<int> deps;
   // What it is about (empty / -1 where it does not apply).
   std::string material, material_file, channel, resolution, scene, point;
-  int scene_index = -1, point_index = -1, tile_index = -1, bvh = -1;
+  int scene_index = -1, point_index = -1, tile_index = -1, bvh = -1, report_index = -1;
+  bool alias = false;  // a bvh: its scene's materials carry alias maps
   // A tile artifact is a group of consecutive tiles, large enough that its
   // checkpoint costs little next to its rendering (see plan.cpp).
   std::vector<TileRect> rects;
   int channel_index = -1;
+  // A report: the table (or alias map) ids of each material it reads, R, G, B.
+  std::vector<std::array<int, 3>> table_sets;
 };
 
 struct Plan {

@@ -1,6 +1,11 @@
 #include "render_output.h"
 
+#include <algorithm>
+
+#include <nlohmann/json.hpp>
+
 #include "image/exr_file.h"
+#include "io/atomic_file.h"
 #include "image/png_file.h"
 
 namespace nefbm {
@@ -32,6 +37,43 @@ void write_render_outputs(const std::string& exr_path, const std::string& png_pa
     }
   write_exr(exr_path, w, h, {beauty, variance, albedo, normal, depth, count}, metadata);
   write_png_preview(png_path, preview);
+}
+
+void write_render_stats(const std::string& json_path, const Film& film, const RenderCounters& total,
+                        const std::vector<std::pair<std::string, std::string>>& metadata) {
+  struct Worst {
+    int x, y;
+    double share;  // of the pixel's luminance carried by its largest sample
+  };
+  std::vector<Worst> fireflies;
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) {
+      const PixelStats& p = film.at(x, y);
+      if (p.firefly()) fireflies.push_back({x, y, p.max_luminance / (luminance(p.mean) * p.count)});
+    }
+  std::stable_sort(fireflies.begin(), fireflies.end(), [](const Worst& a, const Worst& b) { return a.share > b.share; });
+  nlohmann::ordered_json j;
+  for (const auto& [k, v] : metadata) j[k] = v;
+  j["width"] = film.width();
+  j["height"] = film.height();
+  j["samples"] = total.samples;
+  j["rays"] = total.rays();
+  j["nonfinite_rejected"] = total.nonfinite;
+  j["clamped"] = total.clamped;
+  j["max_sample_luminance"] = total.max_luminance;
+  j["firefly_pixels"] = fireflies.size();
+  j["worst_fireflies"] = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < std::min<size_t>(10, fireflies.size()); ++i)
+    j["worst_fireflies"].push_back({{"x", fireflies[i].x}, {"y", fireflies[i].y}, {"share", fireflies[i].share}});
+  j["bounces"] = nlohmann::ordered_json::array();
+  for (int b = 0; b < kEnergyBounces; ++b) {
+    const BounceEnergy& e = total.bounces[b];
+    if (e.vertices == 0) continue;
+    j["bounces"].push_back({{"bounce", b + 1}, {"last", b + 1 == kEnergyBounces}, {"vertices", e.vertices},
+                            {"arriving", e.arriving}, {"sent", e.sent},
+                            {"ratio", e.arriving > 0.0 ? e.sent / e.arriving : 0.0}});
+  }
+  write_file_atomically(json_path, j.dump(1) + "\n");
 }
 
 }  // namespace nefbm

@@ -14,11 +14,13 @@
 #include <tbb/flow_graph.h>
 #include <tbb/global_control.h>
 
-#include "energy_report.h"
 #include "io/material_file.h"
 #include "io/yaml_field.h"
 #include "io/atomic_file.h"
+#include "io/checked_file.h"
+#include "render/adaptive.h"
 #include "render_output.h"
+#include "reports/report_context.h"
 #include "scene_assembly.h"
 #include "tile_store.h"
 
@@ -91,15 +93,16 @@ class Runner {
     find_needed();
   }
 
-  bool relevant(const Artifact& a) const {
-    return !merge_only_ || a.kind == ArtifactKind::tile || a.kind == ArtifactKind::merge;
-  }
-
   void execute(int id) {
     const Artifact& a = plan_.nodes[id];
     ArtifactRecord& rec = report_.records[id];
+    if (stopped_) {
+      rec.status = ArtifactStatus::skipped;
+      rec.error = "not started: the run stopped at a file it could not write";
+      progress_.finished(a, rec);
+      return;
+    }
     for (int d : a.deps) {
-      if (!relevant(plan_.nodes[d])) continue;
       const ArtifactStatus s = report_.records[d].status;
       if (s != ArtifactStatus::done && s != ArtifactStatus::cached) {
         rec.status = ArtifactStatus::skipped;
@@ -126,6 +129,12 @@ class Runner {
         case ArtifactKind::merge: merge(a, rec); break;
         case ArtifactKind::report: report(a, rec); break;
       }
+    } catch (const WriteError& e) {
+      // The results folder is full, read-only, ...: every later write would fail
+      // too, so no more work starts (what runs finishes).
+      rec.status = ArtifactStatus::failed;
+      rec.error = e.what();
+      stopped_ = true;
     } catch (const std::exception& e) {
       rec.status = ArtifactStatus::failed;
       rec.error = e.what();
@@ -143,7 +152,7 @@ class Runner {
     for (const Artifact& a : plan_.nodes) {
       if (a.kind == ArtifactKind::tile) needed_[a.id] = !read_tiles(tile_path(cache_dir_, a.key), a.rects).has_value();
       if (a.kind == ArtifactKind::merge) needed_[a.id] = true;
-      if (a.kind == ArtifactKind::report) needed_[a.id] = !std::filesystem::exists(report_cache(a) + "/complete");
+      if (a.kind == ArtifactKind::report) needed_[a.id] = !folder_sealed(report_cache(a));
     }
     for (int i = static_cast<int>(plan_.nodes.size()) - 1; i >= 0; --i) {
       const Artifact& a = plan_.nodes[i];
@@ -154,12 +163,19 @@ class Runner {
 
   std::string report_cache(const Artifact& a) const { return cache_dir_ + "/report/" + a.key.hex(); }
 
+  // The report's files, from the cache into <run>/reports/<kind>/.
   void copy_cached_report(const Artifact& a, ArtifactRecord& rec) {
-    const std::string out_dir = run_dir(o_, job_) + "/reports";
-    for (const auto& e : std::filesystem::directory_iterator(report_cache(a))) {
-      if (e.path().filename() == "complete") continue;
-      const std::string out = out_dir + "/" + e.path().filename().string();
-      write_file_atomically(out, read_text_file(e.path().string()));
+    const std::string out_dir = run_dir(o_, job_) + "/reports/" + a.scene;
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(report_cache(a)))
+      // Not another process's temporary: it may be writing this same report now.
+      if (e.path().filename() != "complete" && e.is_regular_file() &&
+          e.path().filename().string().find(".tmp.") == std::string::npos)
+        files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const std::filesystem::path& f : files) {
+      const std::string out = out_dir + "/" + f.filename().string();
+      write_file_atomically(out, read_text_file(f.string()));
       rec.outputs.push_back(out);
     }
   }
@@ -186,7 +202,7 @@ class Runner {
     AssemblyOptions ao;
     ao.catalog_dir = o_.catalog_dir;
     ao.cache_dir = cache_dir_;
-    ao.strategy = sj.sampling;
+    ao.alias_maps = a.alias;
     ao.resolution_of = [&](const std::string& id) { return resolution_for(job_, pt, id); };
     auto scene = std::make_shared<AssembledScene>(assemble_scene(sj.spec, ao));
     std::lock_guard<std::mutex> lock(mutex_);
@@ -207,6 +223,7 @@ class Runner {
     s.spp = pt.spp > 0 ? pt.spp : sj.spp;
     s.max_depth = sj.max_depth;
     s.seed = job_.seed;
+    s.clamp_luminance = sj.clamp_luminance;
     return s;
   }
 
@@ -221,8 +238,23 @@ class Runner {
     if (merge_only_) throw std::runtime_error("tile not rendered yet (" + problem + "): run every shard first");
     const std::shared_ptr<AssembledScene> s = scene_of(a.bvh);
     const Camera camera(s->spec.camera, s->spec.image);
+    const SceneJob& sj = job_.scenes[a.scene_index];
     std::vector<TileResult> results;
-    for (const TileRect& r : a.rects) results.push_back(render_tile(*s->scene, camera, settings(a), r));
+    if (sj.target_rel_error > 0.0) {
+      // Error-targeted: each tile's convergence goes into a JSON beside the
+      // checkpoint, written first, so a checkpoint never lacks it.
+      nlohmann::ordered_json j = nlohmann::ordered_json::array();
+      for (const TileRect& r : a.rects) {
+        TileConvergence c;
+        results.push_back(render_tile_to_error(*s->scene, camera, settings(a), r, sj.target_rel_error, sj.max_spp, c));
+        j.push_back({{"rect", {r.x0, r.y0, r.x1, r.y1}}, {"spp", c.spp}, {"mean", c.mean}, {"variance", c.variance},
+                     {"rel_error", c.rel_error}, {"target", sj.target_rel_error}, {"stopped", c.stopped}});
+      }
+      write_file_atomically(tile_convergence_path(path), j.dump(1) + "\n");
+      rec.outputs.push_back(tile_convergence_path(path));
+    } else {
+      for (const TileRect& r : a.rects) results.push_back(render_tile(*s->scene, camera, settings(a), r));
+    }
     write_tiles(path, results);
     rec.status = ArtifactStatus::done;
   }
@@ -250,34 +282,62 @@ class Runner {
     const RenderSettings s = settings(a);
     const std::string out = image_path(a);
     const std::string preview = std::filesystem::path(out).replace_filename("preview.png").string();
+    if (sj.target_rel_error > 0.0) {  // the tiles' convergence, gathered for the reports
+      nlohmann::ordered_json tiles = nlohmann::ordered_json::array();
+      for (int d : a.deps) {
+        const nlohmann::ordered_json j = nlohmann::ordered_json::parse(
+            read_text_file(tile_convergence_path(tile_path(cache_dir_, plan_.nodes[d].key))));
+        for (const auto& t : j) tiles.push_back(t);
+      }
+      write_file_atomically(std::filesystem::path(out).replace_filename("tiles.json").string(), tiles.dump(1) + "\n");
+    }
+    const std::string spp = sj.target_rel_error > 0.0 ? "adaptive, at most " + std::to_string(sj.max_spp) : std::to_string(s.spp);
+    write_render_stats(std::filesystem::path(out).replace_filename("render.json").string(), film, total,
+                       {{"scene", sj.name}, {"point", a.point}, {"spp", spp}, {"sampling", strategy_name(s.strategy)}});
     write_render_outputs(out, preview, film,
-                         {{"nefbm.job", job_.job}, {"nefbm.scene", sj.file}, {"nefbm.spp", std::to_string(s.spp)},
+                         {{"nefbm.job", job_.job}, {"nefbm.scene", sj.file}, {"nefbm.spp", spp},
                           {"nefbm.seed", std::to_string(s.seed)}, {"nefbm.sampling", strategy_name(s.strategy)},
                           {"nefbm.max_depth", std::to_string(s.max_depth)},
                           {"nefbm.samples", std::to_string(total.samples)},
                           {"nefbm.nonfinite_rejected", std::to_string(total.nonfinite)}});
-    rec.outputs = {out, preview};
+    rec.outputs = {out, preview, std::filesystem::path(out).replace_filename("render.json").string()};
     rec.status = ArtifactStatus::done;
   }
 
   void report(const Artifact& a, ArtifactRecord& rec) {
-    // Group the report's tables by material, in channel order.
-    std::map<std::string, EnergyInput> inputs;
-    std::vector<std::string> order;
+    ReportContext ctx;
+    ctx.job = &job_;
+    ctx.spec = &job_.reports[a.report_index];
+    ctx.run_dir = run_dir(o_, job_);
+    ctx.cache_dir = cache_dir_;
+    ctx.catalog_dir = o_.catalog_dir;
     for (int d : a.deps) {
       const Artifact& t = plan_.nodes[d];
-      const Material& m = material(t.material_file).material;
-      const TableArtifact ta = TableCache(cache_dir_).get(m, default_channels()[t.channel_index], *parse_resolution(t.resolution), false);
-      if (!inputs.count(t.material_file)) order.push_back(t.material_file);
-      EnergyInput& in = inputs[t.material_file];
-      in.material = &m;
-      in.tables[t.channel_index] = ta.table;
+      if (t.kind == ArtifactKind::merge) {
+        const std::string img = image_path(t);
+        const SweepPoint& pt = plan_.points[t.point_index];
+        ctx.renders.push_back({&job_.scenes[t.scene_index], t.point, pt.has_resolution ? pt.resolution.str() : "",
+                               settings(t).spp, img,
+                               std::filesystem::path(img).replace_filename("preview.png").string(),
+                               std::filesystem::path(img).replace_filename("render.json").string()});
+      }
+      if (t.kind == ArtifactKind::bvh) ctx.scenes.push_back({&job_.scenes[t.scene_index], scene_of(t.id), t.key});
     }
-    std::vector<EnergyInput> list;
-    for (const std::string& f : order) list.push_back(inputs[f]);
+    for (const std::array<int, 3>& set : a.table_sets) {
+      MaterialTables mt;
+      for (int c = 0; c < 3; ++c) {
+        const Artifact& t = plan_.nodes[set[c]];
+        mt.file = t.material_file;
+        mt.material = &material(t.material_file).material;
+        mt.channels[c] = TableCache(cache_dir_).get(*mt.material, default_channels()[c], *parse_resolution(t.resolution),
+                                                    t.kind == ArtifactKind::alias);
+      }
+      ctx.materials.push_back(std::move(mt));
+    }
     const std::string cache = report_cache(a);
-    write_energy_report(cache, list);
-    write_file_atomically(cache + "/complete", "");
+    std::filesystem::create_directories(cache);
+    write_report(ctx, cache);
+    seal_folder(cache);
     copy_cached_report(a, rec);
     rec.status = ArtifactStatus::done;
   }
@@ -293,6 +353,7 @@ class Runner {
   std::map<std::string, LoadedMaterial> materials_;
   std::map<int, std::shared_ptr<AssembledScene>> scenes_;
   std::vector<bool> needed_;
+  std::atomic<bool> stopped_{false};  // a write failed: no artifact starts after it
 };
 
 // A graph node's body: runs one artifact; failures are recorded, not thrown,
@@ -318,14 +379,17 @@ RunReport execute(const JobSpec& job, const Plan& plan, const RunOptions& o, boo
   report.run_dir = run_dir(o, job);
   report.records.resize(plan.nodes.size());
   std::filesystem::create_directories(report.run_dir);
-  remove_stale_temporaries(o.results_root);
+  // A temporary's writer is told by its pid, which says nothing of a process on
+  // another machine: shards, which may run on many at once sharing the cache,
+  // leave the sweep to the unsharded run or merge.
+  if (o.shard_count == 1) remove_stale_temporaries(o.results_root);
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
   Runner runner(job, plan, o, report, merge_only);
   tbb::flow::graph g;
   std::vector<std::unique_ptr<tbb::flow::continue_node<tbb::flow::continue_msg>>> nodes(plan.nodes.size());
   for (const Artifact& a : plan.nodes)
-    if (runner.relevant(a)) nodes[a.id] = std::make_unique<tbb::flow::continue_node<tbb::flow::continue_msg>>(g, ArtifactBody{&runner, a.id});
+    nodes[a.id] = std::make_unique<tbb::flow::continue_node<tbb::flow::continue_msg>>(g, ArtifactBody{&runner, a.id});
   std::vector<int> roots;
   for (const Artifact& a : plan.nodes) {
     if (!nodes[a.id]) continue;

@@ -1,7 +1,9 @@
 #pragma once
 // Runs a plan as a TBB flow graph: a node an artifact, an edge a dependency,
 // concurrency bounded by the thread count. A node whose work throws fails its
-// own branch (its dependents are skipped) and the rest of the graph finishes.
+// own branch (its dependents are skipped) and the rest of the graph finishes;
+// one that cannot write its output (WriteError: the results folder is full,
+// read-only, ...) stops the run instead: no artifact starts after it.
 // Finished work is in the content-addressed cache, so a rerun or a resumed run
 // recomputes nothing that is already there.
 

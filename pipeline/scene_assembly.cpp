@@ -28,7 +28,7 @@ AssembledScene assemble_scene(const SceneSpec& spec, const AssemblyOptions& o) {
   AssembledScene out;
   out.spec = spec;
   const TableCache cache(o.cache_dir);
-  const bool alias = needs_alias_maps(o.strategy);
+  const bool alias = o.alias_maps;
   std::map<std::string, std::shared_ptr<const SurfaceMaterial>> built;  // by material identity
   std::vector<std::shared_ptr<const SurfaceMaterial>> materials;
   std::vector<std::shared_ptr<const Image>> textures;

@@ -21,7 +21,7 @@ struct AssemblyOptions {
   std::string cache_dir;  // "" disables the cache
   // The per-channel table resolutions of a material, by its id.
   std::function<ChannelResolutions(const std::string& material_id)> resolution_of;
-  Strategy strategy = Strategy::mis;
+  bool alias_maps = true;  // build alias maps (a strategy that samples the BRDF needs them)
 };
 
 struct AssembledScene {

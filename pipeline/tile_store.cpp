@@ -24,16 +24,36 @@ std::string tile_path(const std::string& cache_dir, const Hash128& key) {
   return cache_dir + "/tile/" + key.hex() + ".tile";
 }
 
+std::string tile_convergence_path(const std::string& tile_path) {
+  return tile_path.substr(0, tile_path.size() - std::string(".tile").size()) + ".json";
+}
+
 namespace {
+// The counters' fields in file order.
+std::vector<uint64_t*> integer_counters(RenderCounters& c) {
+  std::vector<uint64_t*> v{&c.samples, &c.camera_rays, &c.extension_rays, &c.shadow_rays, &c.nonfinite, &c.clamped};
+  for (BounceEnergy& b : c.bounces) v.push_back(&b.vertices);
+  return v;
+}
+std::vector<double*> real_counters(RenderCounters& c) {
+  std::vector<double*> v{&c.max_luminance};
+  for (BounceEnergy& b : c.bounces) {
+    v.push_back(&b.arriving);
+    v.push_back(&b.sent);
+  }
+  return v;
+}
+
 void put_tile(std::string& out, const TileResult& t) {
   for (int v : {t.rect.x0, t.rect.y0, t.rect.x1, t.rect.y1}) put(out, static_cast<int32_t>(v));
-  for (uint64_t v : {t.counters.samples, t.counters.camera_rays, t.counters.extension_rays, t.counters.shadow_rays,
-                     t.counters.nonfinite})
-    put(out, v);
+  RenderCounters c = t.counters;
+  for (const uint64_t* v : integer_counters(c)) put(out, *v);
+  for (const double* v : real_counters(c)) put(out, *v);
   for (const PixelStats& p : t.pixels) {
     for (double v : p.mean) put(out, v);
     for (double v : p.m2) put(out, v);
     put(out, p.count);
+    put(out, p.max_luminance);
     for (double v : p.albedo) put(out, v);
     for (double v : {p.normal.x, p.normal.y, p.normal.z, p.depth}) put(out, v);
     put(out, p.hits);
@@ -53,18 +73,20 @@ std::optional<TileResult> get_tile(const std::string& in, size_t& pos, const Til
     if (problem) *problem = "wrong tile rectangle";
     return std::nullopt;
   }
-  for (uint64_t* v : {&t.counters.samples, &t.counters.camera_rays, &t.counters.extension_rays, &t.counters.shadow_rays,
-                      &t.counters.nonfinite})
-    if (!get(in, pos, *v)) {
-      if (problem) *problem = "truncated";
-      return std::nullopt;
-    }
+  bool counters_ok = true;
+  for (uint64_t* v : integer_counters(t.counters)) counters_ok = counters_ok && get(in, pos, *v);
+  for (double* v : real_counters(t.counters)) counters_ok = counters_ok && get(in, pos, *v);
+  if (!counters_ok) {
+    if (problem) *problem = "truncated";
+    return std::nullopt;
+  }
   t.pixels.resize(static_cast<size_t>(t.rect.width()) * t.rect.height());
   for (PixelStats& p : t.pixels) {
     bool ok = true;
     for (double& v : p.mean) ok = ok && get(in, pos, v);
     for (double& v : p.m2) ok = ok && get(in, pos, v);
     ok = ok && get(in, pos, p.count);
+    ok = ok && get(in, pos, p.max_luminance);
     for (double& v : p.albedo) ok = ok && get(in, pos, v);
     for (double* v : {&p.normal.x, &p.normal.y, &p.normal.z, &p.depth}) ok = ok && get(in, pos, *v);
     ok = ok && get(in, pos, p.hits);

@@ -14,9 +14,12 @@
 
 namespace nefbm {
 
-inline constexpr uint32_t kTileFormatVersion = 1;
+inline constexpr uint32_t kTileFormatVersion = 2;  // 2: clamp, energy-balance and max-luminance counters
 
 std::string tile_path(const std::string& cache_dir, const Hash128& key);
+// Beside an error-targeted tile group's checkpoint: each tile's convergence
+// (spp reached, mean, variance, relative error, why it stopped) as JSON.
+std::string tile_convergence_path(const std::string& tile_path);
 // A group of tiles in one file.
 void write_tiles(const std::string& path, const std::vector<TileResult>& tiles);
 // nullopt when missing, corrupt or not the expected tiles; `problem` says which.

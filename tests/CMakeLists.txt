@@ -20,11 +20,23 @@ target_compile_definitions(nefbm_cli_tests PRIVATE
 add_dependencies(nefbm_cli_tests nefbm)
 gtest_discover_tests(nefbm_cli_tests DISCOVERY_TIMEOUT 60)
 
-# Benchmarks: built with the suite, run by hand (tests/bench/README.md).
-add_executable(nefbm_model_bench bench/model_bench.cpp)
-target_link_libraries(nefbm_model_bench PRIVATE nefbm_core benchmark::benchmark)
-add_executable(nefbm_table_bench bench/table_bench.cpp)
-target_link_libraries(nefbm_table_bench PRIVATE nefbm_core benchmark::benchmark)
-add_executable(nefbm_render_bench bench/render_bench.cpp)
-target_link_libraries(nefbm_render_bench PRIVATE nefbm_core benchmark::benchmark)
-target_compile_definitions(nefbm_render_bench PRIVATE NEFBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Benchmarks: built with the suite, run by hand (tests/bench/README.md); not
+# in the sanitizer builds (NEFBM_SANITIZE), which only run the tests.
+if(NOT NEFBM_SANITIZE)
+  add_executable(nefbm_model_bench bench/model_bench.cpp)
+  target_link_libraries(nefbm_model_bench PRIVATE nefbm_core benchmark::benchmark)
+  add_executable(nefbm_table_bench bench/table_bench.cpp)
+  target_link_libraries(nefbm_table_bench PRIVATE nefbm_core benchmark::benchmark)
+  add_executable(nefbm_render_bench bench/render_bench.cpp)
+  target_link_libraries(nefbm_render_bench PRIVATE nefbm_core benchmark::benchmark)
+  target_compile_definitions(nefbm_render_bench PRIVATE NEFBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# `nefbm submit` against a real one-node Slurm the script brings up and stops
+# (tests/slurm/slurm_test.sh); skipped (77) where the machine cannot run one.
+# Not in the sanitizer builds: it tests the cluster path, once is enough.
+if(NOT NEFBM_SANITIZE)
+  add_test(NAME Slurm.SubmitMergeRequeue
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:nefbm> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Slurm.SubmitMergeRequeue PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()

@@ -15,7 +15,7 @@ namespace nefbm {
 
 namespace {
 [[noreturn]] void fail(const std::string& what, const std::string& path, int err) {
-  throw std::runtime_error("cannot " + what + " " + path + ": " + std::strerror(err));
+  throw WriteError("cannot " + what + " " + path + ": " + std::strerror(err));
 }
 
 std::atomic<unsigned> g_counter{0};

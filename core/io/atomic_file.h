@@ -3,10 +3,19 @@
 // then renamed into place. A reader never sees a partial file under the final
 // name, whatever happens to the writer (kill -9 included).
 
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace nefbm {
+
+// A file that cannot be written (folder full, read-only, over a size limit,
+// ...): what() names the path and the system's reason. Not an internal error:
+// the run stops and says so (run_graph.h).
+class WriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // flush: the data reaches the disk (fsync) before the rename, so even a
 // system crash leaves the old file or the whole new one. checksummed: no
@@ -14,7 +23,7 @@ namespace nefbm {
 // (cache entries), where an fsync per tile would cost more than the tile.
 enum class Durability { flush, checksummed };
 
-// Creates missing parent folders. Throws std::runtime_error naming the path
+// Creates missing parent folders. Throws WriteError naming the path
 // and the system's reason (disk full, read-only, ...); on failure the final
 // name is untouched and the temporary is removed.
 void write_file_atomically(const std::string& path, std::string_view bytes, Durability d = Durability::flush);

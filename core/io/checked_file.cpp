@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "io/atomic_file.h"
 #include "util/hash.h"
@@ -28,6 +30,16 @@ struct Header {
   uint64_t checksum_lo, checksum_hi;
 };
 static_assert(sizeof(Header) == 48);
+
+constexpr uint32_t kSealVersion = 1;
+
+std::optional<std::string> read_whole(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 }  // namespace
 
 void write_checked_file(const std::string& path, const std::string& kind, uint32_t version,
@@ -46,11 +58,9 @@ void write_checked_file(const std::string& path, const std::string& kind, uint32
 }
 
 CheckedRead read_checked_file(const std::string& path, const std::string& kind, uint32_t version) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {std::nullopt, "missing"};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string bytes = ss.str();
+  const std::optional<std::string> file = read_whole(path);
+  if (!file) return {std::nullopt, "missing"};
+  const std::string& bytes = *file;
   if (bytes.size() < sizeof(Header)) return {std::nullopt, "truncated header"};
   Header h;
   std::memcpy(&h, bytes.data(), sizeof h);
@@ -64,6 +74,34 @@ CheckedRead read_checked_file(const std::string& path, const std::string& kind, 
   const Hash128 sum = hash_bytes(payload.data(), payload.size());
   if (sum.lo != h.checksum_lo || sum.hi != h.checksum_hi) return {std::nullopt, "bad checksum"};
   return {std::move(payload), ""};
+}
+
+void seal_folder(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && name != "complete" && name.find(".tmp.") == std::string::npos) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  std::string listing;
+  for (const std::string& name : names) {
+    const std::optional<std::string> bytes = read_whole(dir + "/" + name);
+    if (!bytes) throw std::runtime_error("cannot read " + dir + "/" + name + " back to seal it");
+    listing += name + "\t" + hash_bytes(bytes->data(), bytes->size()).hex() + "\n";
+  }
+  write_checked_file(dir + "/complete", "FOLDER", kSealVersion, listing);
+}
+
+bool folder_sealed(const std::string& dir) {
+  const CheckedRead r = read_checked_file(dir + "/complete", "FOLDER", kSealVersion);
+  if (!r.payload) return false;
+  std::istringstream lines(*r.payload);
+  std::string name, sum;
+  while (std::getline(lines, name, '\t') && std::getline(lines, sum)) {
+    const std::optional<std::string> bytes = read_whole(dir + "/" + name);
+    if (!bytes || hash_bytes(bytes->data(), bytes->size()).hex() != sum) return false;
+  }
+  return true;
 }
 
 }  // namespace nefbm

@@ -21,4 +21,11 @@ void write_checked_file(const std::string& path, const std::string& kind, uint32
                         const std::string& payload);
 CheckedRead read_checked_file(const std::string& path, const std::string& kind, uint32_t version);
 
+// A folder of files as one cache entry (a report's files): `complete`, written
+// last, is a checked file listing every other file's name and checksum (not
+// temporaries). A folder whose listing or any listed file fails the check is
+// not sealed: its producer runs again.
+void seal_folder(const std::string& dir);
+bool folder_sealed(const std::string& dir);
+
 }  // namespace nefbm

@@ -13,7 +13,34 @@ bool PixelStats::add(const Rgb& l) {
     mean[c] += d / count;
     m2[c] += d * (l[c] - mean[c]);
   }
+  max_luminance = std::max(max_luminance, luminance(l));
   return true;
+}
+
+void PixelStats::merge(const PixelStats& o) {
+  if (o.count == 0 && o.hits == 0) return;
+  const double n = count, m = o.count, total = n + m;
+  if (o.count > 0) {
+    for (int c = 0; c < 3; ++c) {
+      const double d = o.mean[c] - mean[c];
+      mean[c] += d * m / total;
+      m2[c] += o.m2[c] + d * d * n * m / total;
+    }
+    count += o.count;
+    max_luminance = std::max(max_luminance, o.max_luminance);
+  }
+  if (o.hits > 0) {
+    const double h = hits, k = o.hits, w = k / (h + k);
+    for (int c = 0; c < 3; ++c) albedo[c] += (o.albedo[c] - albedo[c]) * w;
+    normal = normal + w * (o.normal - normal);
+    depth += (o.depth - depth) * w;
+    hits += o.hits;
+  }
+}
+
+bool PixelStats::firefly() const {
+  const double total = luminance(mean) * count;
+  return count >= 2 && total > 0.0 && max_luminance > 0.5 * total;
 }
 
 void PixelStats::add_aux(const Rgb& a, const Vec3& n, double d) {

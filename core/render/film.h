@@ -14,6 +14,7 @@ struct PixelStats {
   Rgb mean{0, 0, 0};
   Rgb m2{0, 0, 0};  // sum of squared deviations (Welford)
   uint32_t count = 0;
+  double max_luminance = 0.0;  // the pixel's largest accepted sample, W/(sr m^2)
   Rgb albedo{0, 0, 0};
   Vec3 normal{0, 0, 0};
   double depth = 0.0;  // mean first-hit distance over samples that hit something
@@ -23,6 +24,11 @@ struct PixelStats {
   bool add(const Rgb& l);
   void add_aux(const Rgb& a, const Vec3& n, double d);
   Rgb variance() const;  // sample variance, 0 with fewer than 2 samples
+  // Adds another disjoint set of samples of the same pixel (Chan et al.'s
+  // pairwise update), as if they had been added one by one.
+  void merge(const PixelStats& o);
+  // One sample carries more than half of the pixel's luminance: a firefly.
+  bool firefly() const;
 };
 
 // A rectangle of pixels [x0, x1) x [y0, y1).

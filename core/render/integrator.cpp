@@ -32,6 +32,13 @@ RenderCounters& RenderCounters::operator+=(const RenderCounters& o) {
   extension_rays += o.extension_rays;
   shadow_rays += o.shadow_rays;
   nonfinite += o.nonfinite;
+  clamped += o.clamped;
+  max_luminance = std::max(max_luminance, o.max_luminance);
+  for (int b = 0; b < kEnergyBounces; ++b) {
+    bounces[b].arriving += o.bounces[b].arriving;
+    bounces[b].sent += o.bounces[b].sent;
+    bounces[b].vertices += o.bounces[b].vertices;
+  }
   return *this;
 }
 
@@ -121,13 +128,16 @@ struct PathTracer {
       // Continue the path (its last ray only looks for emitters, which only
       // strategies that gather hits need).
       if (!gathers_hits() && depth >= s.max_depth) break;
+      BounceEnergy& energy = counters.bounces[std::min(depth, kEnergyBounces) - 1];
+      ++energy.vertices;
+      energy.arriving += luminance(beta);
       const double v0 = rng.uniform(), v1 = rng.uniform(), v2 = rng.uniform(), v3 = rng.uniform();
       Vec3 wi;
       Rgb f;
       double pdf;
       if (samples_brdf() && mat.has_sampler()) {
         const SurfaceSample ss = mat.sample(wo, {v0, v1, v2, v3}, h.texture);
-        if (!ss.valid) break;
+        if (!ss.valid) break;  // nothing to sample (a zero BRDF): the vertex absorbs
         wi = ss.wi, f = ss.f, pdf = ss.pdf;
       } else {
         wi = sample_cosine(v0, v1);
@@ -136,8 +146,9 @@ struct PathTracer {
         if (!(pdf > 0.0)) break;
       }
       const Vec3 wi_world = frame.to_world(wi);
-      if (!(dot(wi_world, h.ng) > 0.0)) break;  // below the geometric surface
+      if (!(dot(wi_world, h.ng) > 0.0)) break;  // below the geometric surface: absorbed
       for (int c = 0; c < 3; ++c) beta[c] *= f[c] * wi.z / pdf;
+      energy.sent += luminance(beta);
       if (depth >= s.roulette_depth) {
         const double q = std::min(0.95, std::max({beta[0], beta[1], beta[2]}));
         if (rng.uniform() >= q) break;
@@ -166,7 +177,7 @@ TileResult render_tile(const RenderScene& scene, const Camera& camera, const Ren
     for (int x = rect.x0; x < rect.x1; ++x) {
       PixelStats& px = r.pixels[static_cast<size_t>(y - rect.y0) * rect.width() + (x - rect.x0)];
       const uint64_t pixel = static_cast<uint64_t>(y) * width + x;
-      for (int i = 0; i < s.spp; ++i) {
+      for (int i = s.first_sample; i < s.first_sample + s.spp; ++i) {
         Rng rng(s.seed, (pixel << 24) ^ static_cast<uint64_t>(i));
         const double jx = rng.uniform(), jy = rng.uniform(), l0 = rng.uniform(), l1 = rng.uniform();
         const CameraRay ray = camera.ray(x, y, jx, jy, l0, l1);
@@ -175,9 +186,16 @@ TileResult render_tile(const RenderScene& scene, const Camera& camera, const Ren
         Vec3 normal{0, 0, 0};
         double depth = 0.0;
         bool hit = false;
-        const Rgb l = pt.radiance(ray, rng, albedo, normal, depth, hit);
+        Rgb l = pt.radiance(ray, rng, albedo, normal, depth, hit);
         ++r.counters.samples;
+        double y = luminance(l);
+        if (s.clamp_luminance > 0.0 && y > s.clamp_luminance) {
+          for (double& v : l) v *= s.clamp_luminance / y;
+          y = s.clamp_luminance;
+          ++r.counters.clamped;
+        }
         if (!px.add(l)) ++r.counters.nonfinite;
+        else r.counters.max_luminance = std::max(r.counters.max_luminance, y);
         if (hit) px.add_aux(albedo, normal, depth);
       }
     }

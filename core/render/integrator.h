@@ -5,6 +5,7 @@
 // only on (seed, pixel, sample index), so images are bit-identical whatever
 // the thread count, tile size, tile order or split across processes.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,12 +28,28 @@ inline bool needs_alias_maps(Strategy s) { return s == Strategy::mis || s == Str
 struct RenderSettings {
   Strategy strategy = Strategy::mis;
   int spp = 16;
+  int first_sample = 0;  // renders sample indices [first_sample, first_sample + spp) of every pixel
   // Path length as Embree's tutorial counts it: 1 is the camera ray plus
   // direct light at its hit.
   int max_depth = 5;
   int roulette_depth = 3;  // Russian roulette from this path length on
   uint64_t seed = 1;
+  // > 0: a sample whose luminance exceeds this (W/(sr m^2)) is scaled down to
+  // it and counted as clamped (biased; off by default).
+  double clamp_luminance = 0.0;
 };
+
+// Energy balance at one bounce (path vertex) of all paths: the throughput
+// luminance arriving at the vertices, and what their BRDF-or-cosine sampled
+// continuations send on (arriving x f cos / pdf, before Russian roulette).
+// sent / arriving estimates the mean directional albedo the paths met there:
+// above 1, the materials gained energy.
+struct BounceEnergy {
+  double arriving = 0.0;
+  double sent = 0.0;
+  uint64_t vertices = 0;
+};
+inline constexpr int kEnergyBounces = 8;  // bounces past the last are counted in the last
 
 struct RenderCounters {
   uint64_t samples = 0;
@@ -40,6 +57,9 @@ struct RenderCounters {
   uint64_t extension_rays = 0;
   uint64_t shadow_rays = 0;
   uint64_t nonfinite = 0;  // samples rejected by the film
+  uint64_t clamped = 0;    // samples scaled down to RenderSettings::clamp_luminance
+  double max_luminance = 0.0;  // the largest finite sample luminance (after clamping)
+  std::array<BounceEnergy, kEnergyBounces> bounces{};
 
   RenderCounters& operator+=(const RenderCounters& o);
   uint64_t rays() const { return camera_rays + extension_rays + shadow_rays; }

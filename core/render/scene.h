@@ -16,6 +16,8 @@
 namespace nefbm {
 
 using Rgb = std::array<double, 3>;
+// Rec. 709 / sRGB luminance of linear RGB.
+inline double luminance(const Rgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
 
 struct CameraSpec {
   Vec3 position{0, -6, 2};

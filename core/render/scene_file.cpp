@@ -6,6 +6,7 @@
 #include <limits>
 #include <system_error>
 
+#include "io/path_rules.h"
 #include "io/yaml_field.h"
 
 namespace nefbm {
@@ -146,12 +147,12 @@ class Reader {
  private:
   fs::path folder_;
 
-  // A path relative to the scene's folder (or absolute) naming an existing file.
+  // A path relative to the scene's folder (or absolute) naming an existing
+  // file; a relative one stays within the scene's repository (io/path_rules.h).
   std::string existing_file(const YamlField& f) const {
     const std::string written = f.text();
     if (written.empty()) f.fail("must not be empty");
-    const fs::path p(written);
-    const std::string resolved = p.is_absolute() ? written : (folder_ / p).string();
+    const std::string resolved = spec_input_path(folder_, written, f.location(), f.path()).string();
     std::error_code ec;
     if (!fs::exists(resolved, ec)) f.fail("no such file: " + resolved);
     if (!fs::is_regular_file(resolved, ec)) f.fail("not a regular file: " + resolved);

@@ -1,6 +1,8 @@
 #include "tables/table_error.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "numeric/random.h"
 #include "sampling/split_sampler.h"
@@ -51,6 +53,18 @@ double diffuse_share(const BrdfTable& t) {
     }
   }
   return total > 0.0 ? diffuse / total : 0.0;
+}
+
+double max_albedo_error(const Material& m, const ReferenceWeights& w, const BrdfTable& t, double max_theta_deg) {
+  std::vector<double> angles;
+  for (double a = 0.0; a < max_theta_deg; a += 5.0) angles.push_back(a);
+  angles.push_back(max_theta_deg);
+  double worst = 0.0;
+  for (double a : angles) {
+    const double model = m.albedo(w, Degrees(a)).total();
+    if (model > 0.0) worst = std::max(worst, std::abs(table_albedo(t, a) - model) / model);
+  }
+  return worst;
 }
 
 }  // namespace nefbm

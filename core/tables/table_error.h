@@ -23,6 +23,11 @@ struct TableError {
 TableError measure_table_error(const Material& m, const ReferenceWeights& w, const BrdfTable& t,
                                int points = 20000, uint64_t seed = 1);
 
+// The largest relative error of the table's directional albedo against the
+// model's over theta_i = 0, 5, 10, ... up to max_theta_deg (and at
+// max_theta_deg itself); what resolution: auto and the sweep report judge.
+double max_albedo_error(const Material& m, const ReferenceWeights& w, const BrdfTable& t, double max_theta_deg);
+
 // The share of the table's bihemispherical albedo held by rho_d, from the
 // grid values weighted by each cell's projected solid angle (and each row's).
 double diffuse_share(const BrdfTable& t);

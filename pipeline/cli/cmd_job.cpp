@@ -12,7 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "auto_resolution.h"
 #include "io/atomic_file.h"
+#include "io/path_rules.h"
+#include "reports/html_report.h"
 #include "resource_caps.h"
 #include "run_graph.h"
 #include "time_budget.h"
@@ -117,24 +120,29 @@ int run(const JobOptions& o, const GlobalOptions& g) {
   ro.catalog_dir = g.catalog_dir;
   ro.threads = o.threads;
   ro.run_id = o.run_id.empty() ? timestamp_run_id() : o.run_id;
-  if (ro.run_id.find('/') != std::string::npos || ro.run_id == "." || ro.run_id == ".." || ro.run_id == "latest")
-    throw InputError({"<command line>", 0, 0}, "--run-id", "must be a plain folder name");
+  require_plain_name(ro.run_id, {"<command line>", 0, 0}, "--run-id");
+  if (ro.run_id == "latest") throw InputError({"<command line>", 0, 0}, "--run-id", "'latest' names the link to the last run");
   ro.progress_bar = ::isatty(2);
   JobSpec j = load_job_spec(o.job, g.catalog_dir);
+  // Everything the run writes is in its folder and the cache (io/path_rules.h).
+  contained_path(g.results_dir, run_dir(ro, j), {"<command line>", 0, 0}, "--results");
+  contained_path(g.results_dir, g.cache_dir(), {"<command line>", 0, 0}, "--results");
+  for (const std::string& line : resolve_auto_resolutions(j, g.catalog_dir, g.cache_dir()))
+    std::cerr << "resolution: auto: " << line << "\n";
   resolve_time_budgets(j, {run_dir(ro, j), g.catalog_dir, g.results_dir + "/cache", true});
   const Plan p = make_plan(j, {g.catalog_dir, ro.shard_index, ro.shard_count});
   check_caps(estimate_job(j, p, ro.threads), ResourceCaps::from_environment(), {o.job, 0, 0}, "job");
   const std::string dir = run_dir(ro, j);
-  std::filesystem::create_directories(dir);
   const nlohmann::ordered_json info = {{"job_file", std::filesystem::absolute(o.job).string()},
                                        {"catalog", std::filesystem::absolute(g.catalog_dir).string()},
                                        {"results", std::filesystem::absolute(g.results_dir).string()},
                                        {"run_id", ro.run_id}};
   write_file_atomically(dir + "/run.json", info.dump(1) + "\n");
   const RunReport r = run_plan(j, p, ro);
+  print_summary(p, r);  // first: a manifest that cannot be written still leaves the summary
   write_manifest(j, p, r, ro);
-  print_summary(p, r);
-  return r.ok() ? 0 : 1;
+  const bool page_written = ro.shard_count > 1 || write_html_report_or_warn(dir, std::cerr);  // a shard: at merge
+  return r.ok() && page_written ? 0 : 1;
 }
 
 int merge(const JobOptions& o, const GlobalOptions&) {
@@ -146,17 +154,26 @@ int merge(const JobOptions& o, const GlobalOptions&) {
     throw InputError({info_path, 0, 0}, "run.json", "unreadable run description");
   RunOptions ro;
   ro.catalog_dir = info.value("catalog", "");
-  ro.results_root = std::filesystem::path(o.run_dir).parent_path().parent_path().string();
-  ro.run_id = std::filesystem::path(o.run_dir).filename().string();
+  // <results>/<job>/<run-id>, also when written with a trailing '/' or '.'.
+  std::filesystem::path dir = std::filesystem::path(o.run_dir).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();
+  ro.results_root = dir.parent_path().parent_path().string();
+  if (ro.results_root.empty()) ro.results_root = ".";
+  ro.run_id = dir.filename().string();
+  require_plain_name(ro.run_id, {"<command line>", 0, 0}, "run_dir", "the run folder's name");
   ro.threads = o.threads;
   ro.progress_bar = ::isatty(2);
   JobSpec j = load_job_spec(info["job_file"].get<std::string>(), ro.catalog_dir);
+  contained_path(ro.results_root, run_dir(ro, j), {"<command line>", 0, 0}, "run_dir");
+  contained_path(ro.results_root, ro.results_root + "/cache", {"<command line>", 0, 0}, "run_dir");
+  resolve_auto_resolutions(j, ro.catalog_dir, ro.results_root + "/cache");
   resolve_time_budgets(j, {o.run_dir, ro.catalog_dir, ro.results_root + "/cache", false});
   const Plan p = make_plan(j, {ro.catalog_dir, 0, 1});
   const RunReport r = merge_run(j, p, ro);
-  write_manifest(j, p, r, ro);
   print_summary(p, r);
-  return r.ok() ? 0 : 1;
+  write_manifest(j, p, r, ro);
+  const bool page_written = write_html_report_or_warn(r.run_dir, std::cerr);
+  return r.ok() && page_written ? 0 : 1;
 }
 
 }  // namespace

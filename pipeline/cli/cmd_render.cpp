@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "commands.h"
+#include "io/path_rules.h"
 #include "render/scene_file.h"
 #include "render_output.h"
 #include "resource_caps.h"
@@ -34,8 +35,10 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   ao.cache_dir = g.cache_dir();
   const Resolution res = parse_resolution_option(o.table, "--table");
   ao.resolution_of = [res](const std::string&) { return ChannelResolutions{res, res, res}; };
-  if (!parse_strategy(o.sampling, ao.strategy))
+  Strategy strategy;
+  if (!parse_strategy(o.sampling, strategy))
     throw InputError({"<command line>", 0, 0}, "--sampling", "one of mis, brdf, light, cosine; got '" + o.sampling + "'");
+  ao.alias_maps = needs_alias_maps(strategy);
   if (o.spp < 1) throw InputError({"<command line>", 0, 0}, "--spp", "must be at least 1");
   if (o.max_depth < 1) throw InputError({"<command line>", 0, 0}, "--max-depth", "must be at least 1");
   if (o.tile < 1) throw InputError({"<command line>", 0, 0}, "--tile", "must be at least 1");
@@ -48,12 +51,16 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   const SceneSpec spec = load_scene_file(o.scene);
   int tabulated = 0;
   for (const ObjectSpec& obj : spec.objects) tabulated += !obj.material.lambert;
-  check_caps(estimate_render(spec, res, tabulated, o.spp, needs_alias_maps(ao.strategy)), ResourceCaps::from_environment(),
+  check_caps(estimate_render(spec, res, tabulated, o.spp, ao.alias_maps), ResourceCaps::from_environment(),
              {o.scene, 0, 0}, "render");
+  // The image, its preview and the cache stay within the results root (io/path_rules.h).
+  contained_path(g.results_dir, o.out, {"<command line>", 0, 0}, "--out");
+  contained_path(g.results_dir, std::filesystem::path(o.out).replace_extension(".png"), {"<command line>", 0, 0}, "--out");
+  contained_path(g.results_dir, g.cache_dir(), {"<command line>", 0, 0}, "--results");
   const AssembledScene a = assemble_scene(spec, ao);
   const auto t_ready = std::chrono::steady_clock::now();
   RenderSettings s;
-  s.strategy = ao.strategy;
+  s.strategy = strategy;
   s.spp = o.spp;
   s.max_depth = o.max_depth;
   s.seed = o.seed;

@@ -43,5 +43,9 @@ void add_sweep_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glob
 void add_render_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& global);
 // validate, plan, run, merge; run and merge set exit_code (1 when an artifact failed).
 void add_job_commands(CLI::App& app, const std::shared_ptr<GlobalOptions>& global, int& exit_code);
+// submit: a job as a Slurm job array of shards and a merge (pipeline/slurm.h).
+void add_submit_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& global);
+// status: a run's per-shard progress.
+void add_status_command(CLI::App& app);
 
 }  // namespace nefbm::cli

@@ -1,11 +1,13 @@
 // nefbm: batch renderer for measured-material catalogs (NEF Beard-Maxwell).
 // Exit status: 0 success, 2 bad input (message names file, field and line),
-// 1 internal error.
+// 1 a file that cannot be written (message names it and the reason) or an
+// internal error.
 
 #include <iostream>
 
 #include "catalog.h"
 #include "commands.h"
+#include "io/atomic_file.h"
 #include "util/error.h"
 
 int main(int argc, char** argv) {
@@ -28,6 +30,8 @@ int main(int argc, char** argv) {
   cli::add_render_command(app, global);
   int exit_code = 0;
   cli::add_job_commands(app, global, exit_code);
+  cli::add_submit_command(app, global);
+  cli::add_status_command(app);
   try {
     app.parse(argc, argv);
     return exit_code;
@@ -39,6 +43,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "nefbm: " << e.what() << "\n";
     return 2;
+  } catch (const WriteError& e) {  // the results folder is full, read-only, ...: no internal error
+    std::cerr << "nefbm: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "nefbm: internal error: " << e.what() << "\n";
     return 1;

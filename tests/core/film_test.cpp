@@ -42,3 +42,37 @@ TEST(Film, TilesCoverTheImageOnce) {
 }
 
 }  // namespace nefbm
+
+namespace nefbm {
+
+TEST(PixelStats, MergeEqualsAddingOneByOne) {
+  const std::vector<Rgb> samples{{1, 2, 3}, {0.5, 0.1, 9}, {4, 4, 4}, {0, 0, 0}, {2.5, 1e-3, 7}, {3, 3, 0.25}};
+  for (size_t split = 0; split <= samples.size(); ++split) {
+    PixelStats all, a, b;
+    for (size_t i = 0; i < samples.size(); ++i) {
+      all.add(samples[i]);
+      (i < split ? a : b).add(samples[i]);
+    }
+    a.merge(b);
+    EXPECT_EQ(a.count, all.count);
+    EXPECT_EQ(a.max_luminance, all.max_luminance);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(a.mean[c], all.mean[c], 1e-13);
+      EXPECT_NEAR(a.m2[c], all.m2[c], 1e-12);
+    }
+  }
+}
+
+TEST(PixelStats, AFireflyIsOneSampleCarryingMostOfThePixel) {
+  PixelStats p;
+  for (int i = 0; i < 15; ++i) p.add({0.1, 0.1, 0.1});
+  EXPECT_FALSE(p.firefly());
+  p.add({10, 10, 10});  // 10 of a total 11.5
+  EXPECT_TRUE(p.firefly());
+  PixelStats dark;
+  dark.add({0, 0, 0});
+  dark.add({0, 0, 0});
+  EXPECT_FALSE(dark.firefly());
+}
+
+}  // namespace nefbm

@@ -174,3 +174,112 @@ TEST(Integrator, StrategiesAgreeOnALitScene) {
 }
 
 }  // namespace nefbm
+
+namespace nefbm {
+
+namespace {
+
+// A furnace of Lambertian albedo `a` seen by a 12 x 12 image, rendered as one tile.
+struct LambertFurnace {
+  LambertMaterial lambert;
+  SceneSpec spec = furnace(12);
+  std::unique_ptr<RenderScene> scene;
+  Camera camera{spec.camera, spec.image};
+  explicit LambertFurnace(double a) : lambert({a, a, a}) {
+    scene = std::make_unique<RenderScene>(
+        spec, std::vector<std::shared_ptr<const SurfaceMaterial>>{std::shared_ptr<const SurfaceMaterial>(&lambert, [](auto*) {})},
+        std::vector<std::shared_ptr<const Image>>{nullptr}, nullptr);
+  }
+  TileResult render(const RenderSettings& s) const { return render_tile(*scene, camera, s, {0, 0, 12, 12}); }
+};
+
+}  // namespace
+
+TEST(Integrator, SampleRangesMergeToTheWholeRender) {
+  const Tabulated t(test::one_reference(FirstSurface::cauchy(0.05, 0.35)));
+  const SceneSpec spec = furnace(10);
+  const RenderScene scene(spec, {t.surface}, {nullptr}, nullptr);
+  const Camera cam(spec.camera, spec.image);
+  RenderSettings s;
+  s.spp = 12;
+  const TileResult whole = render_tile(scene, cam, s, {0, 0, 10, 10});
+  s.spp = 5;
+  TileResult first = render_tile(scene, cam, s, {0, 0, 10, 10});
+  s.first_sample = 5;
+  s.spp = 7;
+  const TileResult rest = render_tile(scene, cam, s, {0, 0, 10, 10});
+  for (size_t i = 0; i < first.pixels.size(); ++i) first.pixels[i].merge(rest.pixels[i]);
+  first.counters += rest.counters;
+  EXPECT_EQ(first.counters.samples, whole.counters.samples);
+  EXPECT_EQ(first.counters.rays(), whole.counters.rays());
+  for (size_t i = 0; i < whole.pixels.size(); ++i) {
+    EXPECT_EQ(first.pixels[i].count, whole.pixels[i].count);
+    EXPECT_EQ(first.pixels[i].max_luminance, whole.pixels[i].max_luminance);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(first.pixels[i].mean[c], whole.pixels[i].mean[c], 1e-12 * (1 + whole.pixels[i].mean[c]));
+      EXPECT_NEAR(first.pixels[i].m2[c], whole.pixels[i].m2[c], 1e-9 * (1 + whole.pixels[i].m2[c]));
+    }
+  }
+}
+
+TEST(Integrator, EnergyBalanceOfALambertFurnaceIsItsAlbedo) {
+  for (double a : {0.3, 0.8}) {
+    const LambertFurnace f(a);
+    for (Strategy st : {Strategy::mis, Strategy::cosine}) {
+      RenderSettings s;
+      s.strategy = st;
+      s.spp = 16;
+      s.max_depth = 3;
+      const TileResult r = f.render(s);
+      const BounceEnergy& b = r.counters.bounces[0];
+      ASSERT_GT(b.vertices, 0u);
+      // Cosine-sampled Lambert: every continuation carries exactly a.
+      EXPECT_NEAR(b.sent / b.arriving, a, 1e-12) << strategy_name(st);
+      EXPECT_EQ(r.counters.bounces[1].vertices, 0u);  // a convex sphere: nothing comes back
+    }
+  }
+}
+
+TEST(Integrator, EnergyBalanceOfAFurnaceIsTheMeanAlbedoItShows) {
+  // Under uniform radiance 1 a pixel on the sphere shows the albedo at its
+  // view angle; the first bounce's sent / arriving averages the same albedo
+  // over the samples that hit the sphere.
+  const Tabulated t(test::one_reference(FirstSurface::cauchy(0.2, 0.9)));
+  SceneSpec spec = furnace(16);
+  spec.camera.fov_deg = 12;  // every pixel wholly on the sphere
+  const RenderScene scene(spec, {t.surface}, {nullptr}, nullptr);
+  const Camera cam(spec.camera, spec.image);
+  RenderSettings s;
+  s.spp = 256;
+  s.max_depth = 1;
+  const TileResult r = render_tile(scene, cam, s, {0, 0, 16, 16});
+  double sum = 0.0;
+  int n = 0;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const PixelStats& p = r.pixels[y * 16 + x];
+      ASSERT_EQ(p.hits, p.count);
+      sum += luminance(p.mean);
+      ++n;
+    }
+  const BounceEnergy& b = r.counters.bounces[0];
+  EXPECT_NEAR(b.sent / b.arriving, sum / n, 0.03 * sum / n);
+}
+
+TEST(Integrator, ClampCountsAndBoundsSamples) {
+  const LambertFurnace f(0.5);
+  RenderSettings s;
+  s.spp = 4;
+  s.clamp_luminance = 0.7;  // the background is 1, the sphere 0.5
+  const TileResult r = f.render(s);
+  EXPECT_GT(r.counters.clamped, 0u);
+  EXPECT_LT(r.counters.clamped, r.counters.samples);
+  EXPECT_LE(r.counters.max_luminance, 0.7 + 1e-12);
+  for (const PixelStats& p : r.pixels) EXPECT_LE(p.max_luminance, 0.7 + 1e-12);
+  s.clamp_luminance = 0.0;
+  const TileResult u = f.render(s);
+  EXPECT_EQ(u.counters.clamped, 0u);
+  EXPECT_NEAR(u.counters.max_luminance, 1.0, 1e-12);
+}
+
+}  // namespace nefbm

@@ -29,7 +29,7 @@ done
 
 # shellcheck source=../../cmake/bootstrap.sh
 source "$NEFBM_ROOT/cmake/bootstrap.sh"
-nefbm_packages+=(clang libclang-rt-14-dev)
+nefbm_packages+=("${nefbm_fuzz_packages[@]}")
 nefbm_ensure_packages || exit 1
 
 build=$NEFBM_ROOT/build/fuzz

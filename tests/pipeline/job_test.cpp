@@ -28,13 +28,8 @@ namespace {
 
 const std::string kRoot = NEFBM_SOURCE_DIR;
 
-struct JobDir : test::TempDir {
-  JobDir() : test::TempDir("job") {}
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = path + "/" + name;
-    std::ofstream(p) << text;
-    return p;
-  }
+struct JobDir : test::SpecDir {
+  JobDir() : test::SpecDir("job") {}
 };
 
 // A small job: the furnace (Red Dirt) and a Lambertian-only scene.
@@ -127,7 +122,7 @@ TEST(Job, LightAndCosineScenesGetNoAliasMaps) {
   small_job(d);
   const std::string job = d.write("light.yaml", "job: l\nscenes:\n  - scene: " + kRoot +
                                                     "/configs/scenes/furnace.yaml\n    spp: 1\n    sampling: light\n"
-                                                    "  - scene: " + kRoot + "/configs/scenes/furnace.yaml\n    spp: 2\n    sampling: cosine\n");
+                                                    "  - scene: " + kRoot + "/configs/scenes/furnace.yaml\n    name: furnace-cosine\n    spp: 2\n    sampling: cosine\n");
   const auto n = count_kinds(plan_of(job));
   EXPECT_EQ(n.at("table"), 3);  // shared by both scenes
   EXPECT_EQ(n.count("alias"), 0u);
@@ -286,6 +281,16 @@ TEST(Job, TimeBudgetChoosesSppOncePerRun) {
   // Resuming the run keeps its choice.
   ASSERT_EQ(run_nefbm("--results " + root + " run " + job + " --run-id r").status, 0);
   EXPECT_EQ(read_exr_attribute(exr, "nefbm.spp"), std::to_string(spp));
+}
+
+TEST(Job, TwoScenesWithOneOutputFolderAreRefused) {
+  JobDir d;
+  const std::string furnace = "  - scene: " + kRoot + "/configs/scenes/furnace.yaml\n    spp: 1\n";
+  const auto r = run_nefbm("validate " + d.write("twice.yaml", "job: t\nscenes:\n" + furnace + furnace));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("twice.yaml:5:5: scenes[1]: a second scene named 'furnace'"), std::string::npos) << r.err;
+  const auto ok = run_nefbm("validate " + d.write("named.yaml", "job: t\nscenes:\n" + furnace + furnace + "    name: again\n"));
+  EXPECT_EQ(ok.status, 0) << ok.err;
 }
 
 }  // namespace nefbm

@@ -48,4 +48,15 @@ struct TempDir {
   TempDir& operator=(const TempDir&) = delete;
 };
 
+// A temporary folder that spec files (jobs, scenes) are written into.
+struct SpecDir : TempDir {
+  using TempDir::TempDir;
+  // Writes `text` to <path>/<name>; returns that path.
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string p = path + "/" + name;
+    std::ofstream(p) << text;
+    return p;
+  }
+};
+
 }  // namespace nefbm::test

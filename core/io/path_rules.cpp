@@ -1,0 +1,105 @@
+#include "io/path_rules.h"
+
+#include <system_error>
+
+namespace nefbm {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// weakly_canonical, and then the dangling symbolic links it leaves in place
+// (a link whose target does not exist yet) followed too: writing through one
+// would create its target.
+fs::path follow_links(fs::path p, std::error_code& ec) {
+  for (int hops = 0; hops < 40; ++hops) {
+    p = fs::weakly_canonical(p, ec);
+    if (ec) return {};
+    fs::path prefix, next;
+    for (auto it = p.begin(); it != p.end() && next.empty(); ++it) {
+      prefix /= *it;
+      std::error_code missing;
+      const fs::file_status st = fs::symlink_status(prefix, missing);
+      if (!fs::exists(st)) return p;  // nothing exists below a missing element
+      if (!fs::is_symlink(st)) continue;
+      const fs::path target = fs::read_symlink(prefix, ec);
+      if (ec) return {};
+      next = target.is_absolute() ? target : prefix.parent_path() / target;
+      for (auto rest = std::next(it); rest != p.end(); ++rest) next /= *rest;
+    }
+    if (next.empty()) return p;
+    p = next;
+  }
+  ec = std::make_error_code(std::errc::too_many_symbolic_link_levels);
+  return {};
+}
+
+}  // namespace
+
+fs::path resolved_path(const fs::path& path, const FileLocation& where, const std::string& field) {
+  std::error_code ec;
+  fs::path p = fs::absolute(path.empty() ? fs::path(".") : path, ec);
+  if (!ec) p = follow_links(p, ec);
+  if (ec) throw InputError(where, field, "cannot resolve " + path.string() + ": " + ec.message());
+  p = p.lexically_normal();
+  if (!p.has_filename() && p != p.root_path()) p = p.parent_path();  // "dir/" -> "dir"
+  return p;
+}
+
+bool lies_within(const fs::path& root, const fs::path& path) {
+  const fs::path rel = path.lexically_relative(root);
+  return !rel.empty() && *rel.begin() != "..";
+}
+
+fs::path contained_path(const fs::path& root, const fs::path& candidate, const FileLocation& where,
+                        const std::string& field) {
+  const fs::path r = resolved_path(root, where, field);
+  const fs::path c = resolved_path(candidate, where, field);
+  if (!lies_within(r, c))
+    throw InputError(where, field,
+                     candidate.string() + " resolves to " + c.string() + ", outside the results root " + r.string() +
+                         ": outputs must stay within the results root (--results); `..` and symbolic links that "
+                         "lead out of it are refused");
+  return candidate;
+}
+
+fs::path spec_repository(const fs::path& spec_folder) {
+  std::error_code ec;
+  fs::path p = fs::absolute(spec_folder.empty() ? fs::path(".") : spec_folder, ec);
+  if (!ec) p = fs::weakly_canonical(p, ec);
+  if (ec) return {};
+  p = p.lexically_normal();
+  if (!p.has_filename() && p != p.root_path()) p = p.parent_path();
+  for (;; p = p.parent_path()) {
+    if (fs::exists(p / ".git", ec)) return p;
+    if (p == p.parent_path()) return {};
+  }
+}
+
+fs::path spec_input_path(const fs::path& spec_folder, const std::string& written, const FileLocation& where,
+                         const std::string& field) {
+  if (written.empty()) throw InputError(where, field, "must not be empty");
+  const fs::path p(written);
+  if (p.is_absolute()) return p;
+  const fs::path joined = spec_folder / p;
+  const fs::path repo = spec_repository(spec_folder);
+  if (repo.empty()) return joined;
+  const fs::path r = resolved_path(joined, where, field);
+  if (!lies_within(repo, r))
+    throw InputError(where, field,
+                     "'" + written + "' resolves to " + r.string() + ", outside the spec's repository " + repo.string() +
+                         ": a relative path in a spec must stay within the repository the spec is in (`..` and "
+                         "symbolic links that lead out of it are refused; write an absolute path for a file elsewhere)");
+  return joined;
+}
+
+void require_plain_name(const std::string& name, const FileLocation& where, const std::string& field,
+                        const std::string& what) {
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos ||
+      name.find('\0') != std::string::npos)
+    throw InputError(where, field,
+                     (what.empty() ? "" : what + " ") + "'" + name +
+                         "' names a folder and must be a plain name (not empty, no '/', not '.' or '..')");
+}
+
+}  // namespace nefbm

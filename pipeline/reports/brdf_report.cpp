@@ -1,0 +1,25 @@
+#include "reports/brdf_report.h"
+
+#include "reports/brdf_views.h"
+
+namespace nefbm {
+
+ReportSummary write_brdf_report(const ReportContext& ctx, const std::string& dir) {
+  ReportSummary s;
+  s.kind = "brdf";
+  s.title = "BRDF views";
+  for (const MaterialTables& mt : ctx.materials) {
+    const Material& m = *mt.material;
+    ReportSection sec;
+    sec.title = m.id() + " " + m.info().name;
+    for (int c = 0; c < 3; ++c)
+      for (const BrdfFigure& f : write_brdf_views(dir, m, m.id(), default_channels()[c], mt.channels[c].table.get()))
+        sec.figures.push_back({f.file, f.caption});
+    s.sections.push_back(std::move(sec));
+  }
+  s.summary.push_back(format("In-plane curves, lobes and hemisphere pictures of %zu materials, per channel.",
+                             ctx.materials.size()));
+  return s;
+}
+
+}  // namespace nefbm

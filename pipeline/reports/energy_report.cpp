@@ -1,0 +1,202 @@
+#include "reports/energy_report.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "reports/stability_report.h"
+#include "reports/svg_plot.h"
+#include "sampling/albedo_estimate.h"
+
+namespace nefbm {
+
+namespace {
+
+const std::vector<double> kAngles{0, 10, 20, 30, 40, 50, 60, 70, 75, 80, 85, 87, 88, 89, 89.5, 89.9};
+constexpr int kSamples = 1 << 14;  // sampler estimate a point
+constexpr uint64_t kSeed = 20261215;
+
+struct Row {
+  double theta, total, first_surface, diffuse, volumetric, table, sampled, sampled_se;
+};
+
+// The channel's mean DHR, where the material gives a spectrum; -1 otherwise.
+double channel_dhr(const Material& m, const Channel& ch) {
+  if (!m.dhr()) return -1.0;
+  double num = 0, den = 0;
+  for (int i = 0; i < 200; ++i) {
+    const double l = ch.weight.front() + (i + 0.5) * (ch.weight.back() - ch.weight.front()) / 200;
+    num += ch.weight(l) * (*m.dhr())(l);
+    den += ch.weight(l);
+  }
+  return num / den;
+}
+
+struct ChannelEnergy {
+  std::string channel, resolution;
+  double dhr = -1.0;
+  double paper_grazing = 0.0;  // 1 + pi rho_D + 4 pi rho_V
+  std::vector<Row> rows;
+  double first_above_1 = -1.0, first_above_dhr = -1.0, first_surface_above_1 = -1.0;
+};
+
+ChannelEnergy channel_energy(const Material& m, int c, const TableArtifact& t) {
+  const Channel& ch = default_channels()[c];
+  const ReferenceWeights w = m.weights_for(ch);
+  ChannelEnergy e;
+  e.channel = ch.name;
+  e.resolution = t.table->resolution().str();
+  e.dhr = channel_dhr(m, ch);
+  // The volumetric albedo is 4 pi rho_V (1 - ln 2) at normal incidence.
+  const BrdfTerms normal = m.albedo(w, Degrees(0.0));
+  e.paper_grazing = 1.0 + normal.diffuse + normal.volumetric / (1.0 - std::log(2.0));
+  const SplitSampler sampler(*t.sampler);
+  for (double th : kAngles) {
+    const BrdfTerms a = m.albedo(w, Degrees(th));
+    const MonteCarloEstimate mc = estimate_albedo(sampler, th, kSamples, kSeed);
+    e.rows.push_back({th, a.total(), a.first_surface, a.diffuse, a.volumetric, table_albedo(*t.table, th), mc.mean,
+                      mc.stderr_});
+    if (e.first_above_1 < 0 && a.total() > 1.0) e.first_above_1 = th;
+    if (e.first_above_dhr < 0 && e.dhr >= 0 && a.total() > e.dhr * (1.0 + 1e-6)) e.first_above_dhr = th;
+    if (e.first_surface_above_1 < 0 && a.first_surface > 1.0) e.first_surface_above_1 = th;
+  }
+  return e;
+}
+
+const Row& at(const ChannelEnergy& e, double theta) {
+  return *std::find_if(e.rows.begin(), e.rows.end(), [&](const Row& r) { return r.theta == theta; });
+}
+
+std::string angle_or_never(double t) { return t < 0 ? "never" : format("%g deg", t); }
+
+void plot_material(const std::string& path, const Material& m, const std::vector<ChannelEnergy>& channels) {
+  Plot p;
+  p.title = m.id() + " " + m.info().name + ": directional albedo";
+  p.x = {"theta_i (deg)", Scale::linear, std::make_pair(0.0, 90.0), 10.0};
+  p.y = {"albedo (dimensionless)", Scale::log10, std::nullopt, 0.0};
+  const int colours[3] = {1, 2, 0};  // R vermillion, G bluish green, B blue
+  for (int c = 0; c < 3; ++c) {
+    const ChannelEnergy& e = channels[c];
+    Series model{"model " + e.channel, {}, {}, Marks::line, Dash::solid, colours[c], {}, {}};
+    Series table{"table " + e.channel + " " + e.resolution, {}, {}, Marks::points, Dash::solid, colours[c], {}, {}};
+    for (const Row& r : e.rows) {
+      model.x.push_back(r.theta), model.y.push_back(r.total);
+      table.x.push_back(r.theta), table.y.push_back(r.table);
+    }
+    p.series.push_back(model);
+    p.series.push_back(table);
+  }
+  const ChannelEnergy& g = channels[1];
+  Series sampled{"sampler G (1 s.e.)", {}, {}, Marks::points, Dash::solid, 3, {}, {}};
+  Series fs{"first surface G", {}, {}, Marks::line, Dash::dashed, 4, {}, {}};
+  Series vol{"volumetric G", {}, {}, Marks::line, Dash::dotted, 5, {}, {}};
+  for (const Row& r : g.rows) {
+    sampled.x.push_back(r.theta), sampled.y.push_back(r.sampled), sampled.err_low.push_back(r.sampled_se);
+    fs.x.push_back(r.theta), fs.y.push_back(r.first_surface);
+    vol.x.push_back(r.theta), vol.y.push_back(r.volumetric);
+  }
+  p.series.push_back(sampled);
+  p.series.push_back(fs);
+  p.series.push_back(vol);
+  p.references.push_back(ReferenceLine::at_y(1.0, "albedo 1"));
+  p.references.push_back(ReferenceLine::at_y(g.paper_grazing, "paper's grazing value G"));
+  if (g.dhr > 0) p.references.push_back(ReferenceLine::at_y(g.dhr, "DHR G"));
+  write_svg_plot(path, p);
+}
+
+}  // namespace
+
+ReportSummary write_energy_report(const ReportContext& ctx, const std::string& dir) {
+  ReportSummary s;
+  s.kind = "energy";
+  s.title = "Grazing-angle energy";
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  std::string csv = "material,channel,resolution,theta_i,albedo,first_surface,diffuse,volumetric,albedo_table,"
+                    "albedo_sampled,albedo_sampled_stderr,above_1,above_dhr\n";
+  std::string overview = "material,name,channel,albedo_0,albedo_85,albedo_89.9,growth_85_to_89.9,paper_grazing,"
+                         "model_over_paper_89.9,first_above_1_deg,first_above_dhr_deg,dhr\n";
+  ReportSection first;
+  first.title = "Overview";
+  first.text = "Directional albedo a(theta_i) = integral of rho cos theta_r over the hemisphere, per channel. "
+               "The paper gives 1 + pi rho_D + 4 pi rho_V at grazing incidence (its first-surface term tending to 1); "
+               "the model's first-surface albedo instead grows without bound as theta_i -> 90 deg (spec section 5). "
+               "Table: the tabulated BRDF's albedo; sampler: a Monte Carlo estimate through the alias maps, " +
+               std::to_string(kSamples) + " samples a point.";
+  int above_1 = 0, above_dhr = 0;
+  std::vector<ReportSection> per_material;
+  for (const MaterialTables& mt : ctx.materials) {
+    const Material& m = *mt.material;
+    std::vector<ChannelEnergy> channels;
+    for (int c = 0; c < 3; ++c) channels.push_back(channel_energy(m, c, mt.channels[c]));
+    for (const ChannelEnergy& e : channels) {
+      nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+      for (const Row& r : e.rows) {
+        const bool a1 = r.total > 1.0, ad = e.dhr >= 0 && r.total > e.dhr * (1.0 + 1e-6);
+        rows.push_back({{"theta_i", r.theta}, {"albedo", r.total}, {"first_surface", r.first_surface},
+                        {"diffuse", r.diffuse}, {"volumetric", r.volumetric}, {"albedo_table", r.table},
+                        {"albedo_sampled", r.sampled}, {"albedo_sampled_stderr", r.sampled_se},
+                        {"above_1", a1}, {"above_dhr", ad}});
+        csv += format("%s,%s,%s,%g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.3g,%d,%d\n", m.id().c_str(), e.channel.c_str(),
+                      e.resolution.c_str(), r.theta, r.total, r.first_surface, r.diffuse, r.volumetric, r.table,
+                      r.sampled, r.sampled_se, a1, ad);
+      }
+      const Row &a0 = at(e, 0), &a85 = at(e, 85), &a90 = at(e, 89.9);
+      const double growth = a90.total / a85.total, vs_paper = a90.total / e.paper_grazing;
+      j.push_back({{"material", m.id()}, {"name", m.info().name}, {"channel", e.channel}, {"resolution", e.resolution},
+                   {"dhr", e.dhr}, {"paper_grazing", e.paper_grazing}, {"growth_85_to_89.9", growth},
+                   {"first_above_1_deg", e.first_above_1}, {"first_above_dhr_deg", e.first_above_dhr},
+                   {"first_surface_above_1_deg", e.first_surface_above_1}, {"rows", rows}});
+      overview += format("%s,\"%s\",%s,%.6g,%.6g,%.6g,%.4g,%.6g,%.4g,%g,%g,%.4g\n", m.id().c_str(),
+                         m.info().name.c_str(), e.channel.c_str(), a0.total, a85.total, a90.total, growth,
+                         e.paper_grazing, vs_paper, e.first_above_1, e.first_above_dhr, e.dhr);
+      above_1 += e.first_above_1 >= 0;
+      above_dhr += e.first_above_dhr >= 0;
+      if (e.first_above_1 >= 0 && e.first_above_1 < 85)
+        s.flags.push_back({"warning", format("%s %s %s: albedo exceeds 1 from theta_i = %g deg (%.3g at 89.9 deg)",
+                                             m.id().c_str(), m.info().name.c_str(), e.channel.c_str(), e.first_above_1,
+                                             a90.total)});
+      // A table that loses or gains energy against the model where it matters.
+      if (std::abs(at(e, 60).table / at(e, 60).total - 1.0) > 0.05)
+        s.flags.push_back({"warning", format("%s %s: the %s table's albedo at 60 deg is %.1f%% off the model's",
+                                             m.id().c_str(), e.channel.c_str(), e.resolution.c_str(),
+                                             100.0 * (at(e, 60).table / at(e, 60).total - 1.0))});
+    }
+    const std::string svg = "albedo_" + m.id() + ".svg";
+    plot_material(dir + "/" + svg, m, channels);
+    ReportSection sec;
+    sec.title = m.id() + " " + m.info().name;
+    const ChannelEnergy& g = channels[1];
+    sec.text = format("G: albedo %.4g at 0 deg, %.4g at 85 deg, %.4g at 89.9 deg (x%.3g from 85 deg); the paper's "
+                      "grazing value is %.4g. Albedo above 1 from %s, above the DHR (%.3g) from %s; the first-surface "
+                      "term alone exceeds the paper's limit of 1 from %s.",
+                      at(g, 0).total, at(g, 85).total, at(g, 89.9).total, at(g, 89.9).total / at(g, 85).total,
+                      g.paper_grazing, angle_or_never(g.first_above_1).c_str(), g.dhr,
+                      angle_or_never(g.first_above_dhr).c_str(), angle_or_never(g.first_surface_above_1).c_str());
+    sec.figures.push_back({svg, "Directional albedo (dimensionless, log scale) against theta_i (deg): the model per "
+                                "channel (lines), the table (points), the alias sampler for G with one standard "
+                                "error, and the G first-surface and volumetric terms; albedo 1, the paper's grazing "
+                                "value and the DHR as dashed lines."});
+    per_material.push_back(std::move(sec));
+  }
+  write_file_atomically(dir + "/energy.json", j.dump(1) + "\n");
+  write_file_atomically(dir + "/energy.csv", csv);
+  write_file_atomically(dir + "/overview.csv", overview);
+  first.tables.push_back({"overview.csv", "Per material and channel: albedo at 0, 85 and 89.9 deg, growth from 85 to "
+                                          "89.9 deg, the paper's grazing value and the model's ratio to it, the first "
+                                          "angle above 1 and above the DHR (-1: never).", 40});
+  first.tables.push_back({"energy.csv", "Every angle, term and estimate.", 16});
+  first.data.push_back({"energy.json", "The same, as JSON."});
+  s.sections.push_back(std::move(first));
+  if (!ctx.renders.empty()) s.sections.push_back(energy_balance_section(ctx, dir, s.flags));
+  for (ReportSection& sec : per_material) s.sections.push_back(std::move(sec));
+  const size_t n = 3 * ctx.materials.size();
+  s.summary.push_back(format("%zu material channels: %d exceed albedo 1 and %d exceed their DHR below 90 deg.", n,
+                             above_1, above_dhr));
+  s.summary.push_back("The model's first-surface albedo grows without bound toward 90 deg, where the paper states "
+                      "1 + pi rho_D + 4 pi rho_V: see model_over_paper_89.9 in the overview.");
+  return s;
+}
+
+}  // namespace nefbm

@@ -1,0 +1,42 @@
+#pragma once
+// What every report writes besides its own files: summary.json, the index
+// report.html reads (pipeline/reports/html_report.h). A report lives in its
+// own folder, <run>/reports/<kind>/, and names its files relative to it.
+
+#include <string>
+#include <vector>
+
+namespace nefbm {
+
+struct ReportFile {
+  std::string file;     // relative to the report's folder
+  std::string caption;  // says what is shown, with units
+  int preview_rows = 20;  // tables: rows report.html shows
+};
+
+struct ReportSection {
+  std::string title, text;
+  std::vector<ReportFile> figures;  // .svg or .png
+  std::vector<ReportFile> tables;   // .csv
+  std::vector<ReportFile> data;     // .json and anything else for machines
+};
+
+struct ReportFlag {
+  std::string level;  // "error", "warning" or "info"
+  std::string text;
+};
+
+struct ReportSummary {
+  std::string kind, title;
+  std::vector<std::string> summary;  // the findings, a sentence each
+  std::vector<ReportFlag> flags;
+  std::vector<ReportSection> sections;
+};
+
+// Writes <dir>/summary.json atomically.
+void write_summary(const std::string& dir, const ReportSummary& s);
+
+// printf-style formatting into a std::string (for CSV rows and sentences).
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+
+}  // namespace nefbm

@@ -1,0 +1,204 @@
+#include "slurm.h"
+
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "plan.h"
+#include "tile_store.h"
+#include "time_budget.h"
+#include "util/error.h"
+
+namespace nefbm {
+
+namespace fs = std::filesystem;
+
+std::string slurm_dir(const std::string& run_dir) { return run_dir + "/slurm"; }
+
+std::string shell_quote(const std::string& word) {
+  static const std::string plain = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:,+@%";
+  if (!word.empty() && word.find_first_not_of(plain) == std::string::npos) return word;
+  std::string q = "'";
+  for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+namespace {
+
+// An #SBATCH line's value: sbatch groups a double-quoted value, but has no
+// escape for every character a shell has, so the few it cannot carry are refused.
+std::string sbatch_value(const std::string& value, const std::string& option) {
+  if (value.find_first_of("\"\\\n") != std::string::npos)
+    throw InputError({"<command line>", 0, 0}, option,
+                     "cannot go into an #SBATCH line (it holds \", \\ or a newline): '" + value + "'");
+  return value.find_first_of(" \t'") == std::string::npos ? value : "\"" + value + "\"";
+}
+
+// The #SBATCH lines both scripts share: where the task runs and logs, and
+// what the cluster should give it.
+std::string common_directives(const SlurmSubmission& s, const std::string& log_name) {
+  const std::string dir = slurm_dir(s.run_dir);
+  std::string d = "#SBATCH --output=" + sbatch_value(dir + "/" + log_name, "--results") + "\n" +
+                  "#SBATCH --open-mode=append\n"  // a requeued or resubmitted task adds to its log
+                  "#SBATCH --requeue\n"           // a task on a failed node runs again, from its checkpoints
+                  "#SBATCH --chdir=" + sbatch_value(dir, "--results") + "\n";
+  if (!s.partition.empty()) d += "#SBATCH --partition=" + sbatch_value(s.partition, "--partition") + "\n";
+  if (!s.time_limit.empty()) d += "#SBATCH --time=" + sbatch_value(s.time_limit, "--time") + "\n";
+  if (s.cpus_per_task > 0) d += "#SBATCH --cpus-per-task=" + std::to_string(s.cpus_per_task) + "\n";
+  if (!s.mem.empty()) d += "#SBATCH --mem=" + sbatch_value(s.mem, "--mem") + "\n";
+  return d;
+}
+
+// The start of a task's log: which task, where, when and which attempt.
+std::string start_line(const std::string& what) {
+  return "echo \"nefbm " + what +
+         ": Slurm job $SLURM_JOB_ID on $(hostname) at $(date -u +%FT%T.%3NZ), restart ${SLURM_RESTART_COUNT:-0}\"\n";
+}
+
+// nefbm with the global options, every path absolute. Threads: the CPUs
+// Slurm gave the task, else (0) every core the task may use.
+std::string nefbm_command(const SlurmSubmission& s, const std::string& rest) {
+  return "exec " + shell_quote(s.nefbm_bin) + " --catalog " + shell_quote(s.catalog_dir) + " --results " +
+         shell_quote(s.results_dir) + " " + rest + " --threads \"${SLURM_CPUS_PER_TASK:-0}\"\n";
+}
+
+}  // namespace
+
+std::string shard_array_script(const SlurmSubmission& s) {
+  const std::string n = std::to_string(s.shards);
+  return "#!/bin/bash\n"
+         "# nefbm job " + s.job + ", run " + s.run_id + ": array task I renders shard I of " + n + ".\n"
+         "# Written by `nefbm submit`; submitting it again (or `nefbm submit` with the same\n"
+         "# --run-id) resumes every shard from the tiles already in the shared cache.\n"
+         "#SBATCH --job-name=" + sbatch_value("nefbm-" + s.job, "job") + "\n"
+         "#SBATCH --array=0-" + std::to_string(s.shards - 1) + "\n" +
+         common_directives(s, "shard-%a.log") +
+         start_line("shard $SLURM_ARRAY_TASK_ID/" + n) +
+         nefbm_command(s, "run " + shell_quote(s.job_file) + " --run-id " + shell_quote(s.run_id) +
+                              " --shard \"$SLURM_ARRAY_TASK_ID/" + n + "\"");
+}
+
+std::string merge_script(const SlurmSubmission& s) {
+  return "#!/bin/bash\n"
+         "# nefbm job " + s.job + ", run " + s.run_id + ": assembles the images from the tiles the\n"
+         "# " + std::to_string(s.shards) + " shards left in the shared cache. Submitted with\n"
+         "# --dependency=afterok:<the shards' array job>; cancelled if a shard fails for good.\n"
+         "#SBATCH --job-name=" + sbatch_value("nefbm-" + s.job + "-merge", "job") + "\n"
+         "#SBATCH --kill-on-invalid-dep=yes\n" +
+         common_directives(s, "merge.log") +
+         start_line("merge") +
+         nefbm_command(s, "merge " + shell_quote(s.run_dir));
+}
+
+void write_submit_record(const SlurmSubmission& s, const std::string& array_job, const std::string& merge_job) {
+  const std::time_t t = std::time(nullptr);
+  char when[32];
+  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  const nlohmann::ordered_json j = {
+      {"job", s.job}, {"job_file", s.job_file}, {"catalog", s.catalog_dir}, {"results", s.results_dir},
+      {"run_id", s.run_id}, {"run_dir", s.run_dir}, {"shards", s.shards}, {"nefbm", s.nefbm_bin},
+      {"partition", s.partition}, {"time", s.time_limit}, {"cpus_per_task", s.cpus_per_task}, {"mem", s.mem},
+      {"dry_run", array_job.empty()}, {"array_job", array_job}, {"merge_job", merge_job}, {"written", when}};
+  write_file_atomically(slurm_dir(s.run_dir) + "/submit.json", j.dump(1) + "\n");
+}
+
+namespace {
+
+std::optional<nlohmann::json> read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw InputError({path, 0, 0}, fs::path(path).filename().string(), "unreadable JSON");
+  return j;
+}
+
+std::optional<ManifestSummary> summarize_manifest(const std::string& run_dir, const std::string& name) {
+  const std::string path = run_dir + "/" + name;
+  const std::optional<nlohmann::json> m = read_json(path);
+  if (!m) return std::nullopt;
+  ManifestSummary s;
+  s.file = name;
+  s.ok = m->value("ok", false);
+  for (const nlohmann::json& a : m->value("artifacts", nlohmann::json::array())) {
+    const std::string status = a.value("status", "");
+    ++s.by_status[status];
+    if (status == "failed") s.failed.push_back(a.value("label", "") + ": " + a.value("error", ""));
+  }
+  return s;
+}
+
+std::string shard_manifest_name(int index, int count) {
+  return count == 1 ? "manifest.json"
+                    : "manifest.shard-" + std::to_string(index) + "-of-" + std::to_string(count) + ".json";
+}
+
+// N of the newest manifest.shard-I-of-N.json, 0 when there is none.
+int shard_count_of_manifests(const std::string& run_dir) {
+  static const std::regex name(R"(manifest\.shard-\d+-of-(\d+)\.json)");
+  int count = 0;
+  fs::file_time_type newest{};
+  for (const fs::directory_entry& e : fs::directory_iterator(run_dir)) {
+    std::smatch m;
+    const std::string f = e.path().filename().string();
+    if (!std::regex_match(f, m, name)) continue;
+    if (count == 0 || e.last_write_time() > newest) {
+      count = std::stoi(m[1].str());
+      newest = e.last_write_time();
+    }
+  }
+  return count;
+}
+
+}  // namespace
+
+RunProgress run_progress(const std::string& run_dir_arg) {
+  std::string run_dir = run_dir_arg;
+  while (run_dir.size() > 1 && run_dir.back() == '/') run_dir.pop_back();
+  RunProgress p;
+  p.run_dir = run_dir;
+  const std::optional<nlohmann::json> submitted = read_json(slurm_dir(run_dir) + "/submit.json");
+  std::optional<nlohmann::json> info = read_json(run_dir + "/run.json");
+  if (!info) info = submitted;  // submitted, no shard started yet
+  if (!info || !info->contains("job_file"))
+    throw InputError({run_dir + "/run.json", 0, 0}, "run.json", "not a run folder (no run.json nor slurm/submit.json)");
+
+  if (submitted && submitted->value("shards", 0) >= 1) {
+    p.shard_count = (*submitted)["shards"].get<int>();
+    p.shard_count_from = "slurm/submit.json";
+    p.array_job = submitted->value("array_job", "");
+    p.merge_job = submitted->value("merge_job", "");
+  } else if (const int n = shard_count_of_manifests(run_dir)) {
+    p.shard_count = n;
+    p.shard_count_from = "shard manifests";
+  } else {
+    p.shard_count_from = "default";
+  }
+
+  const std::string catalog = info->value("catalog", "");
+  const std::string results_root = fs::path(run_dir).parent_path().parent_path().string();
+  const std::string cache = results_root + "/cache";
+  JobSpec j = load_job_spec((*info)["job_file"].get<std::string>(), catalog);
+  resolve_time_budgets(j, {run_dir, catalog, cache, false});
+  p.job = j.job;
+  p.run_id = fs::path(run_dir).filename().string();
+  for (int i = 0; i < p.shard_count; ++i) {
+    ShardProgress s;
+    s.index = i;
+    for (const Artifact& a : make_plan(j, {catalog, i, p.shard_count}).nodes) {
+      if (a.kind != ArtifactKind::tile) continue;
+      ++s.tiles_planned;
+      s.tiles_done += fs::exists(tile_path(cache, a.key));
+    }
+    s.manifest = summarize_manifest(run_dir, shard_manifest_name(i, p.shard_count));
+    p.shards.push_back(std::move(s));
+  }
+  p.merged = summarize_manifest(run_dir, "manifest.json");
+  return p;
+}
+
+}  // namespace nefbm

@@ -1,0 +1,67 @@
+#pragma once
+// One job across many machines as a Slurm job array: the sbatch scripts
+// `nefbm submit` writes (an array task a shard, then a merge that waits for
+// every task to succeed), its record of the submission, and the per-shard
+// progress `nefbm status` reads back from the run folder and the shared cache.
+// Everything lives in <run>/slurm/ (see jobs/CLUSTER.md).
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace nefbm {
+
+// What the scripts run. Every path is absolute: the tasks start on other
+// machines, in another folder.
+struct SlurmSubmission {
+  std::string nefbm_bin, catalog_dir, results_dir, job_file;
+  std::string job, run_id, run_dir;  // run_dir: <results>/<job>/<run-id>
+  int shards = 1;
+  // Empty or 0: the cluster's default.
+  std::string partition, time_limit, mem;
+  int cpus_per_task = 0;
+};
+
+// <run>/slurm: the scripts, submit.json and the tasks' logs.
+std::string slurm_dir(const std::string& run_dir);
+// The array of shards: task I runs `nefbm run JOB --run-id ID --shard I/N`.
+std::string shard_array_script(const SlurmSubmission& s);
+// `nefbm merge RUN_DIR`, submitted with --dependency=afterok:<array job>.
+std::string merge_script(const SlurmSubmission& s);
+// slurm/submit.json: the submission and its job ids ("" for a dry run).
+void write_submit_record(const SlurmSubmission& s, const std::string& array_job, const std::string& merge_job);
+
+// A word for a POSIX shell, single-quoted where it needs to be.
+std::string shell_quote(const std::string& word);
+
+// A manifest's artifacts counted by status, and the failed ones.
+struct ManifestSummary {
+  std::string file;
+  bool ok = false;
+  std::map<std::string, int> by_status;  // done, cached, failed, skipped
+  std::vector<std::string> failed;       // "label: error"
+};
+
+struct ShardProgress {
+  int index = 0;
+  int tiles_done = 0;     // tile groups whose checkpoint is in the cache
+  int tiles_planned = 0;  // tile groups the shard renders
+  std::optional<ManifestSummary> manifest;  // once the shard has finished (or failed)
+};
+
+struct RunProgress {
+  std::string run_dir, job, run_id;
+  int shard_count = 1;
+  std::string shard_count_from;  // "slurm/submit.json", "shard manifests" or "default"
+  std::string array_job, merge_job;  // from slurm/submit.json; "" when not submitted
+  std::vector<ShardProgress> shards;
+  std::optional<ManifestSummary> merged;  // manifest.json
+};
+
+// Replans the run's job for each shard (as `nefbm merge` does from run.json,
+// or from slurm/submit.json before any shard has started) and looks up each
+// tile checkpoint. An InputError when run_dir is not a run folder.
+RunProgress run_progress(const std::string& run_dir);
+
+}  // namespace nefbm

@@ -1,0 +1,155 @@
+// The path rules (io/path_rules.h; jobs/README.md and configs/scenes/README.md,
+// "Paths") through the real binary: outputs stay within the results root,
+// relative spec paths within the spec's repository, folder names are plain;
+// a broken rule is exit status 2 with a message naming the place and the rule,
+// and nothing is written.
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "support/run_command.h"
+#include "support/temp_files.h"
+
+namespace nefbm {
+
+using test::run_nefbm;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// <tmp>/results (the root), <tmp>/outside, a Lambertian scene and a job on it.
+struct Dir : test::TempDir {
+  std::string results, outside;
+  Dir() : test::TempDir("path_rules_cli") {
+    results = path + "/results";
+    outside = path + "/outside";
+    fs::create_directories(results);
+    fs::create_directories(outside);
+    write("lambert.yaml", kScene);
+    write("job.yaml", "job: small\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n");
+  }
+  static constexpr const char* kScene =
+      "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
+      "lights: [{type: environment, radiance: [1, 1, 1]}]\n"
+      "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: {lambert: [0.5, 0.5, 0.5]}}]\n";
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string p = path + "/" + name;
+    fs::create_directories(fs::path(p).parent_path());
+    std::ofstream(p) << text;
+    return p;
+  }
+  bool outside_empty() const { return fs::is_empty(outside); }
+};
+
+// The command must exit 2 with every one of `says` in its message.
+void expect_refused(const std::string& args, const std::vector<std::string>& says) {
+  const auto r = run_nefbm(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  for (const std::string& s : says) EXPECT_NE(r.err.find(s), std::string::npos) << args << "\nwant: " << s << "\ngot: " << r.err;
+}
+
+}  // namespace
+
+TEST(PathRulesCli, RunFoldersStayWithinTheResultsRoot) {
+  Dir d;
+  const std::string job = d.path + "/job.yaml";
+  const std::string run = "--results " + d.results + " run " + job;
+  // Names that would climb out are refused before anything is written.
+  for (const char* id : {"..", ".", "a/b", "../../outside"})
+    expect_refused(run + " --run-id '" + id + "'", {"<command line>: --run-id: ", "must be a plain name"});
+  expect_refused(run + " --run-id latest", {"--run-id", "latest"});
+  for (const char* name : {"..", ".", "../outside", "a/../.."})
+    expect_refused("--results " + d.results + " run " + d.write("bad-name.yaml", std::string("job: \"") + name +
+                                                                                   "\"\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n") +
+                       " --run-id r",
+                   {"bad-name.yaml:1:6: job: must be a name"});
+  // A job folder that is a symbolic link out of the root.
+  fs::create_directory_symlink(d.outside, d.results + "/small");
+  expect_refused(run + " --run-id r", {"<command line>: --results: ", "outside the results root", "symbolic links"});
+  EXPECT_TRUE(d.outside_empty());
+  fs::remove(d.results + "/small");
+  // A cache that is a link out of the root.
+  fs::create_directory_symlink(d.outside, d.results + "/cache");
+  expect_refused(run + " --run-id r", {"--results: ", d.results + "/cache resolves to " + d.outside});
+  EXPECT_TRUE(d.outside_empty());
+  fs::remove(d.results + "/cache");
+  // A link inside the root that stays inside is fine, and so is the root being a link.
+  fs::create_directories(d.results + "/real");
+  fs::create_directory_symlink("real", d.results + "/small");
+  fs::create_directory_symlink(d.results, d.path + "/results-link");
+  const auto ok = run_nefbm("--results " + d.path + "/results-link run " + job + " --run-id r");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(d.results + "/real/r/lambert/image.exr"));
+  // merge takes <results>/<job>/<run-id>, also with a trailing '/'.
+  const auto m = run_nefbm("merge " + d.results + "/small/r/");
+  EXPECT_EQ(m.status, 0) << m.err;
+  expect_refused("merge " + d.results + "/small/r/..", {"run.json"});
+}
+
+TEST(PathRulesCli, OutFilesStayWithinTheResultsRoot) {
+  Dir d;
+  const std::string scene = d.path + "/lambert.yaml";
+  const std::string render = "--results " + d.results + " render " + scene + " --spp 1 --out ";
+  expect_refused(render + d.outside + "/x.exr", {"<command line>: --out: ", "outside the results root " + d.results});
+  expect_refused(render + d.results + "/../outside/x.exr", {"--out: ", "resolves to " + d.outside + "/x.exr"});
+  fs::create_directory_symlink(d.outside, d.results + "/link");
+  expect_refused(render + d.results + "/link/x.exr", {"--out: ", "symbolic links"});
+  // The preview beside the image counts too.
+  fs::create_symlink(d.outside + "/x.png", d.results + "/y.png");
+  expect_refused(render + d.results + "/y.exr", {"--out: ", d.results + "/y.png resolves to " + d.outside + "/x.png"});
+  EXPECT_TRUE(d.outside_empty());
+  // Relative --out is relative to the working directory, like every path on the command line.
+  expect_refused("--results " + d.results + " render " + scene + " --spp 1 --out x.exr", {"--out: ", "outside the results root"});
+  const auto ok = run_nefbm(render + d.results + "/sub/../x.exr");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(d.results + "/x.exr") && fs::exists(d.results + "/x.png"));
+
+  const std::string tabulate = "--results " + d.results + " tabulate --material 0221 --channel G --resolution 4x4x8 --out ";
+  expect_refused(tabulate + d.outside + "/t.table", {"<command line>: --out: ", "outside the results root"});
+  expect_refused(tabulate + d.results + "/link/t.table", {"--out: ", "outside the results root"});
+  EXPECT_TRUE(d.outside_empty());
+  const auto t = run_nefbm(tabulate + d.results + "/t.table --no-cache");
+  EXPECT_EQ(t.status, 0) << t.err;
+}
+
+TEST(PathRulesCli, SpecPathsStayWithinTheSpecsRepository) {
+  Dir d;
+  // A repository: jobs/ and configs/ beside each other, as in this one.
+  const std::string repo = d.path + "/repo";
+  fs::create_directories(repo + "/.git");
+  d.write("repo/configs/scenes/lambert.yaml", Dir::kScene);
+  d.write("outside/stray.yaml", Dir::kScene);
+  const std::string good = d.write("repo/jobs/good.yaml", "job: good\nscenes:\n  - scene: ../configs/scenes/lambert.yaml\n    spp: 1\n");
+  EXPECT_EQ(run_nefbm("validate " + good).status, 0);
+  // `..` out of the repository: refused at the field, naming the rule.
+  const std::string out = d.write("repo/jobs/out.yaml", "job: out\nscenes:\n  - scene: ../../outside/stray.yaml\n    spp: 1\n");
+  expect_refused("validate " + out, {out + ":3:12: scenes[0].scene: ", "outside the spec's repository", "absolute path"});
+  // The same file by its absolute path is the author's explicit choice: accepted.
+  EXPECT_EQ(run_nefbm("validate " + d.write("repo/jobs/abs.yaml", "job: abs\nscenes:\n  - scene: " + d.outside +
+                                                                         "/stray.yaml\n    spp: 1\n"))
+                .status,
+            0);
+  // A symbolic link in the repository that leads out.
+  fs::create_directory_symlink(d.outside, repo + "/configs/elsewhere");
+  const std::string link = d.write("repo/jobs/link.yaml", "job: link\nscenes:\n  - scene: ../configs/elsewhere/stray.yaml\n    spp: 1\n");
+  expect_refused("validate " + link, {link + ":3:12: scenes[0].scene: ", "resolves to " + d.outside + "/stray.yaml"});
+  // Inside a scene: a mesh reached by `..` out of the repository, refused with the scene's line.
+  d.write("outside/m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string scene = d.write("repo/configs/scenes/mesh.yaml",
+                                    "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
+                                    "objects:\n  - {type: mesh, file: ../../../outside/m.obj, material: {lambert: [1, 1, 1]}}\n");
+  const std::string mesh_job = d.write("repo/jobs/mesh.yaml", "job: mesh\nscenes:\n  - scene: ../configs/scenes/mesh.yaml\n    spp: 1\n");
+  expect_refused("validate " + mesh_job,
+                 {repo + "/jobs/../configs/scenes/mesh.yaml:4:24: objects[0].file: ", "outside the spec's repository"});
+  expect_refused("--results " + d.results + " render " + scene + " --spp 1 --out " + d.results + "/m.exr",
+                 {scene + ":4:", "objects[0].file: "});
+  // A scene whose name cannot be a folder.
+  const std::string dots = d.write("...yaml", Dir::kScene);
+  expect_refused("validate " + d.write("dots.yaml", "job: dots\nscenes:\n  - scene: " + dots + "\n    spp: 1\n"),
+                 {"dots.yaml:3:12: scenes[0].scene: ", "'..' names a folder"});
+}
+
+}  // namespace nefbm

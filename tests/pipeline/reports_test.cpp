@@ -1,0 +1,225 @@
+// The reports a job asks for, through the real binary: what each writes,
+// that its numbers hold up, that bad report options are refused, and that
+// resolution: auto and error-targeted tiles do what they promise.
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "auto_resolution.h"
+#include "catalog.h"
+#include "io/material_file.h"
+#include "job_spec.h"
+#include "reports/convergence_report.h"
+#include "support/run_command.h"
+#include "support/temp_files.h"
+#include "table_cache.h"
+#include "tables/table_error.h"
+
+namespace nefbm {
+
+using json = nlohmann::json;
+using test::run_nefbm;
+
+namespace {
+
+const std::string kRoot = NEFBM_SOURCE_DIR;
+
+struct Dir : test::SpecDir {
+  Dir() : test::SpecDir("reports") {}
+};
+
+const std::string kFurnace = "  - scene: " + kRoot + "/configs/scenes/furnace.yaml\n";
+
+std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::string cell;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) cells.push_back(cell), cell.clear();
+      else cell += c;
+    }
+    cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(Reports, BadReportOptionsAreRefusedWithTheirLine) {
+  const Dir d;
+  const std::string head = "job: r\nscenes:\n" + kFurnace + "    spp: 2\nreports:\n";
+  struct Case {
+    std::string reports, message;
+    int line;
+  };
+  const std::vector<Case> cases{
+      {"  - energi\n", "did you mean 'energy'", 6},
+      {"  - {kind: energy, max_spp: 4}\n", "unknown key", 6},
+      {"  - {kind: convergence, max_spp: 24}\n", "power of two", 6},
+      {"  - {kind: convergence, scenes: [furnac]}\n", "did you mean 'furnace'", 6},
+      {"  - {kind: convergence, strategies: [mis, mis]}\n", "given twice", 6},
+      {"  - sweep\n", "needs a sweep over resolution", 6},
+      {"  - catalog\n", "for_each_material", 6},
+      {"  - energy\n  - energy\n", "given twice", 7},
+  };
+  for (const Case& c : cases) {
+    const auto r = run_nefbm("validate " + d.write("bad.yaml", head + c.reports));
+    EXPECT_EQ(r.status, 2) << c.reports;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.reports << r.err;
+    EXPECT_NE(r.err.find("bad.yaml:" + std::to_string(c.line) + ":"), std::string::npos) << c.reports << r.err;
+  }
+  const auto both = run_nefbm("validate " + d.write("b.yaml", "job: r\nscenes:\n" + kFurnace +
+                                                           "    spp: 2\n    target_rel_error: 0.1\n"));
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.err.find("give one of spp, time_budget_s and target_rel_error"), std::string::npos) << both.err;
+  const auto cap = run_nefbm("validate " + d.write("c.yaml", "job: r\nscenes:\n" + kFurnace + "    spp: 2\n    max_spp: 8\n"));
+  EXPECT_EQ(cap.status, 2);
+  EXPECT_NE(cap.err.find("max_spp caps target_rel_error"), std::string::npos) << cap.err;
+}
+
+TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
+  const Dir d;
+  const std::string job = d.write(
+      "job.yaml", "job: r\nmaterials:\n  - id: \"0901\"\n    resolution: 20x20x40\nscenes:\n" + kFurnace +
+                      "    spp: 8\n    max_depth: 2\n    for_each_material: [\"0901\"]\n"
+                      "reports:\n  - energy\n  - stability\n"
+                      "  - {kind: convergence, max_spp: 32, strategies: [mis, cosine], scenes: [furnace-0901]}\n");
+  const auto r = run_nefbm("--results " + d.path + "/out run " + job + " --run-id a");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string run = d.path + "/out/r/a";
+  for (const char* kind : {"energy", "stability", "convergence"}) {
+    const json s = json::parse(std::ifstream(run + "/reports/" + std::string(kind) + "/summary.json"));
+    EXPECT_EQ(s["kind"], kind);
+    for (const json& sec : s["sections"])
+      for (const char* list : {"figures", "tables", "data"})
+        for (const json& f : sec[list])
+          EXPECT_TRUE(std::filesystem::exists(run + "/reports/" + kind + "/" + f["file"].get<std::string>()))
+              << kind << " " << f["file"];
+  }
+  // The alias sampler's albedo agrees with the table's, within its error.
+  const json energy = json::parse(std::ifstream(run + "/reports/energy/energy.json"));
+  ASSERT_EQ(energy.size(), 3u);
+  for (const json& ch : energy)
+    for (const json& row : ch["rows"]) {
+      if (row["theta_i"].get<double>() > 80) continue;
+      EXPECT_NEAR(row["albedo_sampled"].get<double>(), row["albedo_table"].get<double>(),
+                  5 * row["albedo_sampled_stderr"].get<double>() + 1e-3)
+          << ch["channel"] << " " << row["theta_i"];
+    }
+  // Against the furnace's analytic answer, relMSE falls as 1/spp.
+  for (const auto& row : read_csv(run + "/reports/convergence/fits.csv")) {
+    if (row[0] == "scene") continue;
+    const double slope = std::stod(row[2]);
+    EXPECT_LT(slope, -0.7) << row[1];
+    EXPECT_GT(slope, -1.5) << row[1];
+  }
+  // The furnace's energy balance is its mean albedo: below 1 for this paint.
+  const auto balance = read_csv(run + "/reports/stability/energy_balance.csv");
+  ASSERT_GE(balance.size(), 2u);
+  EXPECT_GT(std::stod(balance[1][5]), 0.0);
+  EXPECT_LT(std::stod(balance[1][5]), 1.0);
+  const auto renders = read_csv(run + "/reports/stability/renders.csv");
+  ASSERT_EQ(renders.size(), 2u);
+  EXPECT_EQ(renders[1][2], "0");  // no non-finite samples
+
+  // A rerun takes every report from the cache, byte for byte.
+  const auto again = run_nefbm("--results " + d.path + "/out run " + job + " --run-id b");
+  ASSERT_EQ(again.status, 0) << again.err;
+  for (const char* f : {"convergence/fits.csv", "energy/energy.json", "stability/renders.csv"})
+    EXPECT_EQ(test::slurp(run + "/reports/" + f), test::slurp(d.path + "/out/r/b/reports/" + f)) << f;
+  const json manifest = json::parse(std::ifstream(d.path + "/out/r/b/manifest.json"));
+  for (const json& a : manifest["artifacts"])
+    if (a["kind"] == "report") {
+      EXPECT_EQ(a["status"], "cached") << a["label"];
+    }
+}
+
+TEST(Reports, ErrorTargetedTilesStopAtTheTargetOrTheCap) {
+  const Dir d;
+  const std::string job = d.write("job.yaml", "job: t\nscenes:\n" + kFurnace +
+                                                  "    target_rel_error: 0.02\n    max_spp: 256\n    tile: 16\n"
+                                                  "reports: [stability]\n");
+  const auto r = run_nefbm("--results " + d.path + "/out run " + job + " --run-id a");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json tiles = json::parse(std::ifstream(d.path + "/out/t/a/furnace/tiles.json"));
+  ASSERT_EQ(tiles.size(), 16u);  // 64 x 64 in 16-pixel tiles
+  int below_cap = 0;
+  for (const json& t : tiles) {
+    const std::string why = t["stopped"];
+    if (why == "target") {
+      EXPECT_LE(t["rel_error"].get<double>(), 0.02);
+    }
+    if (why == "cap") {
+      EXPECT_EQ(t["spp"], 256);
+    }
+    below_cap += t["spp"].get<int>() < 256;
+  }
+  EXPECT_GT(below_cap, 0);  // the background tiles are exact at once
+  const json s = json::parse(std::ifstream(d.path + "/out/t/a/reports/stability/summary.json"));
+  bool picture = false;
+  for (const json& f : s["sections"][0]["figures"]) picture = picture || f["file"] == "tile_spp_0.png";
+  EXPECT_TRUE(picture);
+  EXPECT_TRUE(std::filesystem::exists(d.path + "/out/t/a/reports/stability/tile_spp_0.png"));
+}
+
+TEST(Reports, AutoResolutionTakesTheSmallestThatMeetsTheTarget) {
+  const Dir d;
+  const std::string job = d.write("job.yaml", "job: auto\nmaterials:\n  - id: \"0221\"\n    resolution: auto\n"
+                                              "scenes:\n" + kFurnace + "    spp: 1\n");
+  const std::string catalog = kRoot + "/configs/materials";
+  JobSpec j = load_job_spec(job, catalog);
+  const std::vector<std::string> lines = resolve_auto_resolutions(j, catalog, d.path + "/cache");
+  ASSERT_EQ(lines.size(), 1u);
+  ASSERT_TRUE(j.auto_resolutions.count("0221"));
+  const LoadedMaterial m = load_material_file(shared_catalog(catalog).find("0221", "id").path);
+  const std::vector<Resolution> ladder{{10, 10, 20}, {20, 20, 40}, {40, 40, 80}, {80, 80, 160}};
+  for (int c = 0; c < 3; ++c) {
+    const Channel& ch = default_channels()[c];
+    const Resolution chosen = j.auto_resolutions["0221"][c];
+    const auto at = [&](const Resolution& r) {
+      return max_albedo_error(m.material, m.material.weights_for(ch), *TableCache("").get(m.material, ch, r, false).table,
+                              kAutoResolutionMaxTheta);
+    };
+    const auto it = std::find(ladder.begin(), ladder.end(), chosen);
+    ASSERT_NE(it, ladder.end());
+    if (it + 1 != ladder.end()) {
+      EXPECT_LE(at(chosen), kAutoResolutionTarget) << ch.name;
+    }
+    if (it != ladder.begin()) {
+      EXPECT_GT(at(*(it - 1)), kAutoResolutionTarget) << ch.name;
+    }
+  }
+}
+
+TEST(Reports, SweepRecommendsAResolutionThatMeetsItsTarget) {
+  const Dir d;
+  const std::string job = d.write("job.yaml", "job: s\nscenes:\n" + kFurnace + "    spp: 4\n    max_depth: 1\n"
+                                              "sweep: {resolution: [10x10x20, 20x20x40, 40x40x80]}\n"
+                                              "reports: [{kind: sweep, albedo_error: 0.02}]\n");
+  const auto r = run_nefbm("--results " + d.path + "/out run " + job + " --run-id a");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string dir = d.path + "/out/s/a/reports/sweep";
+  const json rec = json::parse(std::ifstream(dir + "/recommended.json"));
+  ASSERT_TRUE(rec.contains("0221"));
+  const auto rows = read_csv(dir + "/sweep.csv");
+  for (const char* ch : {"R", "G", "B"}) {
+    if (rec["0221"][ch].is_null()) continue;
+    const std::string chosen = rec["0221"][ch];
+    for (const auto& row : rows)
+      if (row[1] == ch && row[2] == chosen) {
+        EXPECT_LE(std::stod(row[11]), 0.02) << ch;
+      }
+  }
+  const auto renders = read_csv(dir + "/renders.csv");
+  EXPECT_EQ(renders.size(), 3u);  // two resolutions against the finest
+}
+
+}  // namespace nefbm
