@@ -181,8 +181,8 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
     per_material.push_back(std::move(sec));
   }
   write_file_atomically(dir + "/energy.json", j.dump(1) + "\n");
-  write_file_atomically(dir + "/energy.csv", csv);
-  write_file_atomically(dir + "/overview.csv", overview);
+  write_file_atomically(dir + "/energy.csv", csv);  // its JSON is energy.json, nested by material
+  write_table(dir, "overview", overview);
   first.tables.push_back({"overview.csv", "Per material and channel: albedo at 0, 85 and 89.9 deg, growth from 85 to "
                                           "89.9 deg, the paper's grazing value and the model's ratio to it, the first "
                                           "angle above 1 and above the DHR (-1: never).", 40});

@@ -1,7 +1,10 @@
 #include "reports/report.h"
 
 #include <cstdarg>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -29,6 +32,42 @@ void write_summary(const std::string& dir, const ReportSummary& s) {
     j["sections"].push_back({{"title", sec.title}, {"text", sec.text}, {"figures", files(sec.figures, false)},
                              {"tables", files(sec.tables, true)}, {"data", files(sec.data, false)}});
   write_file_atomically(dir + "/summary.json", j.dump(1) + "\n");
+}
+
+namespace {
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) cells.emplace_back();
+    else cells.back() += c;
+  }
+  return cells;
+}
+
+nlohmann::ordered_json cell_value(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(v)) return v;
+  return text;
+}
+}  // namespace
+
+void write_table(const std::string& dir, const std::string& stem, const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = csv_cells(line);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = csv_cells(line);
+    nlohmann::ordered_json row = nlohmann::ordered_json::object();
+    for (size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cell_value(cells[i]);
+    rows.push_back(std::move(row));
+  }
+  write_file_atomically(dir + "/" + stem + ".csv", csv);
+  write_file_atomically(dir + "/" + stem + ".json", rows.dump(1) + "\n");
 }
 
 std::string format(const char* fmt, ...) {

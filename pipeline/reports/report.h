@@ -36,6 +36,11 @@ struct ReportSummary {
 // Writes <dir>/summary.json atomically.
 void write_summary(const std::string& dir, const ReportSummary& s);
 
+// Writes a table as <dir>/<stem>.csv and, for machines that prefer it,
+// <dir>/<stem>.json: an array with one object a row, keyed by the header,
+// numbers as numbers. The CSV's cells may be double-quoted (no quotes inside).
+void write_table(const std::string& dir, const std::string& stem, const std::string& csv);
+
 // printf-style formatting into a std::string (for CSV rows and sentences).
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 

@@ -121,7 +121,7 @@ ReportSection energy_balance_section(const ReportContext& ctx, const std::string
     }
     if (ctx.renders.size() <= 12) p.series.push_back(std::move(s));
   }
-  write_file_atomically(dir + "/energy_balance.csv", csv);
+  write_table(dir, "energy_balance", csv);
   sec.tables.push_back({"energy_balance.csv", "Per render and bounce (the last bounce, marked +, counts every later "
                                               "one): path vertices, luminance arriving and sent on (W/(sr m^2) "
                                               "summed over samples), and their ratio.", 24});
@@ -166,7 +166,7 @@ ReportSummary write_stability_report(const ReportContext& ctx, const std::string
       s.flags.push_back({"warning", format("%s: %llu firefly pixels (%.1f%% of the image)", render_name(r).c_str(),
                                            static_cast<unsigned long long>(ff), 100.0 * ff / pixels)});
   }
-  write_file_atomically(dir + "/renders.csv", csv);
+  write_table(dir, "renders", csv);
   renders.tables.push_back({"renders.csv", "Per render: samples, non-finite samples rejected, samples clamped, the "
                                            "largest sample luminance (W/(sr m^2)), firefly pixels, and the worst "
                                            "(pixel x y, share of its luminance in one sample).", 40});
@@ -192,7 +192,7 @@ ReportSummary write_stability_report(const ReportContext& ctx, const std::string
                                           st.rows)});
       }
     }
-  write_file_atomically(dir + "/materials.csv", mcsv);
+  write_table(dir, "materials", mcsv);
   materials.tables.push_back({"materials.csv", "Per material and channel: the table's peak-to-mean, the alias rows' "
                                                "smallest and mean normalised entropy, and empty rows.", 40});
   s.sections.push_back(std::move(materials));

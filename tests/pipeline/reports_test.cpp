@@ -121,6 +121,11 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
     EXPECT_LT(slope, -0.7) << row[1];
     EXPECT_GT(slope, -1.5) << row[1];
   }
+  // Every table also as JSON, numbers as numbers.
+  const json fits = json::parse(std::ifstream(run + "/reports/convergence/fits.json"));
+  ASSERT_EQ(fits.size(), 2u);
+  EXPECT_TRUE(fits[0]["slope_relmse_vs_spp"].is_number());
+  EXPECT_EQ(fits[1]["strategy"], "cosine");
   // The furnace's energy balance is its mean albedo: below 1 for this paint.
   const auto balance = read_csv(run + "/reports/stability/energy_balance.csv");
   ASSERT_GE(balance.size(), 2u);
