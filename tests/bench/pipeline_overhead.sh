@@ -34,7 +34,7 @@ median() { python3 -c 'import sys,statistics; print(statistics.median(float(x) f
 graph=() loop=()
 for ((i = 0; i < REPS; ++i)); do
   t0=$(now); "$BIN" --results "$WORK/r$i" run "$WORK/tiny-job.yaml" --run-id x --threads 2 2>/dev/null; t1=$(now)
-  "$BIN" --results "$WORK/r$i" render "$WORK/tiny.yaml" --spp 2048 --max-depth 3 --tile 1 --threads 2 --out "$WORK/loop.exr" >/dev/null; t2=$(now)
+  "$BIN" --results "$WORK/r$i" render "$WORK/tiny.yaml" --spp 2048 --max-depth 3 --tile 1 --threads 2 --out "$WORK/r$i/loop.exr" >/dev/null; t2=$(now)
   graph+=("$(python3 -c "print($t1 - $t0)")"); loop+=("$(python3 -c "print($t2 - $t1)")")
 done
 g=$(median "${graph[@]}"); l=$(median "${loop[@]}")

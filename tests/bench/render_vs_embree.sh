@@ -57,7 +57,7 @@ trap 'rm -rf "$TMP"' EXIT
 EMBREE_CMD=(pathtracer -c "$ECS" --size "$WIDTH" "$HEIGHT" --threads "$THREADS" --spp "$SPP"
             --max-path-length "$DEPTH" --benchmark 1 1)
 nefbm_cmd() {  # nefbm_cmd SAMPLING: the nefbm command line for one strategy
-  NEFBM_CMD=("$NEFBM" render "$SCENE" --spp "$SPP" --max-depth "$DEPTH" --threads "$THREADS"
+  NEFBM_CMD=("$NEFBM" --results "$TMP" render "$SCENE" --spp "$SPP" --max-depth "$DEPTH" --threads "$THREADS"
              --sampling "$1" --json --out "$TMP/nefbm_$1.exr")
 }
 

@@ -304,7 +304,7 @@ TEST(Submit, TwoRunsWritingOneReportAtOnceBothSucceed) {
   for (int i = 0; i < 8; ++i) {
     fs::remove_all(results);
     const std::string run = bin + " --results " + results + " run " + job + " --run-id ";
-    ASSERT_EQ(shell("", run + "a & " + run + "b & wait -n && wait -n"), 0) << "iteration " << i;
+    ASSERT_EQ(shell("", run + "a & pa=$!; " + run + "b & pb=$!; wait $pa && wait $pb"), 0) << "iteration " << i;
     for (const auto& e : fs::recursive_directory_iterator(results + "/rep"))
       EXPECT_FALSE(contains(e.path().string(), ".tmp.")) << e.path();
   }
