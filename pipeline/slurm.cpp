@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "auto_resolution.h"
 #include "io/atomic_file.h"
 #include "plan.h"
 #include "tile_store.h"
@@ -183,6 +184,7 @@ RunProgress run_progress(const std::string& run_dir_arg) {
   const std::string results_root = fs::path(run_dir).parent_path().parent_path().string();
   const std::string cache = results_root + "/cache";
   JobSpec j = load_job_spec((*info)["job_file"].get<std::string>(), catalog);
+  resolve_auto_resolutions(j, catalog, cache);  // as the run planned it, or the keys differ
   resolve_time_budgets(j, {run_dir, catalog, cache, false});
   p.job = j.job;
   p.run_id = fs::path(run_dir).filename().string();

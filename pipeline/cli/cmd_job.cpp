@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "auto_resolution.h"
+#include "job_check.h"
 #include "io/atomic_file.h"
 #include "io/path_rules.h"
 #include "reports/html_report.h"
@@ -67,13 +68,10 @@ void print_summary(const Plan& plan, const RunReport& r) {
 }
 
 void validate(const JobOptions& o, const GlobalOptions& g) {
-  JobSpec j = load_job_spec(o.job, g.catalog_dir);
-  resolve_time_budgets(j, {"", g.catalog_dir, "", false});  // 1 spp a budgeted scene: checks the rest
-  // Planning reads every material the job uses in full, so a broken material
-  // file is refused here too, before any work.
-  const Plan p = make_plan(j, {g.catalog_dir, 0, 1});
-  const ResourceEstimate e = estimate_job(j, p, o.threads);
-  check_caps(e, ResourceCaps::from_environment(), {o.job, 0, 0}, "job");
+  const CheckedJob c = check_job(o.job, g.catalog_dir, o.threads);
+  const JobSpec& j = c.job;
+  const Plan& p = c.plan;
+  const ResourceEstimate& e = c.estimate;
   std::cout << o.job << ": ok (" << j.materials.size() << " material entries, " << j.scenes.size() << " scenes, "
             << j.reports.size() << " reports, " << p.nodes.size() << " artifacts; estimated "
             << e.memory_bytes / (1 << 20) << " MiB, " << e.samples << " samples)\n";

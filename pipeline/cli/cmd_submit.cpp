@@ -9,9 +9,9 @@
 
 #include "commands.h"
 #include "io/atomic_file.h"
-#include "resource_caps.h"
+#include "io/path_rules.h"
+#include "job_check.h"
 #include "slurm.h"
-#include "time_budget.h"
 #include "util/error.h"
 
 namespace nefbm::cli {
@@ -57,14 +57,13 @@ void submit(const SubmitOptions& o, const GlobalOptions& g) {
     std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::gmtime(&t));
     s.run_id = buf;
   }
-  if (s.run_id.find('/') != std::string::npos || s.run_id == "." || s.run_id == ".." || s.run_id == "latest")
-    throw InputError(cli, "--run-id", "must be a plain folder name");
+  require_plain_name(s.run_id, cli, "--run-id");
+  if (s.run_id == "latest") throw InputError(cli, "--run-id", "'latest' names the link to the last run");
 
   // The checks `nefbm validate` makes, so a bad job is refused before anything is queued.
-  JobSpec j = load_job_spec(o.job, g.catalog_dir);
-  resolve_time_budgets(j, {"", g.catalog_dir, "", false});
-  const Plan plan = make_plan(j, {g.catalog_dir, 0, 1});
-  check_caps(estimate_job(j, plan, o.cpus_per_task), ResourceCaps::from_environment(), {o.job, 0, 0}, "job");
+  const CheckedJob checked = check_job(o.job, g.catalog_dir, o.cpus_per_task);
+  const JobSpec& j = checked.job;
+  const Plan& plan = checked.plan;
   int tile_groups = 0;
   for (const Artifact& a : plan.nodes) tile_groups += a.kind == ArtifactKind::tile;
   if (o.shards > tile_groups)

@@ -30,13 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kRoot = NEFBM_SOURCE_DIR;
 
-struct SubmitDir : test::TempDir {
-  SubmitDir() : test::TempDir("submit") {}
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = path + "/" + name;
-    std::ofstream(p) << text;
-    return p;
-  }
+struct SubmitDir : test::SpecDir {
+  SubmitDir() : test::SpecDir("submit") {}
 };
 
 // Two scenes, 32 tile groups in all: every shard of 3 has some.

@@ -1,0 +1,24 @@
+#pragma once
+// The checks made before any work (nefbm validate, nefbm submit): the spec
+// and every scene and material it names, a plan (which reads every material
+// file in full), and the resource caps against its estimate. Any failure is
+// an InputError at its file, line and column.
+
+#include <string>
+
+#include "job_spec.h"
+#include "plan.h"
+#include "resource_caps.h"
+
+namespace nefbm {
+
+struct CheckedJob {
+  JobSpec job;
+  Plan plan;  // unsharded; a budgeted scene at 1 spp, an auto resolution at 40x40x80
+  ResourceEstimate estimate;
+};
+
+// threads: as the run will use them (0: all cores), for the estimate.
+CheckedJob check_job(const std::string& path, const std::string& catalog_dir, int threads);
+
+}  // namespace nefbm
