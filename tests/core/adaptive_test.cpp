@@ -85,8 +85,7 @@ TEST(Adaptive, IsDeterministic) {
     EXPECT_EQ(std::memcmp(x.pixels[i].mean.data(), y.pixels[i].mean.data(), sizeof(double) * 3), 0);
 }
 
-TEST(Adaptive, ABlackTileStopsAtOnce) {
-  const LitSphere s;
+TEST(Adaptive, ABlackTileHasNoError) {
   TileResult t;
   t.rect = {0, 0, 2, 1};
   t.pixels.resize(2);
