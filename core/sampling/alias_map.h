@@ -2,6 +2,7 @@
 // Walker's alias method with Vose's O(n) construction: draws index i with
 // probability w_i / sum(w) in constant time from one uniform number.
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -43,6 +44,15 @@ class AliasMap {
     const Bin& b = bins_[i];
     if (f < b.prob) return {i, f / b.prob};
     return {b.alias, (f - b.prob) / (1.0 - b.prob)};
+  }
+
+  // sample(u).index without the remapped number, and without a branch on the
+  // coin flip (which a branch predictor cannot learn): for hot loops.
+  uint32_t pick(double u) const {
+    const double x = u * static_cast<double>(bins_.size());
+    const uint32_t i = std::min(static_cast<uint32_t>(x), static_cast<uint32_t>(bins_.size() - 1));
+    const Bin& b = bins_[i];
+    return x - i < b.prob ? i : b.alias;
   }
 
   // The probabilities the (prob, alias) pairs actually produce; equal to

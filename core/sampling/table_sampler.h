@@ -6,10 +6,16 @@
 // Densities are per unit solid angle of wi (1/sr), cosine not included; a pdf
 // of 0 (or valid == false) means the strategy cannot produce that direction.
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
+#include <cmath>
+
+#include "numeric/interval_index.h"
+#include "numeric/small_angle.h"
 #include "sampling/alias_map.h"
 #include "tables/brdf_table.h"
 #include "util/angle.h"
@@ -61,10 +67,17 @@ class TableSampler {
   // which also picks the sign of dphi), an alias pick of a cell (u[1]), a
   // position inside it uniform in projected solid angle (u[2], u[3]).
   // Returns the table's BRDF and the mixture pdf over both rows.
-  DirectionSample sample(const Receiver& r, const std::array<double, 4>& u) const;
+  DirectionSample sample(const Receiver& r, const std::array<double, 4>& u) const {
+    return sample_with(r, u, [this](int row, double u1) { return rows_[row].pick(u1); });
+  }
   DirectionSample sample(const Vec3& wr, const std::array<double, 4>& u) const {
     return sample(receiver(wr), u);
   }
+  // sample() with another way of picking a cell of a row by its PMF:
+  // pick(row, u1) -> cell index. Benchmarks compare the alias maps with a CDF
+  // search through it; everything else is sample()'s own code.
+  template <class Pick>
+  DirectionSample sample_with(const Receiver& r, const std::array<double, 4>& u, Pick pick) const;
 
   // The density sample() has at wi given wr (1/sr).
   double pdf(const Receiver& r, const Vec3& wi) const;
@@ -89,13 +102,60 @@ class TableSampler {
 
   const BrdfTable* table_;
   std::vector<AliasMap> rows_;
+  // What sample() needs of a theta_i column of cells, together in memory.
+  struct Column {
+    double sin2_lo, sin2_width;  // sin^2 theta_i at the lower edge, and across the cell
+    double cos2_lo;              // cos^2 theta_i at the lower edge
+    SinCos lower;                // of theta_i at the lower edge
+    double inv_two_area;         // 1 / (2 A_cell): pdf / cos theta_i over the cell's probability, 1/sr
+  };
+  std::vector<Column> columns_;               // n
   std::vector<double> sin2_edges_;            // sin^2 of theta_i cell edges, n + 1
-  std::vector<SinCos> theta_edges_;           // sin, cos of theta_i cell edges, n + 1
   std::vector<SinCos> phi_edges_;             // sin, cos of |dphi| cell edges, r
-  std::vector<double> phi_edge_cos_;          // cos of |dphi| cell edges, r + 1, decreasing
+  IntervalIndex theta_cells_;                 // theta_i cell of sin^2 theta_i
+  IntervalIndex phi_cells_;                   // |dphi| cell of -cos dphi
   std::vector<double> proj_area_;             // A_cell for one sign of dphi, per theta_i cell
-  std::vector<double> inv_two_area_;          // 1 / (2 A_cell), per theta_i cell
-  double d_phi_rad_;
+  double d_theta_rad_, theta_cells_per_rad_, d_phi_rad_;
+  // cell / r as (cell * r_reciprocal_) >> kReciprocalShift, without a
+  // division: exact while cell * r < 2^40, which the table caps ensure.
+  static constexpr int kReciprocalShift = 40;
+  uint64_t r_reciprocal_;
+  bool small_theta_cells_, small_phi_cells_;  // within small_angle.h's ranges
 };
+
+template <class Pick>
+DirectionSample TableSampler::sample_with(const Receiver& rc, const std::array<double, 4>& u, Pick pick) const {
+  DirectionSample s;
+  const RowMix& mix = rc.mix;
+  if (!rc.valid || mix.w0 + mix.w1 <= 0.0) return s;
+  // Row, then the sign of dphi from the rest of u[0], without dividing.
+  const bool first = u[0] < mix.w0;
+  const int row = first ? mix.i0 : mix.i1;
+  const double sign = (first ? u[0] < 0.5 * mix.w0 : u[0] - mix.w0 < 0.5 * mix.w1) ? 1.0 : -1.0;
+  const Resolution& res = table_->resolution();
+  const uint32_t cell = pick(row, u[1]);
+  const int j = static_cast<int>((cell * r_reciprocal_) >> kReciprocalShift), k = static_cast<int>(cell) - j * res.r;
+  const Column& col = columns_[j];
+  // Uniform in projected solid angle inside the cell: sin^2 theta uniform
+  // (and cos^2 theta with it, each from its own edge values so neither
+  // square root waits for the other or loses digits to 1 - x).
+  const double step = u[2] * col.sin2_width;
+  const double sin_t = std::sqrt(col.sin2_lo + step), cos_t = std::sqrt(std::max(0.0, col.cos2_lo - step));
+  if (!(cos_t > 0.0)) return s;
+  // theta_i's offset from the cell's lower edge, rad.
+  const double offset = small_theta_cells_ ? small_asin(sin_t * col.lower.cos - cos_t * col.lower.sin)
+                                           : std::atan2(sin_t, cos_t) - j * d_theta_rad_;
+  // dphi = (k + u[3]) d_phi, its sin and cos by rotating the cell's edge.
+  const double in_cell = u[3] * d_phi_rad_;
+  const SinCos a = small_phi_cells_ ? small_sincos(in_cell) : SinCos{std::sin(in_cell), std::cos(in_cell)};
+  const SinCos p = phi_edges_[k];
+  const double cd = p.cos * a.cos - p.sin * a.sin, sd = sign * (p.sin * a.cos + p.cos * a.sin);
+  // phi_i = phi_r - sign * dphi.
+  s.wi = {sin_t * (rc.cos_phi * cd + rc.sin_phi * sd), sin_t * (rc.sin_phi * cd - rc.cos_phi * sd), cos_t};
+  s.pdf = cos_t * col.inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell) + mix.w1 * rows_[mix.i1].pmf(cell));
+  s.value = table_->lookup({mix.row, j + offset * theta_cells_per_rad_ - 0.5, k + u[3] - 0.5});
+  s.valid = s.pdf > 0.0;
+  return s;
+}
 
 }  // namespace nefbm

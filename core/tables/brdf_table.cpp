@@ -11,20 +11,6 @@ namespace nefbm {
 
 namespace {
 
-// Clamped linear interpolation weights along one axis of `size` centres.
-struct Axis {
-  int i0, i1;
-  double t;
-};
-
-Axis axis(double x, int size) {
-  if (!(x > 0.0)) return {0, 0, 0.0};  // also catches NaN
-  const double top = static_cast<double>(size - 1);
-  if (x >= top) return {size - 1, size - 1, 0.0};
-  const int i0 = static_cast<int>(x);
-  return {i0, i0 + 1, x - i0};
-}
-
 double flush_denormal(double v) { return std::fabs(v) < DBL_MIN ? 0.0 : v; }
 
 }  // namespace
@@ -53,17 +39,6 @@ TableCoords BrdfTable::coords(const Vec3& wr, const Vec3& wi, const Resolution& 
   return coords(theta_r, theta_i, relative_azimuth(wr, wi) * kDegPerRad, res);
 }
 
-double BrdfTable::lookup(const TableCoords& c) const {
-  const Axis a = axis(c.row, res_.m), b = axis(c.column, res_.n), z = axis(c.azimuth, res_.r);
-  auto plane = [&](int i) {
-    const double v00 = value(i, b.i0, z.i0), v01 = value(i, b.i0, z.i1);
-    const double v10 = value(i, b.i1, z.i0), v11 = value(i, b.i1, z.i1);
-    return (1 - b.t) * ((1 - z.t) * v00 + z.t * v01) + b.t * ((1 - z.t) * v10 + z.t * v11);
-  };
-  const double p0 = plane(a.i0);
-  return a.t > 0.0 ? (1 - a.t) * p0 + a.t * plane(a.i1) : p0;
-}
-
 double BrdfTable::rho_d_at(double row) const {
   const Axis a = axis(row, res_.m);
   return (1 - a.t) * rho_d_[a.i0] + a.t * rho_d_[a.i1];
@@ -77,13 +52,18 @@ std::vector<BrdfTable> build_tables(const Material& m, const std::vector<Referen
   std::vector<bool> used(refs, false);
   for (const ReferenceWeights& w : channels)
     for (size_t j = 0; j < refs; ++j) used[j] = used[j] || w.c[j] != 0.0;
+  // The grid's directions, computed once rather than once per cell.
   const double dr = 90.0 / res.m, di = 90.0 / res.n, dp = 180.0 / res.r;
+  std::vector<Vec3> incident(res.n), reflected(static_cast<size_t>(res.m) * res.r);
+  for (int j = 0; j < res.n; ++j) incident[j] = direction(Degrees((j + 0.5) * di), Degrees(0.0));
+  for (int i = 0; i < res.m; ++i)
+    for (int k = 0; k < res.r; ++k) reflected[i * res.r + k] = direction(Degrees((i + 0.5) * dr), Degrees((k + 0.5) * dp));
   tbb::parallel_for(0, res.m * res.n, [&](int ij) {
     const int i = ij / res.n, j = ij % res.n;
-    const Vec3 wi = direction(Degrees((j + 0.5) * di), Degrees(0.0));
+    const Vec3 wi = incident[j];
     std::vector<double> rho(refs, 0.0);
     for (int k = 0; k < res.r; ++k) {
-      const Vec3 wr = direction(Degrees((i + 0.5) * dr), Degrees((k + 0.5) * dp));
+      const Vec3 wr = reflected[i * res.r + k];
       const BrdfGeometry g = BrdfGeometry::from_directions(wi, wr);
       for (size_t q = 0; q < refs; ++q) rho[q] = used[q] ? m.references()[q].eval(g).total() : 0.0;
       const size_t at = (static_cast<size_t>(i) * res.n + j) * res.r + k;

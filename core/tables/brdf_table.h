@@ -39,7 +39,12 @@ class BrdfTable {
   const std::vector<double>& rho_d() const { return rho_d_; }
 
   // Trilinear interpolation between cell centres, clamped at the edges. 1/sr.
-  double lookup(const TableCoords& c) const;
+  // Inline: it is on every sampled and evaluated direction's path.
+  double lookup(const TableCoords& c) const {
+    const Axis a = axis(c.row, res_.m), b = axis(c.column, res_.n), z = axis(c.azimuth, res_.r);
+    const double p0 = plane(a.i0, b, z);
+    return a.t > 0.0 ? (1 - a.t) * p0 + a.t * plane(a.i1, b, z) : p0;
+  }
   // rho_d interpolated linearly along theta_r, as lookup() does for values.
   double rho_d_at(double row) const;
 
@@ -58,6 +63,25 @@ class BrdfTable {
   }
 
  private:
+  // Clamped linear interpolation weights along one axis of `size` centres.
+  struct Axis {
+    int i0, i1;
+    double t;
+  };
+  static Axis axis(double x, int size) {
+    if (!(x > 0.0)) return {0, 0, 0.0};  // also catches NaN
+    const double top = static_cast<double>(size - 1);
+    if (x >= top) return {size - 1, size - 1, 0.0};
+    const int i0 = static_cast<int>(x);
+    return {i0, i0 + 1, x - i0};
+  }
+  // Bilinear in (theta_i, |dphi|) on row i.
+  double plane(int i, const Axis& b, const Axis& z) const {
+    const double* v0 = &values_[index(i, b.i0, 0)];
+    const double* v1 = &values_[index(i, b.i1, 0)];
+    return (1 - b.t) * ((1 - z.t) * v0[z.i0] + z.t * v0[z.i1]) + b.t * ((1 - z.t) * v1[z.i0] + z.t * v1[z.i1]);
+  }
+
   Resolution res_;
   std::vector<double> values_;  // m x n x r, row-major
   std::vector<double> rho_d_;   // m

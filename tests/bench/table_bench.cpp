@@ -88,47 +88,82 @@ void BM_BuildTablesOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildTablesOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_SampleAlias(benchmark::State& state) {
+// A sampled direction with everything sample() does (row interpolation,
+// cell pick, position in the cell, direction, BRDF value, mixture pdf), the
+// cell picked by the alias maps or, side by side, by binary search over the
+// same PMF's CDF: the only difference between the two.
+struct AliasPick {
+  const Fixture* f;
+  uint32_t operator()(int row, double u) const { return f->sampler.rows()[row].pick(u); }
+};
+struct CdfPick {
+  const Fixture* f;
+  uint32_t operator()(int row, double u) const {
+    const std::vector<double>& c = f->cdf[row];
+    const size_t i = std::upper_bound(c.begin(), c.end(), u * c.back()) - c.begin();
+    return static_cast<uint32_t>(std::min(i, c.size() - 1));
+  }
+};
+
+// wr at 1024 random directions: receiver preparation included, rows mostly
+// out of cache (the worst case; a render's neighbouring pixels share rows).
+template <class Pick>
+void BM_Sample(benchmark::State& state) {
   const Fixture& f = fixture();
   const std::vector<Vec3> wr = receivers();
+  const Pick pick{&f};
   Rng rng(1);
   size_t i = 0;
   for (auto _ : state) {
-    const DirectionSample s = f.sampler.sample(wr[i++ & 1023], {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
-    benchmark::DoNotOptimize(s);
+    const TableSampler::Receiver rc = f.sampler.receiver(wr[i++ & 1023]);
+    benchmark::DoNotOptimize(f.sampler.sample_with(rc, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()}, pick));
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SampleAlias);
+BENCHMARK(BM_Sample<AliasPick>)->Name("BM_SampleAlias");
+BENCHMARK(BM_Sample<CdfPick>)->Name("BM_SampleCdf");
 
 // Receivers prepared once each (a path vertex prepares its receiver once for
 // its sample, pdf and eval): the cost of one more sampled direction.
-void BM_SamplePreparedReceiver(benchmark::State& state) {
+template <class Pick>
+void BM_SamplePrepared(benchmark::State& state) {
   const Fixture& f = fixture();
   std::vector<TableSampler::Receiver> rc;
   for (const Vec3& w : receivers()) rc.push_back(f.sampler.receiver(w));
+  const Pick pick{&f};
   Rng rng(1);
   size_t i = 0;
-  for (auto _ : state) {
-    const DirectionSample s = f.sampler.sample(rc[i++ & 1023], {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
-    benchmark::DoNotOptimize(s);
-  }
+  for (auto _ : state)
+    benchmark::DoNotOptimize(f.sampler.sample_with(rc[i++ & 1023], {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()}, pick));
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SamplePreparedReceiver);
+BENCHMARK(BM_SamplePrepared<AliasPick>)->Name("BM_SamplePreparedAlias");
+BENCHMARK(BM_SamplePrepared<CdfPick>)->Name("BM_SamplePreparedCdf");
 
-// One receiver: the rows it touches stay in cache, so this is the arithmetic alone.
-void BM_SampleAliasOneReceiver(benchmark::State& state) {
+// One receiver, prepared once: its two rows stay in cache, so this is the
+// arithmetic alone.
+template <class Pick>
+void BM_SampleOneReceiver(benchmark::State& state) {
   const Fixture& f = fixture();
-  const Vec3 wr = direction(Degrees(37.0), Degrees(20.0));
+  const TableSampler::Receiver rc = f.sampler.receiver(direction(Degrees(37.0), Degrees(20.0)));
+  const Pick pick{&f};
   Rng rng(1);
-  for (auto _ : state) {
-    const DirectionSample s = f.sampler.sample(wr, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
-    benchmark::DoNotOptimize(s);
-  }
+  for (auto _ : state)
+    benchmark::DoNotOptimize(f.sampler.sample_with(rc, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()}, pick));
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SampleAliasOneReceiver);
+BENCHMARK(BM_SampleOneReceiver<AliasPick>)->Name("BM_SampleOneReceiverAlias");
+BENCHMARK(BM_SampleOneReceiver<CdfPick>)->Name("BM_SampleOneReceiverCdf");
+
+// Preparing a receiver alone (its theta_r row coordinate and azimuth).
+void BM_Receiver(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const std::vector<Vec3> wr = receivers();
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(f.sampler.receiver(wr[i++ & 1023]));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Receiver);
 
 // The PMF pick alone, alias against binary search over the CDF.
 void BM_PickAlias(benchmark::State& state) {
@@ -136,7 +171,7 @@ void BM_PickAlias(benchmark::State& state) {
   Rng rng(1);
   size_t row = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(f.sampler.rows()[row++ % 40].sample(rng.uniform()));
+    benchmark::DoNotOptimize(f.sampler.rows()[row++ % 40].pick(rng.uniform()));
   }
   state.SetItemsProcessed(state.iterations());
 }

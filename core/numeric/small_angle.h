@@ -1,0 +1,70 @@
+#pragma once
+// sin, cos and asin of small angles by their Taylor series, for the sampler's
+// hot path: inside one table cell an angle is at most pi/16 rad, where a few
+// terms are as exact as the library (below 1 ulp plus rounding) at a fraction
+// of its cost. Estrin's scheme evaluates each series in powers of x^2 so the
+// terms are computed side by side rather than in one long Horner chain.
+
+#include <array>
+#include <cmath>
+
+#include "util/angle.h"
+
+namespace nefbm {
+
+inline constexpr double kSmallAngleMax = kPi / 16;  // rad: the range the series below are exact on
+
+// sin and cos of 0 <= x <= kSmallAngleMax. Truncation below 1e-18 relative
+// (the first dropped terms are x^15 / 15! and x^16 / 16!).
+inline SinCos small_sincos(double x) {
+  const double y = x * x, y2 = y * y, y4 = y2 * y2;
+  // sin x = x (1 - y/3! + y^2/5! - ... - y^7/15!) up to the y^6 / 13! term
+  const double s01 = -1.0 / 6 + y * (1.0 / 120), s23 = -1.0 / 5040 + y * (1.0 / 362880),
+               s45 = -1.0 / 39916800 + y * (1.0 / 6227020800);
+  const double s = x + x * y * ((s01 + y2 * s23) + y4 * s45);
+  // cos x = 1 - y/2! + y^2/4! - ... up to the y^7 / 14! term
+  const double c01 = -1.0 / 2 + y * (1.0 / 24), c23 = -1.0 / 720 + y * (1.0 / 40320),
+               c45 = -1.0 / 3628800 + y * (1.0 / 479001600), c6 = -1.0 / 87178291200;
+  const double c = 1.0 + y * ((c01 + y2 * c23) + y4 * (c45 + y2 * c6));
+  return {s, c};
+}
+
+// asin of |x| <= sin(kSmallAngleMax / 2). Truncation below 1e-18 relative
+// (the first dropped term is (17!! / 16!!) x^17 / 17).
+inline double small_asin(double x) {
+  const double y = x * x, y2 = y * y, y4 = y2 * y2;
+  // asin x = x (1 + y/6 + 3y^2/40 + 15y^3/336 + ...)
+  const double a01 = 1.0 / 6 + y * (3.0 / 40), a23 = 15.0 / 336 + y * (105.0 / 3456),
+               a45 = 945.0 / 42240 + y * (10395.0 / 599040), a6 = 135135.0 / 9676800;
+  return x + x * y * ((a01 + y2 * a23) + y4 * (a45 + y2 * a6));
+}
+
+// The polar angle atan2(s, c) of a unit direction in the upper hemisphere,
+// s = sin theta >= 0, c = cos theta >= 0, rad: the nearest of 33 anchor
+// angles below 45 deg (from s) or above (from c), then small_asin of the sine
+// of the rest, which stays below 0.05 rad. As exact as atan2 for unit (s, c);
+// for |(s, c)| = 1 + e the error grows by e times the rest. Not a number in,
+// not a number out (as atan2).
+inline double polar_angle(double s, double c) {
+  struct Anchor {
+    double angle, sin, cos;
+  };
+  constexpr int kAnchors = 32;
+  static const std::array<Anchor, kAnchors + 1> below45 = [] {  // sin = b / 32
+    std::array<Anchor, kAnchors + 1> a{};
+    for (int b = 0; b <= kAnchors; ++b) {
+      const double x = static_cast<double>(b) / kAnchors;
+      a[b] = {std::asin(x), x, std::sqrt(1.0 - x * x)};
+    }
+    return a;
+  }();
+  if (s <= c) {
+    const Anchor& a = below45[static_cast<int>(std::fmin(s * kAnchors, kAnchors))];
+    return a.angle + small_asin(s * a.cos - c * a.sin);
+  }
+  // Mirrored about 45 deg: theta = pi/2 - (the angle whose sine is c).
+  const Anchor& a = below45[static_cast<int>(std::fmin(c * kAnchors, kAnchors))];
+  return kPi / 2 - (a.angle + small_asin(c * a.cos - s * a.sin));
+}
+
+}  // namespace nefbm
