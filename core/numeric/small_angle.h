@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 
+#include "numeric/vec3.h"
 #include "util/angle.h"
 
 namespace nefbm {
@@ -65,6 +66,33 @@ inline double polar_angle(double s, double c) {
   // Mirrored about 45 deg: theta = pi/2 - (the angle whose sine is c).
   const Anchor& a = below45[static_cast<int>(std::fmin(c * kAnchors, kAnchors))];
   return kPi / 2 - (a.angle + small_asin(c * a.cos - s * a.sin));
+}
+
+// The polar angle of any direction w with w.z >= 0 (rad): polar_angle of
+// its normalized sine and cosine; the normalization is skipped when |w| is 1
+// to rounding, as it is for the renderer's directions.
+inline double polar_angle(const Vec3& w) {
+  const double s2 = w.x * w.x + w.y * w.y, n2 = s2 + w.z * w.z;
+  if (std::fabs(n2 - 1.0) <= 1e-14) return polar_angle(std::sqrt(s2), w.z);
+  const double inv = 1.0 / std::sqrt(n2);
+  return polar_angle(std::sqrt(s2) * inv, w.z * inv);
+}
+
+// sin and cos of |x| <= pi/4 (rad): the nearest multiple of pi/16 from a
+// table, rotated by small_sincos of the rest (|rest| <= pi/32). Within 2 ulp
+// of the library's, at a third of its cost: the cosine sampler's azimuths.
+inline SinCos quarter_sincos(double x) {
+  static const std::array<SinCos, 9> anchors = [] {  // k pi/16, k = -4..4
+    std::array<SinCos, 9> a{};
+    for (int k = -4; k <= 4; ++k) a[k + 4] = {std::sin(k * kPi / 16), std::cos(k * kPi / 16)};
+    return a;
+  }();
+  const double k = std::nearbyint(std::fmin(4.0, std::fmax(-4.0, x * (16 / kPi))));
+  const SinCos a = anchors[static_cast<int>(k) + 4];
+  const double rest = x - k * (kPi / 16);
+  SinCos r = small_sincos(std::fabs(rest));
+  r.sin = std::copysign(r.sin, rest);
+  return {a.sin * r.cos + a.cos * r.sin, a.cos * r.cos - a.sin * r.sin};
 }
 
 }  // namespace nefbm

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "numeric/small_angle.h"
+
 namespace nefbm {
 
 Rgb LambertMaterial::eval(const Vec3& wo, const Vec3& wi, const Rgb& t) const {
@@ -34,9 +36,10 @@ TabulatedMaterial::TabulatedMaterial(std::array<Channel, 3> channels) : channels
 Rgb TabulatedMaterial::eval(const Vec3& wo, const Vec3& wi, const Rgb& t) const {
   Rgb f{0, 0, 0};
   if (!(wo.z > 0.0) || !(wi.z > 0.0)) return f;
+  const PairAngles angles = BrdfTable::angles(wo, wi);
   for (int c = 0; c < 3; ++c) {
     const BrdfTable& table = *channels_[c].table;
-    const TableCoords k = BrdfTable::coords(wo, wi, table.resolution());
+    const TableCoords k = BrdfTable::coords(angles, table.resolution());
     const double value = table.lookup(k);
     // The texture scales the diffuse part rho_d(theta_r) only.
     f[c] = std::max(0.0, value - (1.0 - t[c]) * table.rho_d_at(k.row));
@@ -69,7 +72,7 @@ SurfaceSample TabulatedMaterial::sample(const Vec3& wo, const std::array<double,
 Rgb TabulatedMaterial::diffuse_albedo(const Vec3& wo, const Rgb& t) const {
   Rgb a{0, 0, 0};
   if (!(wo.z > 0.0)) return a;
-  const double theta = std::atan2(std::sqrt(wo.x * wo.x + wo.y * wo.y), wo.z) * kDegPerRad;
+  const double theta = polar_angle(wo) * kDegPerRad;
   for (int c = 0; c < 3; ++c) {
     const BrdfTable& table = *channels_[c].table;
     a[c] = kPi * t[c] * table.rho_d_at(BrdfTable::coords(theta, 0.0, 0.0, table.resolution()).row);

@@ -1,23 +1,25 @@
 #include "sampling/split_sampler.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "numeric/small_angle.h"
 
 namespace nefbm {
 
 Vec3 sample_cosine(double u0, double u1) {
-  // Shirley-Chiu concentric map of [0,1)^2 to the disk, lifted to the hemisphere.
+  // Shirley-Chiu concentric map of [0,1)^2 to the disk, lifted to the
+  // hemisphere. Its azimuth is t or pi/2 - t with |t| <= pi/4.
   const double a = 2.0 * u0 - 1.0, b = 2.0 * u1 - 1.0;
-  double r = 0.0, phi = 0.0;
-  if (a != 0.0 || b != 0.0) {
-    if (std::fabs(a) > std::fabs(b)) {
-      r = a;
-      phi = (kPi / 4.0) * (b / a);
-    } else {
-      r = b;
-      phi = (kPi / 2.0) - (kPi / 4.0) * (a / b);
-    }
+  if (a == 0.0 && b == 0.0) return {0.0, 0.0, 1.0};
+  double x, y;
+  if (std::fabs(a) > std::fabs(b)) {
+    const SinCos t = quarter_sincos((kPi / 4.0) * (b / a));
+    x = a * t.cos, y = a * t.sin;
+  } else {
+    const SinCos t = quarter_sincos((kPi / 4.0) * (a / b));
+    x = b * t.sin, y = b * t.cos;
   }
-  const double x = r * std::cos(phi), y = r * std::sin(phi);
   return {x, y, std::sqrt(std::max(0.0, 1.0 - x * x - y * y))};
 }
 
@@ -36,23 +38,24 @@ double SplitSampler::eval(const Vec3& wr, const Vec3& wi) const {
 
 double SplitSampler::pdf(const Vec3& wr, const Vec3& wi) const {
   if (!(wr.z > 0.0) || !(wi.z > 0.0)) return 0.0;
-  const double pd = diffuse_probability(specular_->row_mix(wr));
-  return pd * cosine_pdf(wi) + (1.0 - pd) * specular_->pdf(wr, wi);
+  const TableSampler::Receiver rc = specular_->receiver(wr);
+  const double pd = diffuse_probability(rc.mix);
+  return pd * cosine_pdf(wi) + (1.0 - pd) * specular_->pdf(rc, wi);
 }
 
 DirectionSample SplitSampler::sample(const Vec3& wr, const std::array<double, 4>& u) const {
   DirectionSample s;
   if (!(wr.z > 0.0)) return s;
-  const TableSampler::RowMix mix = specular_->row_mix(wr);
-  const double pd = diffuse_probability(mix);
+  const TableSampler::Receiver rc = specular_->receiver(wr);
+  const double pd = diffuse_probability(rc.mix);
   if (u[0] < pd) {
     s.wi = sample_cosine(u[1], u[2]);
     if (!(s.wi.z > 0.0)) return s;
     s.value = eval(wr, s.wi);
-    s.pdf = pd * cosine_pdf(s.wi) + (1.0 - pd) * specular_->pdf(wr, s.wi);
+    s.pdf = pd * cosine_pdf(s.wi) + (1.0 - pd) * specular_->pdf(rc, s.wi);
   } else {
     const double ur = (u[0] - pd) / (1.0 - pd);
-    const DirectionSample spec = specular_->sample(wr, {ur, u[1], u[2], u[3]});
+    const DirectionSample spec = specular_->sample(rc, {ur, u[1], u[2], u[3]});
     if (!spec.valid) return s;
     s = spec;
     s.pdf = pd * cosine_pdf(s.wi) + (1.0 - pd) * spec.pdf;

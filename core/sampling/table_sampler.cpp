@@ -86,10 +86,13 @@ TableSampler::Receiver TableSampler::receiver(const Vec3& wr) const {
   if (!(wr.z > 0.0)) return rc;
   rc.valid = true;
   const double sr = std::sqrt(wr.x * wr.x + wr.y * wr.y);
-  if (sr > 0.0) rc.cos_phi = wr.x / sr, rc.sin_phi = wr.y / sr;
+  if (sr > 0.0) {
+    const double inv = 1.0 / sr;
+    rc.cos_phi = wr.x * inv, rc.sin_phi = wr.y * inv;
+  }
   const int m = table_->resolution().m;
   RowMix& mix = rc.mix;
-  mix.row = polar_angle(sr, wr.z) * (m / (kPi / 2)) - 0.5;
+  mix.row = polar_angle(wr) * (m / (kPi / 2)) - 0.5;
   if (!(mix.row > 0.0)) {
     mix.i0 = mix.i1 = 0;
     mix.w0 = 1.0, mix.w1 = 0.0;

@@ -7,6 +7,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "numeric/small_angle.h"
+
 namespace nefbm {
 
 namespace {
@@ -33,10 +35,8 @@ double BrdfTable::relative_azimuth(const Vec3& wr, const Vec3& wi) {
   return std::atan2(std::fabs(rx * wi.y - ry * wi.x), rx * wi.x + ry * wi.y);
 }
 
-TableCoords BrdfTable::coords(const Vec3& wr, const Vec3& wi, const Resolution& res) {
-  const double theta_r = std::atan2(std::sqrt(wr.x * wr.x + wr.y * wr.y), wr.z) * kDegPerRad;
-  const double theta_i = std::atan2(std::sqrt(wi.x * wi.x + wi.y * wi.y), wi.z) * kDegPerRad;
-  return coords(theta_r, theta_i, relative_azimuth(wr, wi) * kDegPerRad, res);
+PairAngles BrdfTable::angles(const Vec3& wr, const Vec3& wi) {
+  return {polar_angle(wr) * kDegPerRad, polar_angle(wi) * kDegPerRad, relative_azimuth(wr, wi) * kDegPerRad};
 }
 
 double BrdfTable::rho_d_at(double row) const {

@@ -22,6 +22,12 @@ struct TableCoords {
   double azimuth; // |dphi| / d_phi - 0.5
 };
 
+// The angles a table is indexed by, in degrees: computed once per direction
+// pair and shared by the tables of all three channels (whose resolutions may differ).
+struct PairAngles {
+  double theta_r_deg, theta_i_deg, dphi_deg;  // dphi in [0, 180]
+};
+
 class BrdfTable {
  public:
   BrdfTable(Resolution res, std::vector<double> values);
@@ -53,8 +59,12 @@ class BrdfTable {
   static double relative_azimuth(const Vec3& wr, const Vec3& wi);
 
   static TableCoords coords(double theta_r_deg, double theta_i_deg, double dphi_deg, const Resolution& res);
+  static TableCoords coords(const PairAngles& a, const Resolution& res) {
+    return coords(a.theta_r_deg, a.theta_i_deg, a.dphi_deg, res);
+  }
   // From local directions (+z normal); both must be above the surface.
-  static TableCoords coords(const Vec3& wr, const Vec3& wi, const Resolution& res);
+  static PairAngles angles(const Vec3& wr, const Vec3& wi);
+  static TableCoords coords(const Vec3& wr, const Vec3& wi, const Resolution& res) { return coords(angles(wr, wi), res); }
 
   size_t bytes() const { return (values_.size() + rho_d_.size()) * sizeof(double); }
 

@@ -60,6 +60,27 @@ TEST(SmallAngle, PolarAngleAgreesWithAtan2OnUnitDirections) {
   EXPECT_TRUE(std::isnan(polar_angle(std::numeric_limits<double>::quiet_NaN(), 1.0)));
 }
 
+TEST(SmallAngle, PolarAngleOfAnyLengthOfDirection) {
+  Rng rng(5);
+  for (int i = 0; i < 10000; ++i) {
+    const double scale = std::pow(10.0, 6.0 * rng.uniform() - 3.0);
+    const Vec3 w{scale * (2 * rng.uniform() - 1), scale * (2 * rng.uniform() - 1), scale * rng.uniform()};
+    ASSERT_NEAR(polar_angle(w), std::atan2(std::sqrt(w.x * w.x + w.y * w.y), w.z), 1e-15) << i;
+  }
+}
+
+TEST(SmallAngle, QuarterSinCosAgreesWithLibm) {
+  double worst = 0.0;
+  for (int i = -100000; i <= 100000; ++i) {
+    const double x = (kPi / 4) * i / 100000.0;
+    const SinCos sc = quarter_sincos(x);
+    worst = std::max({worst, std::fabs(sc.sin - std::sin(x)), std::fabs(sc.cos - std::cos(x))});
+  }
+  EXPECT_LT(worst, 3.4e-16);  // absolute: 3 ulp of 1
+  EXPECT_EQ(quarter_sincos(0.0).sin, 0.0);
+  EXPECT_EQ(quarter_sincos(0.0).cos, 1.0);
+}
+
 int reference_find(const std::vector<double>& edges, double x) {
   const int i = static_cast<int>(std::upper_bound(edges.begin(), edges.end(), x) - edges.begin()) - 1;
   return std::clamp(i, 0, static_cast<int>(edges.size()) - 2);
