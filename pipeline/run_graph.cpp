@@ -1,7 +1,5 @@
 #include "run_graph.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -168,7 +166,8 @@ class Runner {
     const std::string out_dir = run_dir(o_, job_) + "/reports/" + a.scene;
     std::vector<std::filesystem::path> files;
     for (const auto& e : std::filesystem::directory_iterator(report_cache(a)))
-      // Not another process's temporary: it may be writing this same report now.
+      // Not a temporary (io/atomic_file.h): another process, on this machine or
+      // another, may be writing this same report now.
       if (e.path().filename() != "complete" && e.is_regular_file() &&
           e.path().filename().string().find(".tmp.") == std::string::npos)
         files.push_back(e.path());
@@ -334,8 +333,9 @@ class Runner {
       }
       ctx.materials.push_back(std::move(mt));
     }
+    // No create_directories first: its error would be no WriteError, so a full
+    // disk would not stop the run; the report's first write creates the folder.
     const std::string cache = report_cache(a);
-    std::filesystem::create_directories(cache);
     write_report(ctx, cache);
     seal_folder(cache);
     copy_cached_report(a, rec);
@@ -364,25 +364,17 @@ struct ArtifactBody {
   void operator()(const tbb::flow::continue_msg&) const { runner->execute(id); }
 };
 
-void point_latest(const RunOptions& o, const JobSpec& job) {
-  const std::string link = o.results_root + "/" + job.job + "/latest";
-  const std::string tmp = link + ".tmp." + std::to_string(::getpid());
-  std::error_code ec;
-  std::filesystem::remove(tmp, ec);
-  std::filesystem::create_directory_symlink(o.run_id, tmp, ec);
-  if (!ec) std::filesystem::rename(tmp, link, ec);
-}
-
 RunReport execute(const JobSpec& job, const Plan& plan, const RunOptions& o, bool merge_only) {
   const auto t0 = std::chrono::steady_clock::now();
   RunReport report;
   report.run_dir = run_dir(o, job);
   report.records.resize(plan.nodes.size());
-  std::filesystem::create_directories(report.run_dir);
-  // A temporary's writer is told by its pid, which says nothing of a process on
-  // another machine: shards, which may run on many at once sharing the cache,
-  // leave the sweep to the unsharded run or merge.
-  if (o.shard_count == 1) remove_stale_temporaries(o.results_root);
+  std::error_code ec;
+  std::filesystem::create_directories(report.run_dir, ec);
+  if (ec) throw WriteError("cannot create the folder " + report.run_dir + ": " + ec.message());  // stops the run
+  // Only this machine's dead writers' temporaries: shards on other machines
+  // sharing the cache keep theirs.
+  remove_stale_temporaries(o.results_root);
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
   Runner runner(job, plan, o, report, merge_only);
@@ -406,7 +398,6 @@ RunReport execute(const JobSpec& job, const Plan& plan, const RunOptions& o, boo
   for (size_t i = 0; i < plan.nodes.size(); ++i)
     if (!nodes[i]) report.records[i].status = ArtifactStatus::cached;  // not needed by a merge: untouched
   report.seconds = seconds_since(t0);
-  if (o.shard_count == 1) point_latest(o, job);
   return report;
 }
 
@@ -415,6 +406,15 @@ RunReport execute(const JobSpec& job, const Plan& plan, const RunOptions& o, boo
 RunReport run_plan(const JobSpec& job, const Plan& plan, const RunOptions& o) { return execute(job, plan, o, false); }
 
 RunReport merge_run(const JobSpec& job, const Plan& plan, const RunOptions& o) { return execute(job, plan, o, true); }
+
+void point_latest(const RunOptions& o, const JobSpec& job) {
+  const std::string link = o.results_root + "/" + job.job + "/latest";
+  const std::string tmp = temporary_name(link);  // swept like any temporary if we are killed here
+  std::error_code ec;
+  std::filesystem::remove(tmp, ec);
+  std::filesystem::create_directory_symlink(o.run_id, tmp, ec);
+  if (!ec) std::filesystem::rename(tmp, link, ec);
+}
 
 void write_manifest(const JobSpec& job, const Plan& plan, const RunReport& r, const RunOptions& o) {
   nlohmann::ordered_json j = {{"job", job.job}, {"job_file", job.file}, {"run_id", o.run_id},

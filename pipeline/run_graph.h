@@ -52,4 +52,9 @@ std::string run_dir(const RunOptions& o, const JobSpec& job);
 // with its key, inputs, seconds, status and output paths.
 void write_manifest(const JobSpec& job, const Plan& plan, const RunReport& r, const RunOptions& o);
 
+// Points <results>/<job>/latest at this run. Called only for a run (unsharded,
+// or a merge) that finished without failures and wrote its manifest and page:
+// a failed night must not hide the last good pictures.
+void point_latest(const RunOptions& o, const JobSpec& job);
+
 }  // namespace nefbm

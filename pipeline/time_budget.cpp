@@ -94,10 +94,9 @@ void resolve_time_budgets(JobSpec& job, const BudgetOptions& o) {
     const double per_spp = seconds_per_spp(sj, o, job);
     const int spp = static_cast<int>(std::clamp(std::floor(sj.time_budget_s / std::max(per_spp, 1e-9)), 1.0, double(1 << 24)));
     // First writer wins: shards calibrating at once all use the stored value.
-    // Pid and host: shards on two machines may have the same pid.
-    char host[256] = "";
-    ::gethostname(host, sizeof host - 1);
-    const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + host;
+    // The temporary is named by host and pid (shards on two machines may share
+    // a pid), so a killed writer's is swept like any other.
+    const std::string tmp = temporary_name(path);
     const std::string what = "cannot store the spp chosen for " + sj.name + " in " + path + ": ";
     try {
       write_file_atomically(tmp, choice_text(spp));

@@ -23,14 +23,24 @@ class WriteError : public std::runtime_error {
 // (cache entries), where an fsync per tile would cost more than the tile.
 enum class Durability { flush, checksummed };
 
+// The name `path` is written under before its rename:
+// <path>.tmp.<host>.<pid>.<n>, unique per machine, process and call, so
+// writers on machines sharing a folder (NFS) never share a temporary, and the
+// sweep below can tell whose it is. <host> is this machine's name with '.'
+// and '/' made '_', so the name splits back into its parts.
+std::string temporary_name(const std::string& path);
+
 // Creates missing parent folders. Throws WriteError naming the path
 // and the system's reason (disk full, read-only, ...); on failure the final
 // name is untouched and the temporary is removed.
 void write_file_atomically(const std::string& path, std::string_view bytes, Durability d = Durability::flush);
 
-// Removes, under `dir` (recursively), the temporaries of writers that are no
-// longer running (their process id is gone): what a kill -9 left behind.
-// Returns how many were removed.
+// Removes, under `dir` (recursively), the temporaries of this machine's
+// writers that are no longer running (their process id is gone): what a
+// kill -9 left behind. A pid says nothing of a process on another machine, so
+// other machines' temporaries are left alone; a name from before hosts were
+// named (<path>.tmp.<pid>[.<n>]) is taken as this machine's. Returns how many
+// were removed.
 int remove_stale_temporaries(const std::string& dir);
 
 }  // namespace nefbm

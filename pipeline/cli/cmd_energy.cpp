@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -10,7 +11,6 @@
 #include "commands.h"
 #include "sampling/albedo_estimate.h"
 #include "table_cache.h"
-#include "util/error.h"
 #include "util/error.h"
 
 namespace nefbm::cli {
@@ -27,17 +27,28 @@ struct EnergyOptions {
   uint64_t seed = 1;
 };
 
-// The albedo of the tabulated BRDF, by quadrature and through its sampler.
-void add_table_albedo(const EnergyOptions& o, const GlobalOptions& g, const Material& m,
-                      nlohmann::ordered_json& j) {
+// --table's resolution and the cache it is built in, checked before anything
+// is printed, so a refusal leaves no half output.
+struct TableOptions {
+  Resolution resolution;
+  std::string cache_dir;
+};
+
+std::optional<TableOptions> table_options(const EnergyOptions& o, const GlobalOptions& g) {
+  if (o.table.empty()) return std::nullopt;
   const Resolution res = parse_resolution_option(o.table, "--table");
   if (o.spectral.channel.empty())
     throw InputError({"<command line>", 0, 0}, "--table", "tables are per channel: give --channel R|G|B");
   if (o.samples < 2) throw InputError({"<command line>", 0, 0}, "--samples", "must be at least 2");
-  const TableArtifact a = TableCache(g.cache_dir()).get(m, channel_option(o.spectral.channel), res, true);
+  return TableOptions{res, g.cache_dir()};
+}
+
+// The albedo of the tabulated BRDF, by quadrature and through its sampler.
+void add_table_albedo(const EnergyOptions& o, const TableOptions& table, const Material& m, nlohmann::ordered_json& j) {
+  const TableArtifact a = TableCache(table.cache_dir).get(m, channel_option(o.spectral.channel), table.resolution, true);
   if (!a.notes.empty()) std::cerr << "nefbm: " << a.notes << "\n";
   const SplitSampler sampler(*a.sampler);
-  j["table"] = res.str();
+  j["table"] = table.resolution.str();
   j["albedo_table"] = nlohmann::ordered_json::array();
   j["albedo_sampled"] = nlohmann::ordered_json::array();
   j["albedo_sampled_stderr"] = nlohmann::ordered_json::array();
@@ -53,6 +64,7 @@ void run(const EnergyOptions& o, const GlobalOptions& g) {
   for (double t : o.theta_i)
     if (!std::isfinite(t) || t < 0.0 || t > 90.0)
       throw InputError({"<command line>", 0, 0}, "--theta-i", "each angle must lie in [0, 90] deg");
+  const std::optional<TableOptions> table = table_options(o, g);
   const LoadedMaterial m = resolve_material(o.material, g.catalog_dir);
   for (const std::string& w : m.warnings) std::cerr << "nefbm: " << w << "\n";
   const ReferenceWeights w = o.spectral.weights(m.material);
@@ -68,8 +80,8 @@ void run(const EnergyOptions& o, const GlobalOptions& g) {
     j["volumetric"].push_back(a.volumetric);
     if (!o.json) std::printf("%10g %14.8g %14.8g %14.8g %14.8g\n", t, a.total(), a.first_surface, a.diffuse, a.volumetric);
   }
-  if (!o.table.empty()) {
-    add_table_albedo(o, g, m.material, j);
+  if (table) {
+    add_table_albedo(o, *table, m.material, j);
     if (!o.json) {
       std::printf("table %s:\n%10s %14s %14s %14s\n", o.table.c_str(), "theta_i", "albedo_table", "albedo_sampled", "stderr");
       for (size_t i = 0; i < o.theta_i.size(); ++i)

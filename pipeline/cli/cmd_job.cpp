@@ -124,10 +124,9 @@ int run(const JobOptions& o, const GlobalOptions& g) {
   JobSpec j = load_job_spec(o.job, g.catalog_dir);
   // Everything the run writes is in its folder and the cache (io/path_rules.h).
   contained_path(g.results_dir, run_dir(ro, j), {"<command line>", 0, 0}, "--results");
-  contained_path(g.results_dir, g.cache_dir(), {"<command line>", 0, 0}, "--results");
   for (const std::string& line : resolve_auto_resolutions(j, g.catalog_dir, g.cache_dir()))
     std::cerr << "resolution: auto: " << line << "\n";
-  resolve_time_budgets(j, {run_dir(ro, j), g.catalog_dir, g.results_dir + "/cache", true});
+  resolve_time_budgets(j, {run_dir(ro, j), g.catalog_dir, g.cache_dir(), true});
   const Plan p = make_plan(j, {g.catalog_dir, ro.shard_index, ro.shard_count});
   check_caps(estimate_job(j, p, ro.threads), ResourceCaps::from_environment(), {o.job, 0, 0}, "job");
   const std::string dir = run_dir(ro, j);
@@ -140,7 +139,9 @@ int run(const JobOptions& o, const GlobalOptions& g) {
   print_summary(p, r);  // first: a manifest that cannot be written still leaves the summary
   write_manifest(j, p, r, ro);
   const bool page_written = ro.shard_count > 1 || write_html_report_or_warn(dir, std::cerr);  // a shard: at merge
-  return r.ok() && page_written ? 0 : 1;
+  const bool ok = r.ok() && page_written;
+  if (ok && ro.shard_count == 1) point_latest(ro, j);
+  return ok ? 0 : 1;
 }
 
 int merge(const JobOptions& o, const GlobalOptions&) {
@@ -171,7 +172,9 @@ int merge(const JobOptions& o, const GlobalOptions&) {
   print_summary(p, r);
   write_manifest(j, p, r, ro);
   const bool page_written = write_html_report_or_warn(r.run_dir, std::cerr);
-  return r.ok() && page_written ? 0 : 1;
+  const bool ok = r.ok() && page_written;
+  if (ok) point_latest(ro, j);
+  return ok ? 0 : 1;
 }
 
 }  // namespace

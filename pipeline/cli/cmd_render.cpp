@@ -56,7 +56,6 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   // The image, its preview and the cache stay within the results root (io/path_rules.h).
   contained_path(g.results_dir, o.out, {"<command line>", 0, 0}, "--out");
   contained_path(g.results_dir, std::filesystem::path(o.out).replace_extension(".png"), {"<command line>", 0, 0}, "--out");
-  contained_path(g.results_dir, g.cache_dir(), {"<command line>", 0, 0}, "--results");
   const AssembledScene a = assemble_scene(spec, ao);
   const auto t_ready = std::chrono::steady_clock::now();
   RenderSettings s;

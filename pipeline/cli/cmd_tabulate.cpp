@@ -29,7 +29,6 @@ void run(const TabulateOptions& o, const GlobalOptions& g) {
   check_caps(estimate_table(res), ResourceCaps::from_environment(), {"<command line>", 0, 0}, "--resolution");
   // The table file and the cache stay within the results root (io/path_rules.h).
   if (!o.out.empty()) contained_path(g.results_dir, o.out, {"<command line>", 0, 0}, "--out");
-  if (!o.no_cache) contained_path(g.results_dir, g.cache_dir(), {"<command line>", 0, 0}, "--results");
   const LoadedMaterial lm = resolve_material(o.material, g.catalog_dir);
   for (const std::string& w : lm.warnings) std::cerr << "nefbm: " << w << "\n";
   const Material& m = lm.material;

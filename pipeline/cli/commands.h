@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "io/path_rules.h"
 #include "model/material.h"
 #include "tables/resolution.h"
 
@@ -16,7 +17,14 @@ namespace nefbm::cli {
 struct GlobalOptions {
   std::string catalog_dir;
   std::string results_dir = "results";  // caches live in <results>/cache
-  std::string cache_dir() const { return results_dir + "/cache"; }
+  // <results>/cache, for every command that reads or writes the cache: refused
+  // (InputError: exit status 2, naming both resolved paths) when `..` or a
+  // link named cache leads it out of the results root (io/path_rules.h).
+  std::string cache_dir() const {
+    const std::string dir = results_dir + "/cache";
+    contained_path(results_dir, dir, {"<command line>", 0, 0}, "--results");
+    return dir;
+  }
 };
 
 // --resolution MxNxR, refused with exit status 2 when malformed.

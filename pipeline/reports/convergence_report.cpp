@@ -158,7 +158,6 @@ ImageReference rendered_reference(const ReportContext& ctx, const SceneInput& in
     TileResult t;
     t.rect = whole[0];
     t.pixels = px;
-    std::filesystem::create_directories(ctx.cache_dir + "/reference");
     write_tiles(path, {t});
   }
   ImageReference r;

@@ -7,8 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include "io/atomic_file.h"
-
 namespace nefbm {
 
 namespace {
@@ -44,31 +42,6 @@ TEST(CheckedFile, RoundTripsAndRejectsEveryCorruption) {
   EXPECT_EQ(read_checked_file(path, "TABLE", 3).problem, "truncated header");
   overwrite_byte(path, 0, 'Z');
   EXPECT_FALSE(read_checked_file(path, "TABLE", 3).payload.has_value());
-  std::filesystem::remove_all(dir);
-}
-
-TEST(AtomicFile, LeavesNoTemporaryAndReportsFailures) {
-  const std::string dir = temp_dir();
-  write_file_atomically(dir + "/sub/f.txt", "hello");
-  std::ifstream in(dir + "/sub/f.txt");
-  std::string s;
-  in >> s;
-  EXPECT_EQ(s, "hello");
-  int files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir + "/sub")) (void)e, ++files;
-  EXPECT_EQ(files, 1);
-  // A folder that cannot be written: a clear error naming the path, nothing left behind.
-  if (::geteuid() != 0) {
-    std::filesystem::permissions(dir + "/sub", std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
-    EXPECT_THROW(write_file_atomically(dir + "/sub/g.txt", "x"), std::runtime_error);
-    std::filesystem::permissions(dir + "/sub", std::filesystem::perms::owner_all);
-  }
-  try {
-    write_file_atomically("/proc/nefbm-cannot/f.txt", "x");
-    ADD_FAILURE();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/proc/nefbm-cannot/f.txt"), std::string::npos);
-  }
   std::filesystem::remove_all(dir);
 }
 

@@ -380,6 +380,7 @@ TEST_F(Faults, AFullResultsFolderStopsTheRunWithItsReasonAndDamagesNothing) {
     expect_write_failure(r, root, std::strerror(ENOSPC));
     inspect(root, ref.files);
     expect_files(final_files(root, true), before, false, "the earlier run");
+    EXPECT_EQ(fs::read_symlink(root + "/faults/latest"), "earlier") << "a failed run moved latest";
     std::cout << "[ fault    ] disk full, room for " << share << " of the run: exit " << r.status << ", "
               << first_line_with(r.err, std::strerror(ENOSPC)) << "\n";
   }
@@ -388,6 +389,36 @@ TEST_F(Faults, AFullResultsFolderStopsTheRunWithItsReasonAndDamagesNothing) {
   ASSERT_EQ(rerun.status, 0) << rerun.err;
   expect_files(final_files(root, false), ref.files, false, "the rerun with room");
   expect_files(final_files(root, true), before, false, "the earlier run");
+}
+
+// A full disk can also refuse a folder: its inodes used up (ENOSPC too). With
+// room for the run folder and run.json only, the first thing the report-only
+// job creates is its report's cache folder: a write failure like any other,
+// which stops the run and names the folder, no internal error; latest stays.
+TEST_F(Faults, NoRoomForTheReportsFolderStopsTheRun) {
+  const std::string root = path("no-inodes");
+  fs::create_directories(root);
+  Mount tmpfs("tmpfs", root, "tmpfs", 0, "size=64m");
+  if (!tmpfs.ok) GTEST_SKIP() << "cannot mount a tmpfs here (" << tmpfs.error << ")";
+  ASSERT_EQ(test::run_child(args(root, "earlier", earlier_job_), kTimeout).status, 0);  // the 0221 tables
+  const std::string job = write("report-only.yaml", "job: faults\nseed: 5\nmaterials:\n  - id: \"0221\"\n"
+                                                    "    resolution: 24x24x48\nscenes: []\nreports: [energy]\n");
+  const Files before = final_files(root, true);
+  struct statvfs s {};
+  ASSERT_EQ(::statvfs(root.c_str(), &s), 0);
+  const std::string inodes = "nr_inodes=" + std::to_string(s.f_files - s.f_ffree + 2);
+  ASSERT_EQ(::mount("tmpfs", root.c_str(), "tmpfs", MS_REMOUNT, inodes.c_str()), 0) << std::strerror(errno);
+  const test::ChildRun r = test::run_child(args(root, "r", job), kTimeout);
+  expect_write_failure(r, root, std::strerror(ENOSPC));
+  const std::string failed = first_line_with(r.err, "report energy: failed");
+  EXPECT_NE(failed.find("cannot create the folder of " + root + "/cache/report/"), std::string::npos) << r.err;
+  expect_files(final_files(root, true), before, false, "the earlier run");
+  EXPECT_EQ(fs::read_symlink(root + "/faults/latest"), "earlier");
+  ASSERT_EQ(::mount("tmpfs", root.c_str(), "tmpfs", MS_REMOUNT, "nr_inodes=100000"), 0) << std::strerror(errno);
+  const test::ChildRun rerun = test::run_child(args(root, "r", job), kTimeout);
+  ASSERT_EQ(rerun.status, 0) << rerun.err;
+  EXPECT_TRUE(fs::exists(root + "/faults/r/reports/energy/energy.json"));
+  EXPECT_EQ(fs::read_symlink(root + "/faults/latest"), "r");
 }
 
 TEST_F(Faults, AFileSizeLimitStopsTheRunWithItsReasonAndDamagesNothing) {

@@ -305,24 +305,4 @@ TEST(Submit, TwoRunsWritingOneReportAtOnceBothSucceed) {
   }
 }
 
-// A temporary whose writer's pid is not running here may be another machine's
-// write in progress: shards leave it, the merge (on its own machine, after
-// every shard) sweeps it.
-TEST(Submit, ShardsLeaveTemporariesOfOtherMachinesToTheMerge) {
-  SubmitDir d;
-  const std::string job = small_job(d);
-  const std::string results = d.path + "/res";
-  const pid_t gone = ::fork();  // a pid no process here has
-  if (gone == 0) ::_exit(0);
-  ::waitpid(gone, nullptr, 0);
-  const std::string tmp = results + "/cache/tile/0123.tile.tmp." + std::to_string(gone) + ".0";
-  fs::create_directories(results + "/cache/tile");
-  test::write_bytes(tmp, "half a tile");
-  for (int i = 0; i < 2; ++i)
-    ASSERT_EQ(run_nefbm("--results " + results + " run " + job + " --run-id s --shard " + std::to_string(i) + "/2").status, 0);
-  EXPECT_TRUE(fs::exists(tmp));
-  ASSERT_EQ(run_nefbm("merge " + results + "/small/s").status, 0);
-  EXPECT_FALSE(fs::exists(tmp));
-}
-
 }  // namespace nefbm
