@@ -8,9 +8,10 @@ namespace nefbm {
 bool PixelStats::add(const Rgb& l) {
   if (!std::isfinite(l[0]) || !std::isfinite(l[1]) || !std::isfinite(l[2])) return false;
   ++count;
+  const double w = 1.0 / count;  // one division for the three channels
   for (int c = 0; c < 3; ++c) {
     const double d = l[c] - mean[c];
-    mean[c] += d / count;
+    mean[c] += d * w;
     m2[c] += d * (l[c] - mean[c]);
   }
   max_luminance = std::max(max_luminance, luminance(l));

@@ -57,7 +57,7 @@ SurfaceSample TabulatedMaterial::sample(const Vec3& wo, const std::array<double,
   if (!has_sampler_ || !(wo.z > 0.0)) return s;
   const int c = std::min(2, static_cast<int>(u[0] * 3.0));
   const double u0 = u[0] * 3.0 - c;
-  const DirectionSample d = split_[c]->sample(wo, {u0, u[1], u[2], u[3]});
+  const SampledDirection d = split_[c]->sample_direction(wo, {u0, u[1], u[2], u[3]});
   if (!d.valid) return s;
   s.wi = d.wi;
   double pdf = d.pdf;

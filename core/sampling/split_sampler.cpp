@@ -43,25 +43,29 @@ double SplitSampler::pdf(const Vec3& wr, const Vec3& wi) const {
   return pd * cosine_pdf(wi) + (1.0 - pd) * specular_->pdf(rc, wi);
 }
 
-DirectionSample SplitSampler::sample(const Vec3& wr, const std::array<double, 4>& u) const {
-  DirectionSample s;
+SampledDirection SplitSampler::sample_direction(const Vec3& wr, const std::array<double, 4>& u) const {
+  SampledDirection s;
   if (!(wr.z > 0.0)) return s;
   const TableSampler::Receiver rc = specular_->receiver(wr);
   const double pd = diffuse_probability(rc.mix);
   if (u[0] < pd) {
     s.wi = sample_cosine(u[1], u[2]);
     if (!(s.wi.z > 0.0)) return s;
-    s.value = eval(wr, s.wi);
     s.pdf = pd * cosine_pdf(s.wi) + (1.0 - pd) * specular_->pdf(rc, s.wi);
   } else {
     const double ur = (u[0] - pd) / (1.0 - pd);
-    const DirectionSample spec = specular_->sample(rc, {ur, u[1], u[2], u[3]});
+    const SampledDirection spec = specular_->sample_direction(rc, {ur, u[1], u[2], u[3]});
     if (!spec.valid) return s;
     s = spec;
     s.pdf = pd * cosine_pdf(s.wi) + (1.0 - pd) * spec.pdf;
   }
   s.valid = s.pdf > 0.0;
   return s;
+}
+
+DirectionSample SplitSampler::sample(const Vec3& wr, const std::array<double, 4>& u) const {
+  const SampledDirection d = sample_direction(wr, u);
+  return {d.wi, d.valid ? eval(wr, d.wi) : 0.0, d.pdf, d.valid};
 }
 
 }  // namespace nefbm

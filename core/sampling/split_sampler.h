@@ -18,7 +18,9 @@ class SplitSampler {
   explicit SplitSampler(const TableSampler& specular) : specular_(&specular) {}
 
   // u[0] picks diffuse or residual (and is remapped for the residual's row
-  // choice); u[1..3] drive the chosen strategy.
+  // choice); u[1..3] drive the chosen strategy. The direction and the mixture pdf.
+  SampledDirection sample_direction(const Vec3& wr, const std::array<double, 4>& u) const;
+  // The same with the table's BRDF there (eval's value).
   DirectionSample sample(const Vec3& wr, const std::array<double, 4>& u) const;
   double pdf(const Vec3& wr, const Vec3& wi) const;
   double eval(const Vec3& wr, const Vec3& wi) const;

@@ -27,6 +27,15 @@ struct SamplerCheckError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A sampled direction and its density: what a path needs to continue and
+// weigh it (the BRDF value it gets from eval, with every channel's).
+struct SampledDirection {
+  Vec3 wi;
+  double pdf = 0.0;   // density of what was actually done, 1/sr
+  TableCoords at{};   // where (wr, wi) falls on the table's grid
+  bool valid = false;
+};
+
 struct DirectionSample {
   Vec3 wi;
   double value = 0.0;  // the table's BRDF at (wr, wi), 1/sr
@@ -65,19 +74,24 @@ class TableSampler {
 
   // Stochastic linear interpolation between the two nearest theta_r rows (u[0],
   // which also picks the sign of dphi), an alias pick of a cell (u[1]), a
-  // position inside it uniform in projected solid angle (u[2], u[3]).
-  // Returns the table's BRDF and the mixture pdf over both rows.
+  // position inside it uniform in projected solid angle (u[2], u[3]): the
+  // direction and the mixture pdf over both rows.
+  SampledDirection sample_direction(const Receiver& r, const std::array<double, 4>& u) const {
+    return sample_direction_with(r, u, [this](int row, double u1) { return rows_[row].pick(u1); });
+  }
+  // The same with the table's BRDF at the sampled direction.
   DirectionSample sample(const Receiver& r, const std::array<double, 4>& u) const {
-    return sample_with(r, u, [this](int row, double u1) { return rows_[row].pick(u1); });
+    const SampledDirection d = sample_direction(r, u);
+    return {d.wi, d.valid ? table_->lookup(d.at) : 0.0, d.pdf, d.valid};
   }
   DirectionSample sample(const Vec3& wr, const std::array<double, 4>& u) const {
     return sample(receiver(wr), u);
   }
-  // sample() with another way of picking a cell of a row by its PMF:
-  // pick(row, u1) -> cell index. Benchmarks compare the alias maps with a CDF
-  // search through it; everything else is sample()'s own code.
+  // sample_direction() with another way of picking a cell of a row by its
+  // PMF: pick(row, u1) -> cell index. Benchmarks compare the alias maps with a
+  // CDF search through it; everything else is sample_direction()'s own code.
   template <class Pick>
-  DirectionSample sample_with(const Receiver& r, const std::array<double, 4>& u, Pick pick) const;
+  SampledDirection sample_direction_with(const Receiver& r, const std::array<double, 4>& u, Pick pick) const;
 
   // The density sample() has at wi given wr (1/sr).
   double pdf(const Receiver& r, const Vec3& wi) const;
@@ -124,8 +138,8 @@ class TableSampler {
 };
 
 template <class Pick>
-DirectionSample TableSampler::sample_with(const Receiver& rc, const std::array<double, 4>& u, Pick pick) const {
-  DirectionSample s;
+SampledDirection TableSampler::sample_direction_with(const Receiver& rc, const std::array<double, 4>& u, Pick pick) const {
+  SampledDirection s;
   const RowMix& mix = rc.mix;
   if (!rc.valid || mix.w0 + mix.w1 <= 0.0) return s;
   // Row, then the sign of dphi from the rest of u[0], without dividing.
@@ -153,7 +167,7 @@ DirectionSample TableSampler::sample_with(const Receiver& rc, const std::array<d
   // phi_i = phi_r - sign * dphi.
   s.wi = {sin_t * (rc.cos_phi * cd + rc.sin_phi * sd), sin_t * (rc.sin_phi * cd - rc.cos_phi * sd), cos_t};
   s.pdf = cos_t * col.inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell) + mix.w1 * rows_[mix.i1].pmf(cell));
-  s.value = table_->lookup({mix.row, j + offset * theta_cells_per_rad_ - 0.5, k + u[3] - 0.5});
+  s.at = {mix.row, j + offset * theta_cells_per_rad_ - 0.5, k + u[3] - 0.5};
   s.valid = s.pdf > 0.0;
   return s;
 }

@@ -88,10 +88,12 @@ void BM_BuildTablesOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildTablesOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// A sampled direction with everything sample() does (row interpolation,
-// cell pick, position in the cell, direction, BRDF value, mixture pdf), the
-// cell picked by the alias maps or, side by side, by binary search over the
-// same PMF's CDF: the only difference between the two.
+// A sampled direction with everything sample_direction() does (row
+// interpolation, cell pick, position in the cell, direction, mixture pdf),
+// the cell picked by the alias maps or, side by side, by binary search over
+// the same PMF's CDF: the only difference between the two. "Valued" adds the
+// table's BRDF at the direction, as sample() does (the renderer takes the
+// value from eval instead, with all three channels).
 struct AliasPick {
   const Fixture* f;
   uint32_t operator()(int row, double u) const { return f->sampler.rows()[row].pick(u); }
@@ -105,27 +107,32 @@ struct CdfPick {
   }
 };
 
+template <class Pick, bool kValued>
+DirectionSample sample_one(const Fixture& f, const TableSampler::Receiver& rc, Rng& rng, const Pick& pick) {
+  const SampledDirection d = f.sampler.sample_direction_with(rc, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()}, pick);
+  double value = 0.0;
+  if constexpr (kValued) value = d.valid ? f.table.lookup(d.at) : 0.0;
+  return {d.wi, value, d.pdf, d.valid};
+}
+
 // wr at 1024 random directions: receiver preparation included, rows mostly
 // out of cache (the worst case; a render's neighbouring pixels share rows).
-template <class Pick>
+template <class Pick, bool kValued>
 void BM_Sample(benchmark::State& state) {
   const Fixture& f = fixture();
   const std::vector<Vec3> wr = receivers();
   const Pick pick{&f};
   Rng rng(1);
   size_t i = 0;
-  for (auto _ : state) {
-    const TableSampler::Receiver rc = f.sampler.receiver(wr[i++ & 1023]);
-    benchmark::DoNotOptimize(f.sampler.sample_with(rc, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()}, pick));
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(sample_one<Pick, kValued>(f, f.sampler.receiver(wr[i++ & 1023]), rng, pick));
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_Sample<AliasPick>)->Name("BM_SampleAlias");
-BENCHMARK(BM_Sample<CdfPick>)->Name("BM_SampleCdf");
+BENCHMARK(BM_Sample<AliasPick, false>)->Name("BM_SampleAlias");
+BENCHMARK(BM_Sample<CdfPick, false>)->Name("BM_SampleCdf");
 
 // Receivers prepared once each (a path vertex prepares its receiver once for
 // its sample, pdf and eval): the cost of one more sampled direction.
-template <class Pick>
+template <class Pick, bool kValued>
 void BM_SamplePrepared(benchmark::State& state) {
   const Fixture& f = fixture();
   std::vector<TableSampler::Receiver> rc;
@@ -133,27 +140,29 @@ void BM_SamplePrepared(benchmark::State& state) {
   const Pick pick{&f};
   Rng rng(1);
   size_t i = 0;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(f.sampler.sample_with(rc[i++ & 1023], {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()}, pick));
+  for (auto _ : state) benchmark::DoNotOptimize(sample_one<Pick, kValued>(f, rc[i++ & 1023], rng, pick));
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SamplePrepared<AliasPick>)->Name("BM_SamplePreparedAlias");
-BENCHMARK(BM_SamplePrepared<CdfPick>)->Name("BM_SamplePreparedCdf");
+BENCHMARK(BM_SamplePrepared<AliasPick, false>)->Name("BM_SamplePreparedAlias");
+BENCHMARK(BM_SamplePrepared<CdfPick, false>)->Name("BM_SamplePreparedCdf");
+BENCHMARK(BM_SamplePrepared<AliasPick, true>)->Name("BM_SamplePreparedAliasValued");
+BENCHMARK(BM_SamplePrepared<CdfPick, true>)->Name("BM_SamplePreparedCdfValued");
 
 // One receiver, prepared once: its two rows stay in cache, so this is the
 // arithmetic alone.
-template <class Pick>
+template <class Pick, bool kValued>
 void BM_SampleOneReceiver(benchmark::State& state) {
   const Fixture& f = fixture();
   const TableSampler::Receiver rc = f.sampler.receiver(direction(Degrees(37.0), Degrees(20.0)));
   const Pick pick{&f};
   Rng rng(1);
-  for (auto _ : state)
-    benchmark::DoNotOptimize(f.sampler.sample_with(rc, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()}, pick));
+  for (auto _ : state) benchmark::DoNotOptimize(sample_one<Pick, kValued>(f, rc, rng, pick));
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SampleOneReceiver<AliasPick>)->Name("BM_SampleOneReceiverAlias");
-BENCHMARK(BM_SampleOneReceiver<CdfPick>)->Name("BM_SampleOneReceiverCdf");
+BENCHMARK(BM_SampleOneReceiver<AliasPick, false>)->Name("BM_SampleOneReceiverAlias");
+BENCHMARK(BM_SampleOneReceiver<CdfPick, false>)->Name("BM_SampleOneReceiverCdf");
+BENCHMARK(BM_SampleOneReceiver<AliasPick, true>)->Name("BM_SampleOneReceiverAliasValued");
+BENCHMARK(BM_SampleOneReceiver<CdfPick, true>)->Name("BM_SampleOneReceiverCdfValued");
 
 // Preparing a receiver alone (its theta_r row coordinate and azimuth).
 void BM_Receiver(benchmark::State& state) {
