@@ -152,6 +152,32 @@ TEST(TableSampler, SampleReportsTheTablesValue) {
   }
 }
 
+// sample() reports the density pdf() gives its direction (the same cell,
+// found from the direction alone) and the lookup's value there, for grids
+// whose cells are inside and outside the small-angle series' ranges.
+TEST(TableSampler, SampleAgreesWithPdfAndLookupOnEveryGrid) {
+  const Material m = test::one_reference(FirstSurface::cauchy(0.05, 0.2));
+  for (const Resolution res : {Resolution{6, 6, 12}, Resolution{12, 12, 24}, Resolution{16, 16, 32}, Resolution{40, 40, 80}}) {
+    const BrdfTable t = test::tabulate(m, res);
+    const TableSampler s(t);
+    Rng rng(8);
+    int checked = 0;
+    for (double theta_r : {0.0, 23.0, 61.0, 88.0}) {
+      const Vec3 wr = direction(Degrees(theta_r), Degrees(200.0));
+      const TableSampler::Receiver rc = s.receiver(wr);
+      for (int i = 0; i < 5000; ++i) {
+        const DirectionSample d = s.sample(rc, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
+        ASSERT_TRUE(d.valid) << res.str();
+        ASSERT_NEAR(length(d.wi), 1.0, 1e-14);
+        ASSERT_NEAR(d.pdf, s.pdf(rc, d.wi), 1e-12 * d.pdf) << res.str() << " theta_r " << theta_r << " sample " << i;
+        ASSERT_NEAR(d.value, t.lookup(BrdfTable::coords(wr, d.wi, res)), 1e-12 * d.value) << res.str();
+        ++checked;
+      }
+    }
+    EXPECT_EQ(checked, 20000);
+  }
+}
+
 TEST(TableSampler, EmptyRowsAreFlaggedAndSkipped) {
   // A pure Lambertian table has no residual: every row is empty, nothing is sampled.
   const Material lambert = test::material({test::reference(FirstSurface::table({{0, 0.0}}), 1.5, 0, 0.1, 0.0)});
