@@ -59,12 +59,20 @@ inline double polar_angle(double s, double c) {
     }
     return a;
   }();
+  // The anchor index, clamped to the table (not a number: the last) by
+  // comparisons, not fmin, which is a library call on baseline x86-64.
+  auto anchor = [](double x) -> const Anchor& {
+    double t = x * kAnchors;
+    if (!(t < kAnchors)) t = kAnchors;
+    if (t < 0.0) t = 0.0;
+    return below45[static_cast<int>(t)];
+  };
   if (s <= c) {
-    const Anchor& a = below45[static_cast<int>(std::fmin(s * kAnchors, kAnchors))];
+    const Anchor& a = anchor(s);
     return a.angle + small_asin(s * a.cos - c * a.sin);
   }
   // Mirrored about 45 deg: theta = pi/2 - (the angle whose sine is c).
-  const Anchor& a = below45[static_cast<int>(std::fmin(c * kAnchors, kAnchors))];
+  const Anchor& a = anchor(c);
   return kPi / 2 - (a.angle + small_asin(c * a.cos - s * a.sin));
 }
 
@@ -87,8 +95,13 @@ inline SinCos quarter_sincos(double x) {
     for (int k = -4; k <= 4; ++k) a[k + 4] = {std::sin(k * kPi / 16), std::cos(k * kPi / 16)};
     return a;
   }();
-  const double k = std::nearbyint(std::fmin(4.0, std::fmax(-4.0, x * (16 / kPi))));
-  const SinCos a = anchors[static_cast<int>(k) + 4];
+  // The nearest anchor, by comparisons and a truncation: fmin, fmax and
+  // nearbyint are library calls on baseline x86-64. Not a number: anchor -4.
+  double t = x * (16 / kPi);
+  if (!(t >= -4.0)) t = -4.0;
+  if (t > 4.0) t = 4.0;
+  const int k = static_cast<int>(t + (t >= 0.0 ? 0.5 : -0.5));
+  const SinCos a = anchors[k + 4];
   const double rest = x - k * (kPi / 16);
   SinCos r = small_sincos(std::fabs(rest));
   r.sin = std::copysign(r.sin, rest);

@@ -147,12 +147,14 @@ struct PathTracer {
       }
       const Vec3 wi_world = frame.to_world(wi);
       if (!(dot(wi_world, h.ng) > 0.0)) break;  // below the geometric surface: absorbed
-      for (int c = 0; c < 3; ++c) beta[c] *= f[c] * wi.z / pdf;
+      const double cos_over_pdf = wi.z / pdf;  // one division for the three channels
+      for (int c = 0; c < 3; ++c) beta[c] *= f[c] * cos_over_pdf;
       energy.sent += luminance(beta);
       if (depth >= s.roulette_depth) {
         const double q = std::min(0.95, std::max({beta[0], beta[1], beta[2]}));
         if (rng.uniform() >= q) break;
-        for (double& b : beta) b /= q;
+        const double inv_q = 1.0 / q;
+        for (double& b : beta) b *= inv_q;
       }
       if (!(beta[0] > 0.0 || beta[1] > 0.0 || beta[2] > 0.0)) break;
       ++counters.extension_rays;

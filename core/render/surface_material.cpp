@@ -8,7 +8,7 @@ namespace nefbm {
 
 Rgb LambertMaterial::eval(const Vec3& wo, const Vec3& wi, const Rgb& t) const {
   if (!(wo.z > 0.0) || !(wi.z > 0.0)) return {0, 0, 0};
-  return {albedo_[0] * t[0] / kPi, albedo_[1] * t[1] / kPi, albedo_[2] * t[2] / kPi};
+  return {brdf_[0] * t[0], brdf_[1] * t[1], brdf_[2] * t[2]};
 }
 
 double LambertMaterial::pdf(const Vec3& wo, const Vec3& wi) const { return wo.z > 0.0 ? cosine_pdf(wi) : 0.0; }

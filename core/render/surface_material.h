@@ -38,7 +38,8 @@ class SurfaceMaterial {
 
 class LambertMaterial final : public SurfaceMaterial {
  public:
-  explicit LambertMaterial(const Rgb& albedo) : albedo_(albedo) {}
+  explicit LambertMaterial(const Rgb& albedo)
+      : albedo_(albedo), brdf_{albedo[0] / kPi, albedo[1] / kPi, albedo[2] / kPi} {}
   Rgb eval(const Vec3& wo, const Vec3& wi, const Rgb& texture) const override;
   double pdf(const Vec3& wo, const Vec3& wi) const override;
   SurfaceSample sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& texture) const override;
@@ -47,6 +48,7 @@ class LambertMaterial final : public SurfaceMaterial {
 
  private:
   Rgb albedo_;
+  Rgb brdf_;  // albedo / pi, 1/sr: eval multiplies, it does not divide
 };
 
 // A tabulated NEF material: one table per RGB channel (resolutions may

@@ -11,7 +11,7 @@ namespace nefbm {
 
 // Cosine-weighted hemisphere sampling (concentric disk): pdf = cos theta / pi.
 Vec3 sample_cosine(double u0, double u1);
-inline double cosine_pdf(const Vec3& wi) { return wi.z > 0.0 ? wi.z / kPi : 0.0; }
+inline double cosine_pdf(const Vec3& wi) { return wi.z > 0.0 ? wi.z * (1.0 / kPi) : 0.0; }
 
 class SplitSampler {
  public:
