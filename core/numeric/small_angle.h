@@ -1,8 +1,8 @@
 #pragma once
 // sin, cos and asin of small angles by their Taylor series, for the sampler's
 // hot path: inside one table cell an angle is at most pi/16 rad, where a few
-// terms are as exact as the library (below 1 ulp plus rounding) at a fraction
-// of its cost. Estrin's scheme evaluates each series in powers of x^2 so the
+// terms are as exact as the library (within 2 ulp of it, tested) without a
+// library call. Estrin's scheme evaluates each series in powers of x^2 so the
 // terms are computed side by side rather than in one long Horner chain.
 
 #include <array>
@@ -43,8 +43,8 @@ inline double small_asin(double x) {
 // The polar angle atan2(s, c) of a unit direction in the upper hemisphere,
 // s = sin theta >= 0, c = cos theta >= 0, rad: the nearest of 33 anchor
 // angles below 45 deg (from s) or above (from c), then small_asin of the sine
-// of the rest, which stays below 0.05 rad. As exact as atan2 for unit (s, c);
-// for |(s, c)| = 1 + e the error grows by e times the rest. Not a number in,
+// of the rest, which stays below 0.05 rad. Within 4.5e-16 rad of atan2 for
+// unit (s, c) (tested); for |(s, c)| = 1 + e the error grows by e times the rest. Not a number in,
 // not a number out (as atan2).
 inline double polar_angle(double s, double c) {
   struct Anchor {
@@ -76,19 +76,21 @@ inline double polar_angle(double s, double c) {
   return kPi / 2 - (a.angle + small_asin(c * a.cos - s * a.sin));
 }
 
-// The polar angle of any direction w with w.z >= 0 (rad): polar_angle of
-// its normalized sine and cosine; the normalization is skipped when |w| is 1
+// The polar angle of any direction w with w.z >= 0 (rad), given
+// sxy = sqrt(w.x^2 + w.y^2) where the caller has it already: polar_angle of
+// the normalized sine and cosine; the normalization is skipped when |w| is 1
 // to rounding, as it is for the renderer's directions.
-inline double polar_angle(const Vec3& w) {
-  const double s2 = w.x * w.x + w.y * w.y, n2 = s2 + w.z * w.z;
-  if (std::fabs(n2 - 1.0) <= 1e-14) return polar_angle(std::sqrt(s2), w.z);
+inline double polar_angle(const Vec3& w, double sxy) {
+  const double n2 = sxy * sxy + w.z * w.z;
+  if (std::fabs(n2 - 1.0) <= 1e-14) return polar_angle(sxy, w.z);
   const double inv = 1.0 / std::sqrt(n2);
-  return polar_angle(std::sqrt(s2) * inv, w.z * inv);
+  return polar_angle(sxy * inv, w.z * inv);
 }
+inline double polar_angle(const Vec3& w) { return polar_angle(w, std::sqrt(w.x * w.x + w.y * w.y)); }
 
 // sin and cos of |x| <= pi/4 (rad): the nearest multiple of pi/16 from a
-// table, rotated by small_sincos of the rest (|rest| <= pi/32). Within 2 ulp
-// of the library's, at a third of its cost: the cosine sampler's azimuths.
+// table, rotated by small_sincos of the rest (|rest| <= pi/32). Within
+// 3.4e-16 of the library's (tested): the cosine sampler's azimuths.
 inline SinCos quarter_sincos(double x) {
   static const std::array<SinCos, 9> anchors = [] {  // k pi/16, k = -4..4
     std::array<SinCos, 9> a{};

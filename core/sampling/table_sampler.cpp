@@ -92,7 +92,7 @@ TableSampler::Receiver TableSampler::receiver(const Vec3& wr) const {
   }
   const int m = table_->resolution().m;
   RowMix& mix = rc.mix;
-  mix.row = polar_angle(wr) * (m / (kPi / 2)) - 0.5;
+  mix.row = polar_angle(wr, sr) * (m / (kPi / 2)) - 0.5;
   if (!(mix.row > 0.0)) {
     mix.i0 = mix.i1 = 0;
     mix.w0 = 1.0, mix.w1 = 0.0;

@@ -8,11 +8,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
-
-#include <cmath>
 
 #include "numeric/interval_index.h"
 #include "numeric/small_angle.h"
@@ -131,7 +130,7 @@ class TableSampler {
   std::vector<double> proj_area_;             // A_cell for one sign of dphi, per theta_i cell
   double d_theta_rad_, theta_cells_per_rad_, d_phi_rad_;
   // cell / r as (cell * r_reciprocal_) >> kReciprocalShift, without a
-  // division: exact while cell * r < 2^40, which the table caps ensure.
+  // division: exact while n * r * r < 2^40, which init_geometry() checks.
   static constexpr int kReciprocalShift = 40;
   uint64_t r_reciprocal_;
   bool small_theta_cells_, small_phi_cells_;  // within small_angle.h's ranges

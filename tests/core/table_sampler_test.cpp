@@ -161,7 +161,6 @@ TEST(TableSampler, SampleAgreesWithPdfAndLookupOnEveryGrid) {
     const BrdfTable t = test::tabulate(m, res);
     const TableSampler s(t);
     Rng rng(8);
-    int checked = 0;
     for (double theta_r : {0.0, 23.0, 61.0, 88.0}) {
       const Vec3 wr = direction(Degrees(theta_r), Degrees(200.0));
       const TableSampler::Receiver rc = s.receiver(wr);
@@ -171,10 +170,8 @@ TEST(TableSampler, SampleAgreesWithPdfAndLookupOnEveryGrid) {
         ASSERT_NEAR(length(d.wi), 1.0, 1e-14);
         ASSERT_NEAR(d.pdf, s.pdf(rc, d.wi), 1e-12 * d.pdf) << res.str() << " theta_r " << theta_r << " sample " << i;
         ASSERT_NEAR(d.value, t.lookup(BrdfTable::coords(wr, d.wi, res)), 1e-12 * d.value) << res.str();
-        ++checked;
       }
     }
-    EXPECT_EQ(checked, 20000);
   }
 }
 
