@@ -88,25 +88,28 @@ inline double polar_angle(const Vec3& w, double sxy) {
 }
 inline double polar_angle(const Vec3& w) { return polar_angle(w, std::sqrt(w.x * w.x + w.y * w.y)); }
 
-// sin and cos of |x| <= pi/4 (rad): the nearest multiple of pi/16 from a
-// table, rotated by small_sincos of the rest (|rest| <= pi/32). Within
-// 3.4e-16 of the library's (tested): the cosine sampler's azimuths.
-inline SinCos quarter_sincos(double x) {
-  static const std::array<SinCos, 9> anchors = [] {  // k pi/16, k = -4..4
-    std::array<SinCos, 9> a{};
-    for (int k = -4; k <= 4; ++k) a[k + 4] = {std::sin(k * kPi / 16), std::cos(k * kPi / 16)};
+// sin and cos of the angle 2 pi u (rad) for a uniform number 0 <= u < 1: the
+// nearest multiple of 2 pi / 64 below it from a table, rotated by small_sincos
+// of the rest (< pi/32). No branch and no library call: the samplers' azimuths.
+// Within 2.1e-16 of the exact sin and cos of 2 pi u (tested); the library's
+// sin(2 * kPi * u) is off by up to 6.9e-16, from rounding its argument. u outside
+// [0, 1), or not a number, gives the angle 0.
+inline SinCos turn_sincos(double u) {
+  constexpr int kAnchors = 64;
+  static const std::array<SinCos, kAnchors> anchors = [] {  // 2 pi k / 64, rounded once
+    // In long double: 2 * kPi * k / 64 in double is off by up to 4.4e-16 rad.
+    const long double two_pi = 6.283185307179586476925286766559005768L;
+    std::array<SinCos, kAnchors> a{};
+    for (int k = 0; k < kAnchors; ++k)
+      a[k] = {static_cast<double>(std::sin(two_pi * k / kAnchors)), static_cast<double>(std::cos(two_pi * k / kAnchors))};
     return a;
   }();
-  // The nearest anchor, by comparisons and a truncation: fmin, fmax and
-  // nearbyint are library calls on baseline x86-64. Not a number: anchor -4.
-  double t = x * (16 / kPi);
-  if (!(t >= -4.0)) t = -4.0;
-  if (t > 4.0) t = 4.0;
-  const int k = static_cast<int>(t + (t >= 0.0 ? 0.5 : -0.5));
-  const SinCos a = anchors[k + 4];
-  const double rest = x - k * (kPi / 16);
-  SinCos r = small_sincos(std::fabs(rest));
-  r.sin = std::copysign(r.sin, rest);
+  // t = 64 u and its fractional part are exact.
+  double t = u * kAnchors;
+  if (!(t >= 0.0 && t < kAnchors)) t = 0.0;
+  const int k = static_cast<int>(t);
+  const SinCos a = anchors[k];
+  const SinCos r = small_sincos((t - k) * (2 * kPi / kAnchors));
   return {a.sin * r.cos + a.cos * r.sin, a.cos * r.cos - a.sin * r.sin};
 }
 

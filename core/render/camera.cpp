@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "util/angle.h"
+#include "numeric/small_angle.h"
 
 namespace nefbm {
 
@@ -28,8 +28,9 @@ CameraRay Camera::ray(int x, int y, double jx, double jy, double u0, double u1) 
   const Vec3 d = forward_ + px * right_ + py * up_;
   if (aperture_ <= 0.0) return {origin_, normalize(d)};
   // Thin lens: the ray through the lens point that meets the pinhole ray at the focus distance.
-  const double r = aperture_ * std::sqrt(u0), phi = 2.0 * kPi * u1;
-  const Vec3 lens = origin_ + (r * std::cos(phi)) * right_ + (r * std::sin(phi)) * up_;
+  const double r = aperture_ * std::sqrt(u0);
+  const SinCos phi = turn_sincos(u1);
+  const Vec3 lens = origin_ + (r * phi.cos) * right_ + (r * phi.sin) * up_;
   const Vec3 focus_point = origin_ + focus_ * d;
   return {lens, normalize(focus_point - lens)};
 }

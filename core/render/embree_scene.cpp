@@ -101,6 +101,18 @@ std::vector<float> vertex_normals(const std::vector<Vec3>& v, const std::vector<
   return out;
 }
 
+// True when every triangle's vertex normals are its face normal to float
+// precision (within 1e-6 rad), as on a mesh whose faces share no vertices.
+bool shading_is_flat(const GeometryInfo& info) {
+  for (size_t t = 0; t < info.face_normals.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const float* n = &info.normals[3 * info.indices[3 * t + k]];
+      const Vec3 nv{n[0], n[1], n[2]}, nf = info.face_normals[t];
+      if (!(dot(nv, nf) > 0.0) || !(length(cross(nv, nf)) <= 1e-6)) return false;
+    }
+  return true;
+}
+
 }  // namespace
 
 RenderScene::RenderScene(const SceneSpec& spec, std::vector<std::shared_ptr<const SurfaceMaterial>> object_materials,
@@ -186,6 +198,20 @@ unsigned RenderScene::attach_triangles(const std::vector<Vec3>& v, const std::ve
     vb[3 * i + 2] = static_cast<float>(v[i].z);
   }
   std::copy(idx.begin(), idx.end(), ib);
+  // Unit geometric normals from the vertices Embree holds (counter-clockwise
+  // is the front, as Embree's Ng), once here rather than at every hit.
+  info.face_normals.reserve(idx.size() / 3);
+  for (size_t t = 0; t + 2 < idx.size(); t += 3) {
+    auto vertex = [&](uint32_t i) { return Vec3{vb[3 * i], vb[3 * i + 1], vb[3 * i + 2]}; };
+    const Vec3 a = vertex(idx[t]);
+    const Vec3 n = cross(vertex(idx[t + 1]) - a, vertex(idx[t + 2]) - a);
+    const double l = length(n);
+    info.face_normals.push_back(l > 0.0 ? (1.0 / l) * n : Vec3{0, 0, 1});  // Embree never hits a degenerate one
+  }
+  if (!info.normals.empty() && shading_is_flat(info)) {
+    info.normals.clear();  // every hit would interpolate its own face normal: skip that work
+    info.indices.clear();
+  }
   rtcCommitGeometry(g);
   const unsigned id = rtcAttachGeometry(scene_, g);
   rtcReleaseGeometry(g);
@@ -239,11 +265,7 @@ SurfaceHit RenderScene::intersect(const Vec3& o, const Vec3& d, double tfar) con
   h.t = rh.ray.tfar;
   h.p = o + h.t * d;
   h.info = &geometry_[rh.hit.geomID];
-  if (h.info->sphere) {
-    h.ng = normalize(h.p - h.info->center);
-  } else {
-    h.ng = normalize(Vec3{rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z});
-  }
+  h.ng = h.info->sphere ? normalize(h.p - h.info->center) : h.info->face_normals[rh.hit.primID];
   h.ns = h.ng;
   if (!h.info->normals.empty()) {
     const uint32_t* tri = &h.info->indices[3 * rh.hit.primID];
@@ -252,7 +274,8 @@ SurfaceHit RenderScene::intersect(const Vec3& o, const Vec3& d, double tfar) con
     const Vec3 ns{w * n[3 * tri[0]] + u * n[3 * tri[1]] + v * n[3 * tri[2]],
                   w * n[3 * tri[0] + 1] + u * n[3 * tri[1] + 1] + v * n[3 * tri[2] + 1],
                   w * n[3 * tri[0] + 2] + u * n[3 * tri[1] + 2] + v * n[3 * tri[2] + 2]};
-    if (length(ns) > 0) h.ns = normalize(ns);
+    const double l2 = dot(ns, ns);
+    if (l2 > 0.0) h.ns = (1.0 / std::sqrt(l2)) * ns;
   }
   // Light emitters keep their outward normal; surfaces are shaded two-sided.
   if (h.info->light < 0 && dot(h.ng, d) > 0.0) {

@@ -28,6 +28,7 @@ struct GeometryInfo {
   double texture_scale = 1.0;
   bool sphere = false;
   Vec3 center;                   // spheres
+  std::vector<Vec3> face_normals;  // triangles: unit geometric normal of each, Embree's orientation
   std::vector<float> normals;    // per-vertex shading normals (xyz), empty for flat shading
   std::vector<uint32_t> indices; // triangles, for interpolating normals
 };

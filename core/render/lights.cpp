@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "numeric/small_angle.h"
 #include "render/frame.h"
 #include "util/angle.h"
 
@@ -16,14 +17,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 Vec3 sample_cone(double cos_max, double u0, double u1) {
   const double c = 1.0 - u0 * (1.0 - cos_max);
   const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-  const double phi = 2.0 * kPi * u1;
-  return {s * std::cos(phi), s * std::sin(phi), c};
+  const SinCos phi = turn_sincos(u1);
+  return {s * phi.cos, s * phi.sin, c};
 }
 
 // Lat-long mapping: +z up; u along azimuth, v from the zenith (row 0) down.
 Vec3 latlong_direction(double u, double v) {
-  const double phi = 2.0 * kPi * u, theta = kPi * v;
-  return {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+  const SinCos phi = turn_sincos(u);
+  const double theta = kPi * v, sin_t = std::sin(theta);
+  return {sin_t * phi.cos, sin_t * phi.sin, std::cos(theta)};
 }
 }  // namespace
 
@@ -106,10 +108,11 @@ LightSample Light::sample(const Vec3& p, double u0, double u1) const {
     case Kind::point: {
       const PointLight& pl = std::get<PointLight>(spec_);
       const Vec3 d = pl.position - p;
-      s.distance = length(d);
-      if (!(s.distance > 0.0)) return s;
-      s.wi = (1.0 / s.distance) * d;
-      const double inv_d2 = 1.0 / (s.distance * s.distance);
+      const double d2 = dot(d, d);
+      if (!(d2 > 0.0)) return s;
+      s.distance = std::sqrt(d2);
+      const double inv_d2 = 1.0 / d2;
+      s.wi = (s.distance * inv_d2) * d;  // one division: d / |d| = d |d| / |d|^2
       s.radiance = {pl.intensity[0] * inv_d2, pl.intensity[1] * inv_d2, pl.intensity[2] * inv_d2};
       s.pdf = 1.0;
       s.delta = true;
@@ -121,8 +124,9 @@ LightSample Light::sample(const Vec3& p, double u0, double u1) const {
         const int x = static_cast<int>(pk.index) % map_->width, y = static_cast<int>(pk.index) / map_->width;
         s.wi = latlong_direction((x + pk.remapped) / map_->width, (y + u1) / map_->height);
       } else {
-        const double z = 1.0 - 2.0 * u0, r = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = 2.0 * kPi * u1;
-        s.wi = {r * std::cos(phi), r * std::sin(phi), z};
+        const double z = 1.0 - 2.0 * u0, r = std::sqrt(std::max(0.0, 1.0 - z * z));
+        const SinCos phi = turn_sincos(u1);
+        s.wi = {r * phi.cos, r * phi.sin, z};
       }
       s.distance = kInf;
       s.radiance = distant_radiance(s.wi);

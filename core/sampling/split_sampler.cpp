@@ -8,19 +8,11 @@
 namespace nefbm {
 
 Vec3 sample_cosine(double u0, double u1) {
-  // Shirley-Chiu concentric map of [0,1)^2 to the disk, lifted to the
-  // hemisphere. Its azimuth is t or pi/2 - t with |t| <= pi/4.
-  const double a = 2.0 * u0 - 1.0, b = 2.0 * u1 - 1.0;
-  if (a == 0.0 && b == 0.0) return {0.0, 0.0, 1.0};
-  double x, y;
-  if (std::fabs(a) > std::fabs(b)) {
-    const SinCos t = quarter_sincos((kPi / 4.0) * (b / a));
-    x = a * t.cos, y = a * t.sin;
-  } else {
-    const SinCos t = quarter_sincos((kPi / 4.0) * (a / b));
-    x = b * t.sin, y = b * t.cos;
-  }
-  return {x, y, std::sqrt(std::max(0.0, 1.0 - x * x - y * y))};
+  // Malley's method: a uniform point of the unit disk (radius sqrt(u0),
+  // azimuth 2 pi u1) lifted to the hemisphere; z = sqrt(1 - u0) > 0 for u0 < 1.
+  const SinCos a = turn_sincos(u1);
+  const double r = std::sqrt(u0);
+  return {r * a.cos, r * a.sin, std::sqrt(1.0 - u0)};
 }
 
 double SplitSampler::diffuse_probability(const TableSampler::RowMix& mix) const {

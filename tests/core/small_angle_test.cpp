@@ -69,16 +69,25 @@ TEST(SmallAngle, PolarAngleOfAnyLengthOfDirection) {
   }
 }
 
-TEST(SmallAngle, QuarterSinCosAgreesWithLibm) {
-  double worst = 0.0;
-  for (int i = -100000; i <= 100000; ++i) {
-    const double x = (kPi / 4) * i / 100000.0;
-    const SinCos sc = quarter_sincos(x);
-    worst = std::max({worst, std::fabs(sc.sin - std::sin(x)), std::fabs(sc.cos - std::cos(x))});
+TEST(SmallAngle, TurnSinCosIsExactToRounding) {
+  // Against sin and cos of 2 pi u in long double (64-bit significand, pi to
+  // that precision): the double expression 2 * kPi * u is itself off by up to
+  // an ulp of 2 pi u, which near u = 1 is 8.9e-16.
+  const long double two_pi = 6.283185307179586476925286766559005768L;
+  auto worst_error = [&](double u) {
+    const SinCos sc = turn_sincos(u);
+    return std::max(std::fabs(static_cast<long double>(sc.sin) - std::sin(two_pi * u)),
+                    std::fabs(static_cast<long double>(sc.cos) - std::cos(two_pi * u)));
+  };
+  long double worst = 0.0L;
+  for (int i = 0; i < 200000; ++i) worst = std::max(worst, worst_error(i / 200000.0));
+  for (double u : {std::nextafter(1.0, 0.0), 0.25, 0.5, 0.75, std::nextafter(0.125, 0.0), 1e-300})
+    worst = std::max(worst, worst_error(u));
+  EXPECT_LT(worst, 2.5e-16L);  // absolute: about 1 ulp of 1
+  for (double u : {0.0, 1.0, -0.25, 7.5, std::numeric_limits<double>::quiet_NaN()}) {
+    EXPECT_EQ(turn_sincos(u).sin, 0.0) << u;
+    EXPECT_EQ(turn_sincos(u).cos, 1.0) << u;
   }
-  EXPECT_LT(worst, 3.4e-16);  // absolute: 3 ulp of 1
-  EXPECT_EQ(quarter_sincos(0.0).sin, 0.0);
-  EXPECT_EQ(quarter_sincos(0.0).cos, 1.0);
 }
 
 int reference_find(const std::vector<double>& edges, double x) {
