@@ -15,7 +15,10 @@ if(CCACHE)
 endif()
 
 # -Wno-restrict: GCC 12 warns falsely on std::string concatenation (GCC bug 105329).
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
+# -fno-math-errno: nothing reads errno after a math function, and without it
+# every std::sqrt carries a branch to the library for the errno of a negative
+# argument. Results are the same IEEE values either way.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict -fno-math-errno)
 
 # -DNEFBM_SANITIZE=address,undefined or =thread: tests/run's sanitizer builds
 # (build/asan, build/tsan). -O1 -g keeps stacks readable and the suite quick.

@@ -30,6 +30,18 @@ inline SinCos small_sincos(double x) {
   return {s, c};
 }
 
+inline constexpr double kTinyAngleMax = kPi / 64;  // rad: tiny_sincos's range
+
+// sin and cos of 0 <= x <= kTinyAngleMax (a table cell of 64 or more
+// azimuths) with half small_sincos's terms. Truncation below 1e-16 relative
+// (the first dropped terms are x^9 / 9! and x^10 / 10!: 4.4e-18 and 2.2e-20).
+inline SinCos tiny_sincos(double x) {
+  const double y = x * x, y2 = y * y;
+  const double s = x + x * y * ((-1.0 / 6 + y * (1.0 / 120)) + y2 * (-1.0 / 5040));
+  const double c = 1.0 + y * ((-1.0 / 2 + y * (1.0 / 24)) + y2 * (-1.0 / 720 + y * (1.0 / 40320)));
+  return {s, c};
+}
+
 // asin of |x| <= sin(kSmallAngleMax / 2). Truncation below 1e-18 relative
 // (the first dropped term is (17!! / 16!!) x^17 / 17).
 inline double small_asin(double x) {

@@ -7,6 +7,8 @@
 #include <span>
 #include <vector>
 
+#include "numeric/branchless.h"
+
 namespace nefbm {
 
 class AliasMap {
@@ -52,7 +54,7 @@ class AliasMap {
     const double x = u * static_cast<double>(bins_.size());
     const uint32_t i = std::min(static_cast<uint32_t>(x), static_cast<uint32_t>(bins_.size() - 1));
     const Bin& b = bins_[i];
-    return x - i < b.prob ? i : b.alias;
+    return select_bits(x - i < b.prob, i, b.alias);
   }
 
   // The probabilities the (prob, alias) pairs actually produce; equal to

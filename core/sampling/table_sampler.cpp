@@ -67,7 +67,7 @@ void TableSampler::init_geometry() {
   d_theta_rad_ = kPi / 2 / res.n;
   theta_cells_per_rad_ = res.n / (kPi / 2);
   small_theta_cells_ = d_theta_rad_ <= kSmallAngleMax / 2;
-  small_phi_cells_ = d_phi_rad_ <= kSmallAngleMax;
+  phi_series_ = d_phi_rad_ <= kTinyAngleMax ? PhiSeries::tiny : d_phi_rad_ <= kSmallAngleMax ? PhiSeries::small : PhiSeries::library;
 }
 
 int TableSampler::empty_rows() const {

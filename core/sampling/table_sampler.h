@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "numeric/branchless.h"
 #include "numeric/interval_index.h"
 #include "numeric/small_angle.h"
 #include "sampling/alias_map.h"
@@ -31,7 +32,6 @@ struct SamplerCheckError : std::runtime_error {
 struct SampledDirection {
   Vec3 wi;
   double pdf = 0.0;   // density of what was actually done, 1/sr
-  TableCoords at{};   // where (wr, wi) falls on the table's grid
   bool valid = false;
 };
 
@@ -76,21 +76,26 @@ class TableSampler {
   // position inside it uniform in projected solid angle (u[2], u[3]): the
   // direction and the mixture pdf over both rows.
   SampledDirection sample_direction(const Receiver& r, const std::array<double, 4>& u) const {
-    return sample_direction_with(r, u, [this](int row, double u1) { return rows_[row].pick(u1); });
+    return sample_direction_with(r, u, alias_pick());
   }
   // The same with the table's BRDF at the sampled direction.
-  DirectionSample sample(const Receiver& r, const std::array<double, 4>& u) const {
-    const SampledDirection d = sample_direction(r, u);
-    return {d.wi, d.valid ? table_->lookup(d.at) : 0.0, d.pdf, d.valid};
-  }
+  DirectionSample sample(const Receiver& r, const std::array<double, 4>& u) const { return sample_with(r, u, alias_pick()); }
   DirectionSample sample(const Vec3& wr, const std::array<double, 4>& u) const {
     return sample(receiver(wr), u);
   }
-  // sample_direction() with another way of picking a cell of a row by its
-  // PMF: pick(row, u1) -> cell index. Benchmarks compare the alias maps with a
-  // CDF search through it; everything else is sample_direction()'s own code.
+  // sample_direction() and sample() with another way of picking a cell of a
+  // row by its PMF: pick(row, u1) -> cell index. Benchmarks compare the alias
+  // maps with a CDF search through these; everything else is the same code.
   template <class Pick>
-  SampledDirection sample_direction_with(const Receiver& r, const std::array<double, 4>& u, Pick pick) const;
+  SampledDirection sample_direction_with(const Receiver& r, const std::array<double, 4>& u, Pick pick) const {
+    return draw<false>(r, u, pick, nullptr);
+  }
+  template <class Pick>
+  DirectionSample sample_with(const Receiver& r, const std::array<double, 4>& u, Pick pick) const {
+    TableCoords at{};
+    const SampledDirection d = draw<true>(r, u, pick, &at);
+    return {d.wi, d.valid ? table_->lookup(at) : 0.0, d.pdf, d.valid};
+  }
 
   // The density sample() has at wi given wr (1/sr).
   double pdf(const Receiver& r, const Vec3& wi) const;
@@ -109,6 +114,15 @@ class TableSampler {
   size_t bytes() const;
 
  private:
+  struct AliasPick {
+    const TableSampler* sampler;
+    uint32_t operator()(int row, double u1) const { return sampler->rows_[row].pick(u1); }
+  };
+  AliasPick alias_pick() const { return {this}; }
+  // The sampling itself; with kCoords, also where (wr, wi) falls on the
+  // table's grid (*at), which only a lookup of the value needs.
+  template <bool kCoords, class Pick>
+  SampledDirection draw(const Receiver& r, const std::array<double, 4>& u, Pick pick, TableCoords* at) const;
   void init_geometry();
   int cell_of(const Receiver& r, const Vec3& wi) const;
   void self_check() const;
@@ -133,18 +147,23 @@ class TableSampler {
   // division: exact while n * r * r < 2^40, which init_geometry() checks.
   static constexpr int kReciprocalShift = 40;
   uint64_t r_reciprocal_;
-  bool small_theta_cells_, small_phi_cells_;  // within small_angle.h's ranges
+  bool small_theta_cells_;  // within small_asin's range
+  // How sin and cos of an azimuth inside a cell are computed: by the shortest
+  // series exact on the cell's width (small_angle.h), or the library's.
+  enum class PhiSeries { tiny, small, library } phi_series_;
 };
 
-template <class Pick>
-SampledDirection TableSampler::sample_direction_with(const Receiver& rc, const std::array<double, 4>& u, Pick pick) const {
+template <bool kCoords, class Pick>
+SampledDirection TableSampler::draw(const Receiver& rc, const std::array<double, 4>& u, Pick pick, TableCoords* at) const {
   SampledDirection s;
   const RowMix& mix = rc.mix;
   if (!rc.valid || mix.w0 + mix.w1 <= 0.0) return s;
-  // Row, then the sign of dphi from the rest of u[0], without dividing.
+  // Row, then the sign of dphi from the rest of u[0] within the row's share,
+  // without dividing and without a branch on either coin flip.
   const bool first = u[0] < mix.w0;
-  const int row = first ? mix.i0 : mix.i1;
-  const double sign = (first ? u[0] < 0.5 * mix.w0 : u[0] - mix.w0 < 0.5 * mix.w1) ? 1.0 : -1.0;
+  const int row = static_cast<int>(select_bits(first, static_cast<uint32_t>(mix.i0), static_cast<uint32_t>(mix.i1)));
+  const bool positive = u[0] - select_bits(first, 0.0, mix.w0) < 0.5 * select_bits(first, mix.w0, mix.w1);
+  const double sign = select_bits(positive, 1.0, -1.0);
   const Resolution& res = table_->resolution();
   const uint32_t cell = pick(row, u[1]);
   const int j = static_cast<int>((cell * r_reciprocal_) >> kReciprocalShift), k = static_cast<int>(cell) - j * res.r;
@@ -153,20 +172,26 @@ SampledDirection TableSampler::sample_direction_with(const Receiver& rc, const s
   // (and cos^2 theta with it, each from its own edge values so neither
   // square root waits for the other or loses digits to 1 - x).
   const double step = u[2] * col.sin2_width;
+  // cos_t is 0 only at the horizon (the last column's top edge), where the
+  // pdf below is 0 and the sample invalid: no early exit, so that both
+  // square roots issue together.
   const double sin_t = std::sqrt(col.sin2_lo + step), cos_t = std::sqrt(std::max(0.0, col.cos2_lo - step));
-  if (!(cos_t > 0.0)) return s;
-  // theta_i's offset from the cell's lower edge, rad.
-  const double offset = small_theta_cells_ ? small_asin(sin_t * col.lower.cos - cos_t * col.lower.sin)
-                                           : std::atan2(sin_t, cos_t) - j * d_theta_rad_;
   // dphi = (k + u[3]) d_phi, its sin and cos by rotating the cell's edge.
   const double in_cell = u[3] * d_phi_rad_;
-  const SinCos a = small_phi_cells_ ? small_sincos(in_cell) : SinCos{std::sin(in_cell), std::cos(in_cell)};
+  const SinCos a = phi_series_ == PhiSeries::tiny    ? tiny_sincos(in_cell)
+                   : phi_series_ == PhiSeries::small ? small_sincos(in_cell)
+                                                     : SinCos{std::sin(in_cell), std::cos(in_cell)};
   const SinCos p = phi_edges_[k];
   const double cd = p.cos * a.cos - p.sin * a.sin, sd = sign * (p.sin * a.cos + p.cos * a.sin);
   // phi_i = phi_r - sign * dphi.
   s.wi = {sin_t * (rc.cos_phi * cd + rc.sin_phi * sd), sin_t * (rc.sin_phi * cd - rc.cos_phi * sd), cos_t};
   s.pdf = cos_t * col.inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell) + mix.w1 * rows_[mix.i1].pmf(cell));
-  s.at = {mix.row, j + offset * theta_cells_per_rad_ - 0.5, k + u[3] - 0.5};
+  if constexpr (kCoords) {
+    // theta_i's offset from the cell's lower edge, rad.
+    const double offset = small_theta_cells_ ? small_asin(sin_t * col.lower.cos - cos_t * col.lower.sin)
+                                             : std::atan2(sin_t, cos_t) - j * d_theta_rad_;
+    *at = {mix.row, j + offset * theta_cells_per_rad_ - 0.5, k + u[3] - 0.5};
+  }
   s.valid = s.pdf > 0.0;
   return s;
 }

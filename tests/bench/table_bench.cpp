@@ -1,7 +1,8 @@
 // Issue 3's figures: table build time (40 x 40 x 80 x 3 channels, a
 // 3-reference material, 2 threads), ns per sampled direction against the same
 // PMF sampled by binary search over a CDF (side by side, same run), ns per
-// lookup, bytes per table and alias maps.
+// lookup, bytes per table and alias maps; and one clock cycle (BM_ClockCycle),
+// to read the ns figures of the same run in cycles.
 
 #include <algorithm>
 #include <memory>
@@ -109,10 +110,10 @@ struct CdfPick {
 
 template <class Pick, bool kValued>
 DirectionSample sample_one(const Fixture& f, const TableSampler::Receiver& rc, Rng& rng, const Pick& pick) {
-  const SampledDirection d = f.sampler.sample_direction_with(rc, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()}, pick);
-  double value = 0.0;
-  if constexpr (kValued) value = d.valid ? f.table.lookup(d.at) : 0.0;
-  return {d.wi, value, d.pdf, d.valid};
+  const std::array<double, 4> u{rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()};
+  if constexpr (kValued) return f.sampler.sample_with(rc, u, pick);
+  const SampledDirection d = f.sampler.sample_direction_with(rc, u, pick);
+  return {d.wi, 0.0, d.pdf, d.valid};
 }
 
 // wr at 1024 random directions: receiver preparation included, rows mostly
@@ -173,6 +174,24 @@ void BM_Receiver(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_Receiver);
+
+// One cycle of this machine's clock: a chain of dependent integer adds, one a
+// cycle on any x86-64 core. The host changes the clock between runs (by up to
+// 1.7x here), so ns figures are read against this one from the same run.
+void BM_ClockCycle(benchmark::State& state) {
+  uint64_t x = 0;
+  for (auto _ : state)
+    for (int i = 0; i < 1000; ++i) {
+#if defined(__x86_64__)
+      asm volatile("add $1, %0" : "+r"(x));
+#else
+      benchmark::DoNotOptimize(x += 1);
+#endif
+    }
+  benchmark::DoNotOptimize(x);
+  state.SetItemsProcessed(state.iterations() * 1000);
+}
+BENCHMARK(BM_ClockCycle);
 
 // The PMF pick alone, alias against binary search over the CDF.
 void BM_PickAlias(benchmark::State& state) {

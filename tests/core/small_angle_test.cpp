@@ -14,18 +14,27 @@
 
 namespace nefbm {
 
-// Within 2 ulp of the correctly rounded value over the whole range the sampler uses.
-TEST(SmallAngle, SinCosAgreeWithLibmOverTheirRange) {
+// The largest error relative to the library's sin and cos over [0, max].
+template <class SinCosFn>
+double worst_relative_error(SinCosFn fn, double max) {
   double worst = 0.0;
   for (int i = 0; i <= 100000; ++i) {
-    const double x = kSmallAngleMax * i / 100000.0;
-    const SinCos sc = small_sincos(x);
+    const double x = max * i / 100000.0;
+    const SinCos sc = fn(x);
     if (x > 0.0) worst = std::max(worst, std::fabs(sc.sin - std::sin(x)) / std::sin(x));
     worst = std::max(worst, std::fabs(sc.cos - std::cos(x)) / std::cos(x));
   }
-  EXPECT_LT(worst, 4.5e-16);
-  EXPECT_EQ(small_sincos(0.0).sin, 0.0);
-  EXPECT_EQ(small_sincos(0.0).cos, 1.0);
+  return worst;
+}
+
+// Within 2 ulp of the correctly rounded value over the whole range the sampler uses.
+TEST(SmallAngle, SinCosAgreeWithLibmOverTheirRanges) {
+  EXPECT_LT(worst_relative_error(small_sincos, kSmallAngleMax), 4.5e-16);
+  EXPECT_LT(worst_relative_error(tiny_sincos, kTinyAngleMax), 4.5e-16);
+  for (auto fn : {small_sincos, tiny_sincos}) {
+    EXPECT_EQ(fn(0.0).sin, 0.0);
+    EXPECT_EQ(fn(0.0).cos, 1.0);
+  }
 }
 
 TEST(SmallAngle, AsinAgreesWithLibmOverItsRange) {

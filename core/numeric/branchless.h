@@ -1,0 +1,23 @@
+#pragma once
+// Selections without a branch, for conditions on random numbers: a branch
+// predictor cannot learn a coin flip, and each miss costs 15-20 cycles. The
+// compiler turns a plain `c ? a : b` into a branch when it judges one cheaper,
+// as it did in the samplers' hot paths; these masks leave it no branch to take.
+
+#include <bit>
+#include <cstdint>
+
+namespace nefbm {
+
+inline uint32_t select_bits(bool c, uint32_t a, uint32_t b) {
+  const uint32_t m = 0u - static_cast<uint32_t>(c);
+  return (a & m) | (b & ~m);
+}
+
+// Exactly a or b, bit for bit.
+inline double select_bits(bool c, double a, double b) {
+  const uint64_t m = uint64_t{0} - static_cast<uint64_t>(c);
+  return std::bit_cast<double>((std::bit_cast<uint64_t>(a) & m) | (std::bit_cast<uint64_t>(b) & ~m));
+}
+
+}  // namespace nefbm
