@@ -63,39 +63,60 @@ void add_lathe(std::vector<Vec3>& v, std::vector<uint32_t>& idx, const LatheObje
     }
 }
 
-void load_obj(std::vector<Vec3>& v, std::vector<uint32_t>& idx, const MeshObject& m) {
+// The OBJ's triangles, and its per-corner normals (vn) where its faces give
+// them: normals[i] for corner idx[i], NaN where the face has none. Normals
+// move with the mesh by the transform's inverse transpose (1/scale, then the
+// rotation).
+void load_obj(std::vector<Vec3>& v, std::vector<uint32_t>& idx, std::vector<Vec3>& normals, const MeshObject& m) {
   tinyobj::ObjReader reader;
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   if (!reader.ParseFromFile(m.file, config))
     throw InputError({m.file, 0, 0}, "file", "cannot read the OBJ mesh: " + reader.Error());
   const auto& attrib = reader.GetAttrib();
+  const Vec3& scale = m.transform.scale;
   for (size_t i = 0; i + 2 < attrib.vertices.size(); i += 3) {
     Vec3 p{attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]};
-    p = {p.x * m.transform.scale.x, p.y * m.transform.scale.y, p.z * m.transform.scale.z};
+    p = {p.x * scale.x, p.y * scale.y, p.z * scale.z};
     v.push_back(rotate(p, m.transform.rotate_deg) + m.transform.translate);
   }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const auto& shape : reader.GetShapes())
     for (const auto& ix : shape.mesh.indices) {
       if (ix.vertex_index < 0 || static_cast<size_t>(ix.vertex_index) >= v.size())
         throw InputError({m.file, 0, 0}, "file", "OBJ face refers to a missing vertex");
       idx.push_back(static_cast<uint32_t>(ix.vertex_index));
+      Vec3 n{nan, nan, nan};
+      if (ix.normal_index >= 0) {
+        if (3 * static_cast<size_t>(ix.normal_index) + 2 >= attrib.normals.size())
+          throw InputError({m.file, 0, 0}, "file", "OBJ face refers to a missing normal");
+        const float* a = &attrib.normals[3 * static_cast<size_t>(ix.normal_index)];
+        const Vec3 moved = rotate({a[0] / scale.x, a[1] / scale.y, a[2] / scale.z}, m.transform.rotate_deg);
+        const double l = length(moved);
+        if (l > 0.0 && std::isfinite(l)) n = (1.0 / l) * moved;  // a zero vn counts as none
+      }
+      normals.push_back(n);
     }
   if (idx.empty()) throw InputError({m.file, 0, 0}, "file", "OBJ mesh has no faces");
 }
 
-// Area-weighted vertex normals, for smooth shading of lathes and meshes.
-std::vector<float> vertex_normals(const std::vector<Vec3>& v, const std::vector<uint32_t>& idx) {
+// Shading normals at every corner: `given[i]` where it is a number (an OBJ's
+// vn), else the area-weighted mean of the normals of the faces that share the
+// corner's vertex (smooth shading of lathes and meshes).
+std::vector<float> corner_normals(const std::vector<Vec3>& v, const std::vector<uint32_t>& idx, const std::vector<Vec3>& given) {
   std::vector<Vec3> acc(v.size());
   for (size_t t = 0; t + 2 < idx.size(); t += 3) {
     const Vec3 n = cross(v[idx[t + 1]] - v[idx[t]], v[idx[t + 2]] - v[idx[t]]);
     for (int k = 0; k < 3; ++k) acc[idx[t + k]] = acc[idx[t + k]] + n;
   }
   std::vector<float> out;
-  out.reserve(3 * v.size());
-  for (const Vec3& a : acc) {
-    const double l = length(a);
-    const Vec3 n = l > 0 ? (1.0 / l) * a : Vec3{0, 0, 1};
+  out.reserve(3 * idx.size());
+  for (size_t i = 0; i < idx.size(); ++i) {
+    Vec3 n = i < given.size() ? given[i] : Vec3{0, 0, 0};
+    if (!(i < given.size() && std::isfinite(n.x))) {
+      const double l = length(acc[idx[i]]);
+      n = l > 0 ? (1.0 / l) * acc[idx[i]] : Vec3{0, 0, 1};
+    }
     out.insert(out.end(), {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)});
   }
   return out;
@@ -106,7 +127,7 @@ std::vector<float> vertex_normals(const std::vector<Vec3>& v, const std::vector<
 bool shading_is_flat(const GeometryInfo& info) {
   for (size_t t = 0; t < info.face_normals.size(); ++t)
     for (int k = 0; k < 3; ++k) {
-      const float* n = &info.normals[3 * info.indices[3 * t + k]];
+      const float* n = &info.corner_normals[9 * t + 3 * k];
       const Vec3 nv{n[0], n[1], n[2]}, nf = info.face_normals[t];
       if (!(dot(nv, nf) > 0.0) || !(length(cross(nv, nf)) <= 1e-6)) return false;
     }
@@ -133,7 +154,7 @@ RenderScene::RenderScene(const SceneSpec& spec, std::vector<std::shared_ptr<cons
       info.texture = textures[i];
       info.texture_scale = o.texture ? o.texture->scale : 1.0;
     }
-    std::vector<Vec3> v;
+    std::vector<Vec3> v, given_normals;
     std::vector<uint32_t> idx;
     bool smooth = false;
     if (const auto* s = std::get_if<SphereObject>(&o.shape)) {
@@ -141,7 +162,7 @@ RenderScene::RenderScene(const SceneSpec& spec, std::vector<std::shared_ptr<cons
       extent = std::max(extent, length(s->center) + s->radius);
       continue;
     } else if (const auto* m = std::get_if<MeshObject>(&o.shape)) {
-      load_obj(v, idx, *m);
+      load_obj(v, idx, given_normals, *m);
       smooth = true;
     } else if (const auto* l = std::get_if<LatheObject>(&o.shape)) {
       add_lathe(v, idx, *l);
@@ -153,8 +174,7 @@ RenderScene::RenderScene(const SceneSpec& spec, std::vector<std::shared_ptr<cons
     }
     for (const Vec3& p : v) extent = std::max(extent, length(p));
     if (smooth) {
-      info.normals = vertex_normals(v, idx);
-      info.indices = idx;
+      info.corner_normals = corner_normals(v, idx, given_normals);
     }
     attach_triangles(v, idx, std::move(info));
   }
@@ -208,10 +228,7 @@ unsigned RenderScene::attach_triangles(const std::vector<Vec3>& v, const std::ve
     const double l = length(n);
     info.face_normals.push_back(l > 0.0 ? (1.0 / l) * n : Vec3{0, 0, 1});  // Embree never hits a degenerate one
   }
-  if (!info.normals.empty() && shading_is_flat(info)) {
-    info.normals.clear();  // every hit would interpolate its own face normal: skip that work
-    info.indices.clear();
-  }
+  if (!info.corner_normals.empty() && shading_is_flat(info)) info.corner_normals.clear();  // every hit would interpolate its own face normal
   rtcCommitGeometry(g);
   const unsigned id = rtcAttachGeometry(scene_, g);
   rtcReleaseGeometry(g);
@@ -267,13 +284,10 @@ SurfaceHit RenderScene::intersect(const Vec3& o, const Vec3& d, double tfar) con
   h.info = &geometry_[rh.hit.geomID];
   h.ng = h.info->sphere ? normalize(h.p - h.info->center) : h.info->face_normals[rh.hit.primID];
   h.ns = h.ng;
-  if (!h.info->normals.empty()) {
-    const uint32_t* tri = &h.info->indices[3 * rh.hit.primID];
-    const float* n = h.info->normals.data();
+  if (!h.info->corner_normals.empty()) {
+    const float* n = &h.info->corner_normals[9 * static_cast<size_t>(rh.hit.primID)];
     const double u = rh.hit.u, v = rh.hit.v, w = 1.0 - u - v;
-    const Vec3 ns{w * n[3 * tri[0]] + u * n[3 * tri[1]] + v * n[3 * tri[2]],
-                  w * n[3 * tri[0] + 1] + u * n[3 * tri[1] + 1] + v * n[3 * tri[2] + 1],
-                  w * n[3 * tri[0] + 2] + u * n[3 * tri[1] + 2] + v * n[3 * tri[2] + 2]};
+    const Vec3 ns{w * n[0] + u * n[3] + v * n[6], w * n[1] + u * n[4] + v * n[7], w * n[2] + u * n[5] + v * n[8]};
     const double l2 = dot(ns, ns);
     if (l2 > 0.0) h.ns = (1.0 / std::sqrt(l2)) * ns;
   }

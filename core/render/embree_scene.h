@@ -29,8 +29,9 @@ struct GeometryInfo {
   bool sphere = false;
   Vec3 center;                   // spheres
   std::vector<Vec3> face_normals;  // triangles: unit geometric normal of each, Embree's orientation
-  std::vector<float> normals;    // per-vertex shading normals (xyz), empty for flat shading
-  std::vector<uint32_t> indices; // triangles, for interpolating normals
+  // Shading normals at each triangle's three corners (xyz, 9 floats a
+  // triangle), interpolated across it; empty for flat shading.
+  std::vector<float> corner_normals;
 };
 
 struct SurfaceHit {

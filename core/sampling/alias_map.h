@@ -51,7 +51,9 @@ class AliasMap {
   // sample(u).index without the remapped number, and without a branch on the
   // coin flip (which a branch predictor cannot learn): for hot loops.
   uint32_t pick(double u) const {
-    const double x = u * static_cast<double>(bins_.size());
+    // Through a signed integer: one conversion instruction (a size_t takes a
+    // branch for values above 2^63, which a map never has).
+    const double x = u * static_cast<double>(static_cast<int64_t>(bins_.size()));
     const uint32_t i = std::min(static_cast<uint32_t>(x), static_cast<uint32_t>(bins_.size() - 1));
     const Bin& b = bins_[i];
     return select_bits(x - i < b.prob, i, b.alias);

@@ -1,6 +1,7 @@
 #include "render/embree_scene.h"
 
 #include <cmath>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -75,10 +76,62 @@ TEST(EmbreeScene, SharedVerticesShadeSmoothlyAndFacetedMeshesFlat) {
   const RenderScene box = build(scene_with(m));
   const SurfaceHit f = box.intersect({278, 273, -800}, normalize(Vec3{0.01, -0.02, 1}));
   ASSERT_TRUE(f.hit);
-  EXPECT_TRUE(f.info->normals.empty());
+  EXPECT_TRUE(f.info->corner_normals.empty());
   EXPECT_EQ(f.ns.x, f.ng.x);
   EXPECT_EQ(f.ns.y, f.ng.y);
   EXPECT_EQ(f.ns.z, f.ng.z);
+}
+
+// A unit cube whose six faces share its eight vertices, with or without an
+// outward vn for each face.
+std::string write_cube(const std::string& name, bool with_normals) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream f(path);
+  f << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+  f << "vn 0 0 -1\nvn 0 0 1\nvn 0 -1 0\nvn 1 0 0\nvn 0 1 0\nvn -1 0 0\n";
+  const int faces[6][4] = {{1, 4, 3, 2}, {5, 6, 7, 8}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 4, 8, 7}, {4, 1, 5, 8}};
+  for (int i = 0; i < 6; ++i) {
+    f << "f";
+    for (int c : faces[i]) f << ' ' << c << (with_normals ? "//" + std::to_string(i + 1) : "");
+    f << '\n';
+  }
+  return path;
+}
+
+TEST(EmbreeScene, MeshesShadeWithTheirOwnNormalsWhereTheyGiveThem) {
+  // Near a corner of the top face (z = 1), seen from above.
+  const Vec3 origin{0.9, 0.85, 3.0}, dir{0, 0, -1};
+  MeshObject m;
+  m.file = write_cube("cube_vn.obj", true);
+  const RenderScene authored = build(scene_with(m));
+  const SurfaceHit a = authored.intersect(origin, dir);
+  ASSERT_TRUE(a.hit);
+  EXPECT_NEAR(a.ns.z, 1.0, 1e-7) << "the file's vn 0 0 1 for every corner of the top face";
+  EXPECT_NEAR(a.ng.z, 1.0, 1e-15);
+
+  m.file = write_cube("cube.obj", false);
+  const RenderScene computed = build(scene_with(m));
+  const SurfaceHit c = computed.intersect(origin, dir);
+  ASSERT_TRUE(c.hit);
+  EXPECT_GT(c.ns.x, 0.2) << "without vn: smoothed over the faces sharing the corner (1, 1, 1)";
+  EXPECT_GT(c.ns.y, 0.2);
+  EXPECT_NEAR(length(c.ns), 1.0, 1e-12);
+
+  // Normals move with the mesh by the inverse transpose: a square at z = 0
+  // with vn (1, 0, 1), scaled by 2 in x, then turned 90 deg about z, shades
+  // with (0, 1, 2) / sqrt(5), not with the (0, 2, 1) / sqrt(5) of moving the
+  // normal like a point.
+  const std::string path = ::testing::TempDir() + "tilted.obj";
+  std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 1 0 1\nf 1//1 2//1 3//1 4//1\n";
+  m.file = path;
+  m.transform.scale = {2, 1, 1};
+  m.transform.rotate_deg = {0, 0, 90};
+  const RenderScene moved = build(scene_with(m));
+  const SurfaceHit t = moved.intersect({-0.5, 1.0, 2.0}, {0, 0, -1});
+  ASSERT_TRUE(t.hit);
+  EXPECT_NEAR(t.ns.x, 0.0, 1e-7);
+  EXPECT_NEAR(t.ns.y, 1.0 / std::sqrt(5.0), 1e-7);
+  EXPECT_NEAR(t.ns.z, 2.0 / std::sqrt(5.0), 1e-7);
 }
 
 }  // namespace nefbm
