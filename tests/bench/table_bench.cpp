@@ -165,6 +165,18 @@ BENCHMARK(BM_SampleOneReceiver<CdfPick, false>)->Name("BM_SampleOneReceiverCdf")
 BENCHMARK(BM_SampleOneReceiver<AliasPick, true>)->Name("BM_SampleOneReceiverAliasValued");
 BENCHMARK(BM_SampleOneReceiver<CdfPick, true>)->Name("BM_SampleOneReceiverCdfValued");
 
+// Drawing the four uniform numbers a sampled direction takes (SplitMix64, as
+// every sample benchmark above does): their share of those figures.
+void BM_FourUniforms(benchmark::State& state) {
+  Rng rng(1);
+  for (auto _ : state) {
+    const std::array<double, 4> u{rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()};
+    benchmark::DoNotOptimize(u);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_FourUniforms);
+
 // Preparing a receiver alone (its theta_r row coordinate and azimuth).
 void BM_Receiver(benchmark::State& state) {
   const Fixture& f = fixture();
