@@ -9,7 +9,8 @@
 
 namespace nefbm {
 
-// Cosine-weighted hemisphere sampling (concentric disk): pdf = cos theta / pi.
+// Cosine-weighted hemisphere sampling (Malley: a uniform disk point lifted):
+// pdf = cos theta / pi.
 Vec3 sample_cosine(double u0, double u1);
 inline double cosine_pdf(const Vec3& wi) { return wi.z > 0.0 ? wi.z * (1.0 / kPi) : 0.0; }
 
