@@ -61,7 +61,9 @@ struct PathTracer {
   bool gathers_hits() const { return s.strategy != Strategy::light; }
   bool gathers_nee() const { return s.strategy == Strategy::light || s.strategy == Strategy::mis; }
   bool samples_brdf() const { return s.strategy == Strategy::mis || s.strategy == Strategy::brdf; }
-  double light_select_pdf() const { return 1.0 / static_cast<double>(scene.lights().size()); }
+  // 1 / the number of lights, once (a division at every vertex otherwise).
+  const double select_pdf = scene.lights().empty() ? 0.0 : 1.0 / static_cast<double>(scene.lights().size());
+  double light_select_pdf() const { return select_pdf; }
 
   // Weight of emission found by a scattered ray whose direction had density
   // pdf_dir, against next-event estimation's density pdf_light for it.

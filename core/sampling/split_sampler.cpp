@@ -7,14 +7,6 @@
 
 namespace nefbm {
 
-Vec3 sample_cosine(double u0, double u1) {
-  // Malley's method: a uniform point of the unit disk (radius sqrt(u0),
-  // azimuth 2 pi u1) lifted to the hemisphere; z = sqrt(1 - u0) > 0 for u0 < 1.
-  const SinCos a = turn_sincos(u1);
-  const double r = std::sqrt(u0);
-  return {r * a.cos, r * a.sin, std::sqrt(1.0 - u0)};
-}
-
 double SplitSampler::diffuse_probability(const TableSampler::RowMix& mix) const {
   const double diffuse = kPi * specular_->table().rho_d_at(mix.row);
   const double residual = specular_->residual_albedo(mix);

@@ -9,9 +9,15 @@
 
 namespace nefbm {
 
-// Cosine-weighted hemisphere sampling (Malley: a uniform disk point lifted):
-// pdf = cos theta / pi.
-Vec3 sample_cosine(double u0, double u1);
+// Cosine-weighted hemisphere sampling, pdf = cos theta / pi, by Malley's
+// method: a uniform point of the unit disk (radius sqrt(u0), azimuth 2 pi u1)
+// lifted to the hemisphere; z = sqrt(1 - u0) > 0 for u0 < 1. Inline: every
+// path vertex of a Lambertian or cosine-continued path calls it.
+inline Vec3 sample_cosine(double u0, double u1) {
+  const SinCos a = turn_sincos(u1);
+  const double r = std::sqrt(u0);
+  return {r * a.cos, r * a.sin, std::sqrt(1.0 - u0)};
+}
 inline double cosine_pdf(const Vec3& wi) { return wi.z > 0.0 ? wi.z * (1.0 / kPi) : 0.0; }
 
 class SplitSampler {
