@@ -113,6 +113,8 @@ TableSampler::Receiver TableSampler::receiver(const Vec3& wr) const {
     mix.w0 /= sum;
     mix.w1 = mix.i1 == mix.i0 ? 0.0 : mix.w1 / sum;
   }
+  rc.half0 = 0.5 * mix.w0;
+  rc.mid1 = mix.w0 + 0.5 * mix.w1;
   return rc;
 }
 

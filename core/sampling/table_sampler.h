@@ -67,6 +67,9 @@ class TableSampler {
     Vec3 wr;
     double cos_phi = 1.0, sin_phi = 0.0;  // of wr's azimuth (0 on the normal)
     RowMix mix{0, 0, 0.0, 0.0, 0.0};
+    // Where u[0] picks the sign of dphi inside each row's share: positive
+    // below half0 (first row, [0, w0)) or below mid1 (second row, [w0, 1)).
+    double half0 = 0.0, mid1 = 0.0;
     bool valid = false;                   // wr above the surface
   };
   Receiver receiver(const Vec3& wr) const;
@@ -162,7 +165,7 @@ SampledDirection TableSampler::draw(const Receiver& rc, const std::array<double,
   // without dividing and without a branch on either coin flip.
   const bool first = u[0] < mix.w0;
   const int row = static_cast<int>(select_bits(first, static_cast<uint32_t>(mix.i0), static_cast<uint32_t>(mix.i1)));
-  const bool positive = u[0] - select_bits(first, 0.0, mix.w0) < 0.5 * select_bits(first, mix.w0, mix.w1);
+  const bool positive = (u[0] < rc.half0) | (!first & (u[0] < rc.mid1));
   const double sign = select_bits(positive, 1.0, -1.0);
   const Resolution& res = table_->resolution();
   const uint32_t cell = pick(row, u[1]);
