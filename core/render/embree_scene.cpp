@@ -104,19 +104,20 @@ void load_obj(std::vector<Vec3>& v, std::vector<uint32_t>& idx, std::vector<Vec3
 // vn), else the area-weighted mean of the normals of the faces that share the
 // corner's vertex (smooth shading of lathes and meshes).
 std::vector<float> corner_normals(const std::vector<Vec3>& v, const std::vector<uint32_t>& idx, const std::vector<Vec3>& given) {
-  std::vector<Vec3> acc(v.size());
+  std::vector<Vec3> smooth(v.size());
   for (size_t t = 0; t + 2 < idx.size(); t += 3) {
     const Vec3 n = cross(v[idx[t + 1]] - v[idx[t]], v[idx[t + 2]] - v[idx[t]]);
-    for (int k = 0; k < 3; ++k) acc[idx[t + k]] = acc[idx[t + k]] + n;
+    for (int k = 0; k < 3; ++k) smooth[idx[t + k]] = smooth[idx[t + k]] + n;
+  }
+  for (Vec3& n : smooth) {
+    const double l = length(n);
+    n = l > 0 ? (1.0 / l) * n : Vec3{0, 0, 1};
   }
   std::vector<float> out;
   out.reserve(3 * idx.size());
   for (size_t i = 0; i < idx.size(); ++i) {
-    Vec3 n = i < given.size() ? given[i] : Vec3{0, 0, 0};
-    if (!(i < given.size() && std::isfinite(n.x))) {
-      const double l = length(acc[idx[i]]);
-      n = l > 0 ? (1.0 / l) * acc[idx[i]] : Vec3{0, 0, 1};
-    }
+    const bool has_given = i < given.size() && std::isfinite(given[i].x);
+    const Vec3& n = has_given ? given[i] : smooth[idx[i]];
     out.insert(out.end(), {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)});
   }
   return out;

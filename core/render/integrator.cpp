@@ -61,9 +61,9 @@ struct PathTracer {
   bool gathers_hits() const { return s.strategy != Strategy::light; }
   bool gathers_nee() const { return s.strategy == Strategy::light || s.strategy == Strategy::mis; }
   bool samples_brdf() const { return s.strategy == Strategy::mis || s.strategy == Strategy::brdf; }
-  // 1 / the number of lights, once (a division at every vertex otherwise).
-  const double select_pdf = scene.lights().empty() ? 0.0 : 1.0 / static_cast<double>(scene.lights().size());
-  double light_select_pdf() const { return select_pdf; }
+  // The probability of picking one light for next-event estimation: 1 / the
+  // number of lights, computed once (a division at every vertex otherwise).
+  const double light_select_pdf = scene.lights().empty() ? 0.0 : 1.0 / static_cast<double>(scene.lights().size());
 
   // Weight of emission found by a scattered ray whose direction had density
   // pdf_dir, against next-event estimation's density pdf_light for it.
@@ -71,7 +71,7 @@ struct PathTracer {
     if (camera_ray) return 1.0;
     if (!gathers_hits()) return 0.0;
     if (s.strategy != Strategy::mis) return 1.0;
-    return power_heuristic(pdf_dir, light_select_pdf() * pdf_light);
+    return power_heuristic(pdf_dir, light_select_pdf * pdf_light);
   }
 
   Rgb radiance(const CameraRay& ray, Rng& rng, Rgb& first_albedo, Vec3& first_normal, double& first_depth, bool& first_hit) {
@@ -120,8 +120,8 @@ struct PathTracer {
             const double tmax = std::isfinite(ls.distance) ? ls.distance * (1.0 - 1e-4) : ls.distance;
             if (!scene.occluded(p, ls.wi, tmax)) {
               double w = 1.0;
-              if (s.strategy == Strategy::mis && !ls.delta) w = power_heuristic(light_select_pdf() * ls.pdf, mat.pdf(wo, wi));
-              const double k = wi.z * w / (light_select_pdf() * ls.pdf);
+              if (s.strategy == Strategy::mis && !ls.delta) w = power_heuristic(light_select_pdf * ls.pdf, mat.pdf(wo, wi));
+              const double k = wi.z * w / (light_select_pdf * ls.pdf);
               for (int c = 0; c < 3; ++c) l[c] += beta[c] * f[c] * ls.radiance[c] * k;
             }
           }
