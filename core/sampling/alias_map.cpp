@@ -1,5 +1,6 @@
 #include "sampling/alias_map.h"
 
+#include <bit>
 #include <cfloat>
 #include <cmath>
 #include <stdexcept>
@@ -7,23 +8,39 @@
 
 namespace nefbm {
 
+namespace {
+constexpr size_t kMaxEntries = size_t{1} << 32;  // indices are uint32_t
+}  // namespace
+
+void AliasMap::set_layout(size_t n) {
+  if (n > kMaxEntries) throw std::invalid_argument("alias map of more than 2^32 entries");
+  alias_bits_ = std::max(1, static_cast<int>(std::bit_width(n > 0 ? n - 1 : 0)));
+  // n 2^B units in all must fit in 63 bits: B = 40 up to 2^23 entries.
+  threshold_bits_ = std::min(40, 63 - alias_bits_);
+  alias_mask_ = (uint64_t{1} << alias_bits_) - 1;
+  scale_ = std::ldexp(1.0, threshold_bits_);
+}
+
 AliasMap::AliasMap(std::span<const double> weights) : bins_(weights.size()), pmf_(weights.size(), 0.0) {
-  for (size_t i = 0; i < weights.size(); ++i) {
+  const size_t n = weights.size();
+  set_layout(n);
+  for (size_t i = 0; i < n; ++i) {
     if (!std::isfinite(weights[i]) || weights[i] < 0.0)
       throw std::invalid_argument("alias map weight " + std::to_string(i) + " is negative or not finite");
     total_ += weights[i];
   }
   if (!std::isfinite(total_)) throw std::invalid_argument("alias map weights overflow");
+  const uint64_t one = uint64_t{1} << threshold_bits_;
+  // Every bin starts as its own alias: a full bin (and an empty map's bins).
+  for (size_t i = 0; i < n; ++i) bins_[i] = ((one - 1) << alias_bits_) | i;
   if (total_ == 0.0) return;
-  const size_t n = weights.size();
   std::vector<double> q(n);
   std::vector<uint32_t> small, large;
   small.reserve(n);
   large.reserve(n);
   for (size_t i = 0; i < n; ++i) {
-    pmf_[i] = weights[i] / total_;
-    if (pmf_[i] < DBL_MIN) pmf_[i] = 0.0;  // no denormals
-    q[i] = pmf_[i] * static_cast<double>(n);
+    const double p = weights[i] / total_;
+    q[i] = p < DBL_MIN ? 0.0 : p * static_cast<double>(n);  // no denormals
     (q[i] < 1.0 ? small : large).push_back(static_cast<uint32_t>(i));
   }
   while (!small.empty() && !large.empty()) {
@@ -31,24 +48,40 @@ AliasMap::AliasMap(std::span<const double> weights) : bins_(weights.size()), pmf
     small.pop_back();
     const uint32_t g = large.back();
     large.pop_back();
-    bins_[l] = {q[l] < DBL_MIN ? 0.0 : q[l], g};
+    // The kept share rounded to the threshold's units (half a unit at most,
+    // moved between l and g); pmf_ below counts what the rounded words draw.
+    const double units = std::nearbyint(std::clamp(q[l], 0.0, 1.0) * scale_);
+    if (units < scale_) bins_[l] = (static_cast<uint64_t>(units) << alias_bits_) | g;  // else l stays full
     q[g] = (q[g] + q[l]) - 1.0;  // Vose's order of operations keeps the error small
     (q[g] < 1.0 ? small : large).push_back(g);
   }
-  // What is left holds probability 1 up to rounding.
-  for (uint32_t i : large) bins_[i] = {1.0, i};
-  for (uint32_t i : small) bins_[i] = {1.0, i};
+  // What is left holds probability 1 up to rounding: full bins, as set above.
+  recompute_pmf();
 }
 
-AliasMap AliasMap::from_parts(std::vector<Bin> bins, std::vector<double> pmf, double total) {
+void AliasMap::recompute_pmf() {
+  const size_t n = bins_.size();
+  const uint64_t one = uint64_t{1} << threshold_bits_;
+  std::vector<uint64_t> units(n, 0);  // in all n * one < 2^63
+  for (size_t i = 0; i < n; ++i) {
+    const uint64_t t = bins_[i] >> alias_bits_;
+    units[i] += t;
+    units[alias(bins_[i])] += one - t;
+  }
+  const double all = static_cast<double>(n) * scale_;  // exact: n < 2^33
+  for (size_t i = 0; i < n; ++i) pmf_[i] = static_cast<double>(units[i]) / all;
+}
+
+AliasMap AliasMap::from_parts(std::vector<uint64_t> bins, std::vector<double> pmf, double total) {
   if (bins.size() != pmf.size() || !std::isfinite(total) || total < 0.0)
     throw std::invalid_argument("alias map parts do not fit together");
-  for (const Bin& b : bins)
-    if (!(b.prob >= 0.0 && b.prob <= 1.0) || b.alias >= bins.size())
-      throw std::invalid_argument("alias map bin out of range");
+  AliasMap a;
+  a.set_layout(bins.size());
+  const uint64_t one = uint64_t{1} << a.threshold_bits_;
+  for (uint64_t w : bins)
+    if ((w >> a.alias_bits_) >= one || a.alias(w) >= bins.size()) throw std::invalid_argument("alias map bin out of range");
   for (double p : pmf)
     if (!(p >= 0.0 && p <= 1.0)) throw std::invalid_argument("alias map probability out of range");
-  AliasMap a;
   a.bins_ = std::move(bins);
   a.pmf_ = std::move(pmf);
   a.total_ = total;
@@ -61,8 +94,9 @@ std::vector<double> AliasMap::reconstruct() const {
   if (empty()) return p;
   const double inv = 1.0 / static_cast<double>(n);
   for (size_t i = 0; i < n; ++i) {
-    p[i] += bins_[i].prob * inv;
-    p[bins_[i].alias] += (1.0 - bins_[i].prob) * inv;
+    const double kept = static_cast<double>(bins_[i] >> alias_bits_) / scale_;  // exact
+    p[i] += kept * inv;
+    p[alias(bins_[i])] += (1.0 - kept) * inv;
   }
   return p;
 }

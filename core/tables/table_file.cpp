@@ -76,10 +76,7 @@ std::string serialize_alias_maps(const TableSampler& s) {
   for (const AliasMap& a : s.rows()) {
     w.put(a.total());
     w.put(static_cast<uint32_t>(a.size()));
-    for (const AliasMap::Bin& b : a.bins()) {
-      w.put(b.prob);
-      w.put(b.alias);
-    }
+    w.put_array(a.bins());
     w.put_array(a.pmf());
   }
   return w.out;
@@ -97,9 +94,8 @@ std::optional<std::vector<AliasMap>> parse_alias_maps(const std::string& payload
       double total;
       uint32_t n;
       if (!r.get(total) || !r.get(n) || n != cells) return std::nullopt;
-      std::vector<AliasMap::Bin> bins(n);
-      for (AliasMap::Bin& b : bins)
-        if (!r.get(b.prob) || !r.get(b.alias)) return std::nullopt;
+      std::vector<uint64_t> bins;
+      if (!r.get_array(bins, n)) return std::nullopt;
       std::vector<double> pmf;
       if (!r.get_array(pmf, n)) return std::nullopt;
       maps.push_back(AliasMap::from_parts(std::move(bins), std::move(pmf), total));

@@ -10,9 +10,11 @@
 namespace nefbm {
 
 namespace {
+// pmf() is what the words draw, counted in integers: summing them again in
+// double agrees to rounding, far inside the 1e-12 the samplers' checks allow.
 void expect_exact(const AliasMap& a) {
   const std::vector<double> r = a.reconstruct();
-  for (size_t i = 0; i < r.size(); ++i) ASSERT_NEAR(r[i], a.pmf(i), 1e-12) << i;
+  for (size_t i = 0; i < r.size(); ++i) ASSERT_NEAR(r[i], a.pmf(i), 1e-15) << i;
 }
 }  // namespace
 
@@ -25,7 +27,10 @@ TEST(AliasMap, ReconstructsRandomPmfsExactly) {
     const AliasMap a(w);
     double sum = 0;
     for (double x : w) sum += x;
-    for (size_t i = 0; i < n; ++i) EXPECT_NEAR(a.pmf(i), w[i] / sum, 1e-15);
+    // The thresholds' rounding moves at most half a unit (2^-41 of a bin)
+    // per bin: within 2^-41 of the weights' PMF, whatever aliases one cell.
+    ASSERT_EQ(a.threshold_bits(), 40);
+    for (size_t i = 0; i < n; ++i) EXPECT_NEAR(a.pmf(i), w[i] / sum, 0x1p-41 + 1e-16) << i;
     expect_exact(a);
   }
 }
@@ -74,10 +79,27 @@ TEST(AliasMap, SamplesFollowThePmf) {
 TEST(AliasMap, FromPartsRejectsInconsistentParts) {
   const AliasMap a(std::vector<double>{1, 2, 3});
   auto bins = a.bins();
-  bins[0].alias = 7;
+  bins[0] = (bins[0] & ~uint64_t{3}) | 3;  // an alias past the end (the low two bits hold it for 3 entries)
+  EXPECT_THROW(AliasMap::from_parts(bins, a.pmf(), a.total()), std::invalid_argument);
+  bins = a.bins();
+  bins[1] = ~uint64_t{0} << 2;  // a threshold above the whole bin
   EXPECT_THROW(AliasMap::from_parts(bins, a.pmf(), a.total()), std::invalid_argument);
   auto ok = AliasMap::from_parts(a.bins(), a.pmf(), a.total());
   expect_exact(ok);
+}
+
+// One weight far above the rest takes thousands of bins as their alias: the
+// cell's probability still follows its weight to 2^-41, and the small cells'
+// too (each sits in one bin of its own).
+TEST(AliasMap, ManyAliasesIntoOneCellStayWithinTheBound) {
+  std::vector<double> w(4096, 1.0);
+  w[17] = 1e6;
+  for (size_t i = 0; i < w.size(); i += 3) w[i] = 0.999999;
+  const AliasMap a(w);
+  double sum = 0;
+  for (double x : w) sum += x;
+  for (size_t i = 0; i < w.size(); ++i) EXPECT_NEAR(a.pmf(i), w[i] / sum, 0x1p-41 + 1e-16) << i;
+  expect_exact(a);
 }
 
 TEST(Chi2Harness, DetectsAWrongPmf) {
