@@ -30,9 +30,8 @@ AliasMap::AliasMap(std::span<const double> weights) : bins_(weights.size()), pmf
     total_ += weights[i];
   }
   if (!std::isfinite(total_)) throw std::invalid_argument("alias map weights overflow");
-  const uint64_t one = uint64_t{1} << threshold_bits_;
   // Every bin starts as its own alias: a full bin (and an empty map's bins).
-  for (size_t i = 0; i < n; ++i) bins_[i] = ((one - 1) << alias_bits_) | i;
+  for (size_t i = 0; i < n; ++i) bins_[i] = ((one() - 1) << alias_bits_) | i;
   if (total_ == 0.0) return;
   std::vector<double> q(n);
   std::vector<uint32_t> small, large;
@@ -61,30 +60,27 @@ AliasMap::AliasMap(std::span<const double> weights) : bins_(weights.size()), pmf
 
 void AliasMap::recompute_pmf() {
   const size_t n = bins_.size();
-  const uint64_t one = uint64_t{1} << threshold_bits_;
-  std::vector<uint64_t> units(n, 0);  // in all n * one < 2^63
+  std::vector<uint64_t> units(n, 0);  // in all n * one() < 2^63
   for (size_t i = 0; i < n; ++i) {
     const uint64_t t = bins_[i] >> alias_bits_;
     units[i] += t;
-    units[alias(bins_[i])] += one - t;
+    units[alias(bins_[i])] += one() - t;
   }
   const double all = static_cast<double>(n) * scale_;  // exact: n < 2^33
+  pmf_.resize(n);
   for (size_t i = 0; i < n; ++i) pmf_[i] = static_cast<double>(units[i]) / all;
 }
 
-AliasMap AliasMap::from_parts(std::vector<uint64_t> bins, std::vector<double> pmf, double total) {
-  if (bins.size() != pmf.size() || !std::isfinite(total) || total < 0.0)
-    throw std::invalid_argument("alias map parts do not fit together");
+AliasMap AliasMap::from_parts(std::vector<uint64_t> bins, double total) {
+  if (!std::isfinite(total) || total < 0.0) throw std::invalid_argument("alias map total out of range");
   AliasMap a;
   a.set_layout(bins.size());
-  const uint64_t one = uint64_t{1} << a.threshold_bits_;
   for (uint64_t w : bins)
-    if ((w >> a.alias_bits_) >= one || a.alias(w) >= bins.size()) throw std::invalid_argument("alias map bin out of range");
-  for (double p : pmf)
-    if (!(p >= 0.0 && p <= 1.0)) throw std::invalid_argument("alias map probability out of range");
+    if ((w >> a.alias_bits_) >= a.one() || a.alias(w) >= bins.size()) throw std::invalid_argument("alias map bin out of range");
   a.bins_ = std::move(bins);
-  a.pmf_ = std::move(pmf);
   a.total_ = total;
+  if (total > 0.0) a.recompute_pmf();
+  else a.pmf_.assign(a.bins_.size(), 0.0);
   return a;
 }
 

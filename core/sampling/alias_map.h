@@ -26,9 +26,9 @@ class AliasMap {
   // be called on it.
   explicit AliasMap(std::span<const double> weights);
 
-  // The parts as stored in a cache file, checked for consistency
-  // (std::invalid_argument when they are not).
-  static AliasMap from_parts(std::vector<uint64_t> bins, std::vector<double> pmf, double total);
+  // From the parts a cache file stores, each word checked to be in range
+  // (std::invalid_argument when one is not); pmf() follows from the words.
+  static AliasMap from_parts(std::vector<uint64_t> bins, double total);
   const std::vector<uint64_t>& bins() const { return bins_; }
 
   bool empty() const { return total_ == 0.0; }
@@ -82,6 +82,7 @@ class AliasMap {
     return {i, x - i, bins_[i]};
   }
   uint32_t alias(uint64_t word) const { return static_cast<uint32_t>(word & alias_mask_); }
+  uint64_t one() const { return uint64_t{1} << threshold_bits_; }  // a whole bin, in threshold units
   // Sets the word layout for n entries.
   void set_layout(size_t n);
   // pmf_ from the words, exactly in integer units, then rounded once.

@@ -76,8 +76,7 @@ std::string serialize_alias_maps(const TableSampler& s) {
   for (const AliasMap& a : s.rows()) {
     w.put(a.total());
     w.put(static_cast<uint32_t>(a.size()));
-    w.put_array(a.bins());
-    w.put_array(a.pmf());
+    w.put_array(a.bins());  // pmf() follows from them
   }
   return w.out;
 }
@@ -96,9 +95,7 @@ std::optional<std::vector<AliasMap>> parse_alias_maps(const std::string& payload
       if (!r.get(total) || !r.get(n) || n != cells) return std::nullopt;
       std::vector<uint64_t> bins;
       if (!r.get_array(bins, n)) return std::nullopt;
-      std::vector<double> pmf;
-      if (!r.get_array(pmf, n)) return std::nullopt;
-      maps.push_back(AliasMap::from_parts(std::move(bins), std::move(pmf), total));
+      maps.push_back(AliasMap::from_parts(std::move(bins), total));
     }
   } catch (const std::invalid_argument&) {
     return std::nullopt;

@@ -12,7 +12,7 @@
 namespace nefbm {
 
 inline constexpr uint32_t kTableFormatVersion = 1;
-inline constexpr uint32_t kAliasFormatVersion = 2;  // 2: one 64-bit word a bin
+inline constexpr uint32_t kAliasFormatVersion = 2;  // 2: one 64-bit word a bin, no pmf (it follows from the words)
 
 std::string serialize_table(const BrdfTable& t);
 std::optional<BrdfTable> parse_table(const std::string& payload);

@@ -80,12 +80,14 @@ TEST(AliasMap, FromPartsRejectsInconsistentParts) {
   const AliasMap a(std::vector<double>{1, 2, 3});
   auto bins = a.bins();
   bins[0] = (bins[0] & ~uint64_t{3}) | 3;  // an alias past the end (the low two bits hold it for 3 entries)
-  EXPECT_THROW(AliasMap::from_parts(bins, a.pmf(), a.total()), std::invalid_argument);
+  EXPECT_THROW(AliasMap::from_parts(bins, a.total()), std::invalid_argument);
   bins = a.bins();
   bins[1] = ~uint64_t{0} << 2;  // a threshold above the whole bin
-  EXPECT_THROW(AliasMap::from_parts(bins, a.pmf(), a.total()), std::invalid_argument);
-  auto ok = AliasMap::from_parts(a.bins(), a.pmf(), a.total());
+  EXPECT_THROW(AliasMap::from_parts(bins, a.total()), std::invalid_argument);
+  EXPECT_THROW(AliasMap::from_parts(a.bins(), -1.0), std::invalid_argument);
+  auto ok = AliasMap::from_parts(a.bins(), a.total());
   expect_exact(ok);
+  EXPECT_EQ(ok.pmf(), a.pmf());  // the words alone give back the same probabilities
 }
 
 // One weight far above the rest takes thousands of bins as their alias: the
