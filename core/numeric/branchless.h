@@ -20,4 +20,10 @@ inline double select_bits(bool c, double a, double b) {
   return std::bit_cast<double>((std::bit_cast<uint64_t>(a) & m) | (std::bit_cast<uint64_t>(b) & ~m));
 }
 
+template <class T>
+const T* select_bits(bool c, const T* a, const T* b) {
+  const uintptr_t m = uintptr_t{0} - static_cast<uintptr_t>(c);
+  return reinterpret_cast<const T*>((reinterpret_cast<uintptr_t>(a) & m) | (reinterpret_cast<uintptr_t>(b) & ~m));
+}
+
 }  // namespace nefbm

@@ -12,8 +12,10 @@ namespace {
 constexpr size_t kMaxEntries = size_t{1} << 32;  // indices are uint32_t
 }  // namespace
 
-void AliasMap::set_layout(size_t n) {
+AliasMap::Layout::Layout(size_t n) : n_(n) {
   if (n > kMaxEntries) throw std::invalid_argument("alias map of more than 2^32 entries");
+  n_double_ = static_cast<double>(n);
+  last_ = n > 0 ? static_cast<uint32_t>(n - 1) : 0;
   alias_bits_ = std::max(1, static_cast<int>(std::bit_width(n > 0 ? n - 1 : 0)));
   // n 2^B units in all must fit in 63 bits: B = 40 up to 2^23 entries.
   threshold_bits_ = std::min(40, 63 - alias_bits_);
@@ -21,9 +23,12 @@ void AliasMap::set_layout(size_t n) {
   scale_ = std::ldexp(1.0, threshold_bits_);
 }
 
-AliasMap::AliasMap(std::span<const double> weights) : bins_(weights.size()), pmf_(weights.size(), 0.0) {
+AliasMap::AliasMap(std::span<const double> weights)
+    : layout_(weights.size()), bins_(weights.size()), pmf_(weights.size(), 0.0) {
   const size_t n = weights.size();
-  set_layout(n);
+  const int alias_bits = layout_.alias_bits();
+  const uint64_t one = layout_.one();
+  const double scale = layout_.scale();
   for (size_t i = 0; i < n; ++i) {
     if (!std::isfinite(weights[i]) || weights[i] < 0.0)
       throw std::invalid_argument("alias map weight " + std::to_string(i) + " is negative or not finite");
@@ -31,7 +36,7 @@ AliasMap::AliasMap(std::span<const double> weights) : bins_(weights.size()), pmf
   }
   if (!std::isfinite(total_)) throw std::invalid_argument("alias map weights overflow");
   // Every bin starts as its own alias: a full bin (and an empty map's bins).
-  for (size_t i = 0; i < n; ++i) bins_[i] = ((one() - 1) << alias_bits_) | i;
+  for (size_t i = 0; i < n; ++i) bins_[i] = ((one - 1) << alias_bits) | i;
   if (total_ == 0.0) return;
   std::vector<double> q(n);
   std::vector<uint32_t> small, large;
@@ -49,8 +54,8 @@ AliasMap::AliasMap(std::span<const double> weights) : bins_(weights.size()), pmf
     large.pop_back();
     // The kept share rounded to the threshold's units (half a unit at most,
     // moved between l and g); pmf_ below counts what the rounded words draw.
-    const double units = std::nearbyint(std::clamp(q[l], 0.0, 1.0) * scale_);
-    if (units < scale_) bins_[l] = (static_cast<uint64_t>(units) << alias_bits_) | g;  // else l stays full
+    const double units = std::nearbyint(std::clamp(q[l], 0.0, 1.0) * scale);
+    if (units < scale) bins_[l] = (static_cast<uint64_t>(units) << alias_bits) | g;  // else l stays full
     q[g] = (q[g] + q[l]) - 1.0;  // Vose's order of operations keeps the error small
     (q[g] < 1.0 ? small : large).push_back(g);
   }
@@ -62,11 +67,11 @@ void AliasMap::recompute_pmf() {
   const size_t n = bins_.size();
   std::vector<uint64_t> units(n, 0);  // in all n * one() < 2^63
   for (size_t i = 0; i < n; ++i) {
-    const uint64_t t = bins_[i] >> alias_bits_;
+    const uint64_t t = layout_.threshold(bins_[i]);
     units[i] += t;
-    units[alias(bins_[i])] += one() - t;
+    units[layout_.alias(bins_[i])] += layout_.one() - t;
   }
-  const double all = static_cast<double>(n) * scale_;  // exact: n < 2^33
+  const double all = static_cast<double>(n) * layout_.scale();  // exact: n < 2^33
   pmf_.resize(n);
   for (size_t i = 0; i < n; ++i) pmf_[i] = static_cast<double>(units[i]) / all;
 }
@@ -74,9 +79,9 @@ void AliasMap::recompute_pmf() {
 AliasMap AliasMap::from_parts(std::vector<uint64_t> bins, double total) {
   if (!std::isfinite(total) || total < 0.0) throw std::invalid_argument("alias map total out of range");
   AliasMap a;
-  a.set_layout(bins.size());
+  a.layout_ = Layout(bins.size());
   for (uint64_t w : bins)
-    if ((w >> a.alias_bits_) >= a.one() || a.alias(w) >= bins.size()) throw std::invalid_argument("alias map bin out of range");
+    if (a.layout_.threshold(w) >= a.layout_.one() || a.layout_.alias(w) >= bins.size()) throw std::invalid_argument("alias map bin out of range");
   a.bins_ = std::move(bins);
   a.total_ = total;
   if (total > 0.0) a.recompute_pmf();
@@ -90,9 +95,9 @@ std::vector<double> AliasMap::reconstruct() const {
   if (empty()) return p;
   const double inv = 1.0 / static_cast<double>(n);
   for (size_t i = 0; i < n; ++i) {
-    const double kept = static_cast<double>(bins_[i] >> alias_bits_) / scale_;  // exact
+    const double kept = static_cast<double>(layout_.threshold(bins_[i])) / layout_.scale();  // exact
     p[i] += kept * inv;
-    p[alias(bins_[i])] += (1.0 - kept) * inv;
+    p[layout_.alias(bins_[i])] += (1.0 - kept) * inv;
   }
   return p;
 }

@@ -20,6 +20,55 @@ namespace nefbm {
 
 class AliasMap {
  public:
+  // What depends only on the number of entries n: how a word splits into its
+  // threshold and alias, and where a uniform number falls among the bins.
+  // Maps of one size share it, so a caller choosing among them (the table
+  // sampler's two theta_r rows) can place u before it knows which map.
+  class Layout {
+   public:
+    Layout() : Layout(0) {}
+    explicit Layout(size_t n);  // std::invalid_argument above 2^32 entries
+
+    size_t size() const { return n_; }
+    int alias_bits() const { return alias_bits_; }
+    int threshold_bits() const { return threshold_bits_; }
+    uint64_t one() const { return uint64_t{1} << threshold_bits_; }  // a whole bin, in threshold units
+    uint32_t alias(uint64_t word) const { return static_cast<uint32_t>(word & alias_mask_); }
+    uint64_t threshold(uint64_t word) const { return word >> alias_bits_; }
+    double scale() const { return scale_; }  // one(), as a double
+
+    // Where u, uniform on [0, 1), falls: its bin, and its fraction of the bin
+    // (in [0, 1); above 1 only when u n rounds up to n).
+    struct Slot {
+      uint32_t bin;
+      double fraction;
+    };
+    Slot slot(double u) const {
+      // Through a signed integer: one conversion instruction (a size_t takes a
+      // branch for values above 2^63, which a map never has).
+      const double x = u * n_double_;
+      const uint32_t i = std::min(static_cast<uint32_t>(x), last_);
+      return {i, x - i};
+    }
+    // The index drawn at slot s from a map's words, without a branch on the
+    // coin flip (which a branch predictor cannot learn).
+    uint32_t pick(const uint64_t* words, Slot s) const {
+      // floor(f 2^B) < t exactly when f 2^B < t, t being an integer; the
+      // fraction's units are ready before the word arrives.
+      const int64_t f = static_cast<int64_t>(s.fraction * scale_);
+      const uint64_t w = words[s.bin];
+      return select_bits(static_cast<uint64_t>(f) < threshold(w), s.bin, alias(w));
+    }
+
+   private:
+    size_t n_;
+    double n_double_;
+    uint32_t last_;  // n - 1 (0 for an empty layout)
+    int alias_bits_, threshold_bits_;
+    uint64_t alias_mask_;
+    double scale_;
+  };
+
   AliasMap() = default;
   // weights: finite, >= 0 (std::invalid_argument otherwise), at most 2^32
   // of them. Sums in double. All zero gives an empty map: sample() must not
@@ -30,13 +79,14 @@ class AliasMap {
   // (std::invalid_argument when one is not); pmf() follows from the words.
   static AliasMap from_parts(std::vector<uint64_t> bins, double total);
   const std::vector<uint64_t>& bins() const { return bins_; }
+  const Layout& layout() const { return layout_; }
 
   bool empty() const { return total_ == 0.0; }
   size_t size() const { return bins_.size(); }
   double total() const { return total_; }  // sum of the weights
   double pmf(size_t i) const { return pmf_[i]; }
   const std::vector<double>& pmf() const { return pmf_; }
-  int threshold_bits() const { return threshold_bits_; }
+  int threshold_bits() const { return layout_.threshold_bits(); }
 
   struct Pick {
     uint32_t index;
@@ -44,23 +94,17 @@ class AliasMap {
   };
   // u uniform on [0, 1).
   Pick sample(double u) const {
-    const Drawn d = locate(u);
-    const double f = d.fraction * scale_;  // in threshold units, not truncated
-    const double t = static_cast<double>(d.word >> alias_bits_);
-    if (f < t) return {d.bin, f / t};
-    return {alias(d.word), (f - t) / (scale_ - t)};
+    const Layout::Slot s = layout_.slot(u);
+    const double f = s.fraction * layout_.scale();  // in threshold units, not truncated
+    const uint64_t w = bins_[s.bin];
+    const double t = static_cast<double>(layout_.threshold(w));
+    if (f < t) return {s.bin, f / t};
+    return {layout_.alias(w), (f - t) / (layout_.scale() - t)};
   }
 
-  // sample(u).index without the remapped number, and without a branch on the
-  // coin flip (which a branch predictor cannot learn): for hot loops. The
-  // fraction's integer units are ready before the bin's word arrives, so the
-  // flip costs one shift and one compare after the load.
-  uint32_t pick(double u) const {
-    const Drawn d = locate(u);
-    // floor(f 2^B) < t exactly when f 2^B < t, t being an integer.
-    const int64_t f = static_cast<int64_t>(d.fraction * scale_);
-    return select_bits(static_cast<uint64_t>(f) < (d.word >> alias_bits_), d.bin, alias(d.word));
-  }
+  // sample(u).index without the remapped number and without a branch: for
+  // hot loops.
+  uint32_t pick(double u) const { return layout_.pick(bins_.data(), layout_.slot(u)); }
 
   // The probabilities the bins actually produce, summed in double from the
   // words: equal to pmf() up to rounding (the self-checks compare them).
@@ -69,31 +113,13 @@ class AliasMap {
   size_t bytes() const { return bins_.size() * (sizeof(uint64_t) + sizeof(double)); }
 
  private:
-  struct Drawn {
-    uint32_t bin;
-    double fraction;  // of u within the bin, [0, 1); above 1 only when u * n rounds up to n
-    uint64_t word;
-  };
-  Drawn locate(double u) const {
-    // Through a signed integer: one conversion instruction (a size_t takes a
-    // branch for values above 2^63, which a map never has).
-    const double x = u * static_cast<double>(static_cast<int64_t>(bins_.size()));
-    const uint32_t i = std::min(static_cast<uint32_t>(x), static_cast<uint32_t>(bins_.size() - 1));
-    return {i, x - i, bins_[i]};
-  }
-  uint32_t alias(uint64_t word) const { return static_cast<uint32_t>(word & alias_mask_); }
-  uint64_t one() const { return uint64_t{1} << threshold_bits_; }  // a whole bin, in threshold units
-  // Sets the word layout for n entries.
-  void set_layout(size_t n);
   // pmf_ from the words, exactly in integer units, then rounded once.
   void recompute_pmf();
 
+  Layout layout_;
   std::vector<uint64_t> bins_;
   std::vector<double> pmf_;
   double total_ = 0.0;
-  int alias_bits_ = 1, threshold_bits_ = 40;
-  uint64_t alias_mask_ = 1;
-  double scale_ = 0x1p40;  // 2^threshold_bits_
 };
 
 }  // namespace nefbm

@@ -39,6 +39,7 @@ TableSampler::TableSampler(const BrdfTable& table, std::vector<AliasMap> rows)
 void TableSampler::init_geometry() {
   const Resolution& res = table_->resolution();
   d_phi_rad_ = kPi / res.r;
+  cells_ = AliasMap::Layout(static_cast<size_t>(res.n) * res.r);
   sin2_edges_.resize(res.n + 1);
   for (int j = 0; j <= res.n; ++j) {
     const double s = sin_deg(j * 90.0 / res.n);
@@ -115,6 +116,8 @@ TableSampler::Receiver TableSampler::receiver(const Vec3& wr) const {
   }
   rc.half0 = 0.5 * mix.w0;
   rc.mid1 = mix.w0 + 0.5 * mix.w1;
+  rc.words0 = rows_[mix.i0].bins().data(), rc.words1 = rows_[mix.i1].bins().data();
+  rc.pmf0 = rows_[mix.i0].pmf().data(), rc.pmf1 = rows_[mix.i1].pmf().data();
   return rc;
 }
 
@@ -134,7 +137,7 @@ double TableSampler::pdf(const Receiver& rc, const Vec3& wi) const {
   if (mix.w0 + mix.w1 <= 0.0) return 0.0;
   const int cell = cell_of(rc, wi);
   const int j = cell / table_->resolution().r;
-  return wi.z * columns_[j].inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell) + mix.w1 * rows_[mix.i1].pmf(cell));
+  return wi.z * columns_[j].inv_two_area * (mix.w0 * rc.pmf0[cell] + mix.w1 * rc.pmf1[cell]);
 }
 
 void TableSampler::self_check() const {

@@ -70,6 +70,12 @@ class TableSampler {
     // Where u[0] picks the sign of dphi inside each row's share: positive
     // below half0 (first row, [0, w0)) or below mid1 (second row, [w0, 1)).
     double half0 = 0.0, mid1 = 0.0;
+    // The two rows' alias words and PMFs (of rows i0 and i1), so that a
+    // sample reaches them without going through the row index.
+    const uint64_t* words0 = nullptr;
+    const uint64_t* words1 = nullptr;
+    const double* pmf0 = nullptr;
+    const double* pmf1 = nullptr;
     bool valid = false;                   // wr above the surface
   };
   Receiver receiver(const Vec3& wr) const;
@@ -87,8 +93,13 @@ class TableSampler {
     return sample(receiver(wr), u);
   }
   // sample_direction() and sample() with another way of picking a cell of a
-  // row by its PMF: pick(row, u1) -> cell index. Benchmarks compare the alias
-  // maps with a CDF search through these; everything else is the same code.
+  // row by its PMF: pick(row, u1) -> cell index, row as a ChosenRow.
+  // Benchmarks compare the alias maps with a CDF search through these;
+  // everything else is the same code.
+  struct ChosenRow {
+    int index;
+    const uint64_t* words;  // its alias map's words
+  };
   template <class Pick>
   SampledDirection sample_direction_with(const Receiver& r, const std::array<double, 4>& u, Pick pick) const {
     return draw<false>(r, u, pick, nullptr);
@@ -118,10 +129,10 @@ class TableSampler {
 
  private:
   struct AliasPick {
-    const TableSampler* sampler;
-    uint32_t operator()(int row, double u1) const { return sampler->rows_[row].pick(u1); }
+    const AliasMap::Layout* cells;
+    uint32_t operator()(ChosenRow row, double u1) const { return cells->pick(row.words, cells->slot(u1)); }
   };
-  AliasPick alias_pick() const { return {this}; }
+  AliasPick alias_pick() const { return {&cells_}; }
   // The sampling itself; with kCoords, also where (wr, wi) falls on the
   // table's grid (*at), which only a lookup of the value needs.
   template <bool kCoords, class Pick>
@@ -132,6 +143,7 @@ class TableSampler {
 
   const BrdfTable* table_;
   std::vector<AliasMap> rows_;
+  AliasMap::Layout cells_;  // every row's: N x R cells
   // What sample() needs of a theta_i column of cells, together in memory.
   struct Column {
     double sin2_lo, sin2_width;  // sin^2 theta_i at the lower edge, and across the cell
@@ -164,7 +176,8 @@ SampledDirection TableSampler::draw(const Receiver& rc, const std::array<double,
   // Row, then the sign of dphi from the rest of u[0] within the row's share,
   // without dividing and without a branch on either coin flip.
   const bool first = u[0] < mix.w0;
-  const int row = static_cast<int>(select_bits(first, static_cast<uint32_t>(mix.i0), static_cast<uint32_t>(mix.i1)));
+  const ChosenRow row{static_cast<int>(select_bits(first, static_cast<uint32_t>(mix.i0), static_cast<uint32_t>(mix.i1))),
+                      select_bits(first, rc.words0, rc.words1)};
   const bool positive = (u[0] < rc.half0) | (!first & (u[0] < rc.mid1));
   const double sign = select_bits(positive, 1.0, -1.0);
   const Resolution& res = table_->resolution();
@@ -188,7 +201,7 @@ SampledDirection TableSampler::draw(const Receiver& rc, const std::array<double,
   const double cd = p.cos * a.cos - p.sin * a.sin, sd = sign * (p.sin * a.cos + p.cos * a.sin);
   // phi_i = phi_r - sign * dphi.
   s.wi = {sin_t * (rc.cos_phi * cd + rc.sin_phi * sd), sin_t * (rc.sin_phi * cd - rc.cos_phi * sd), cos_t};
-  s.pdf = cos_t * col.inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell) + mix.w1 * rows_[mix.i1].pmf(cell));
+  s.pdf = cos_t * col.inv_two_area * (mix.w0 * rc.pmf0[cell] + mix.w1 * rc.pmf1[cell]);
   if constexpr (kCoords) {
     // theta_i's offset from the cell's lower edge, rad.
     const double offset = small_theta_cells_ ? small_asin(sin_t * col.lower.cos - cos_t * col.lower.sin)

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <type_traits>
 
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
@@ -36,22 +37,24 @@ Material three_reference_paint() {
   return Material(MaterialInfo{"b", "bench paint", "paint", "", {}}, std::move(refs), std::nullopt, 10.0);
 }
 
-const Resolution kRes{40, 40, 80};
+constexpr Resolution kRes{40, 40, 80};
 
 struct Fixture {
   Material m = three_reference_paint();
   BrdfTable table = std::move(build_tables(m, {m.weights_for(default_channels()[1])}, kRes).front());
   TableSampler sampler{table};
-  // The same PMFs as cumulative sums, for the binary-search comparison.
-  std::vector<std::vector<double>> cdf;
+  // The same PMFs as cumulative sums, for the binary-search comparison: all
+  // rows in one array, so a row's start is arithmetic (as the alias side's
+  // words come from the receiver without a load).
+  static constexpr size_t kCells = static_cast<size_t>(kRes.n) * kRes.r;
+  std::vector<double> cdf;
   Fixture() {
     for (const AliasMap& a : sampler.rows()) {
-      std::vector<double> c(a.size());
       double s = 0;
-      for (size_t i = 0; i < a.size(); ++i) c[i] = (s += a.pmf(i));
-      cdf.push_back(std::move(c));
+      for (size_t i = 0; i < a.size(); ++i) cdf.push_back(s += a.pmf(i));
     }
   }
+  const double* cdf_row(int row) const { return cdf.data() + row * kCells; }
 };
 
 Fixture& fixture() {
@@ -95,24 +98,38 @@ BENCHMARK(BM_BuildTablesOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 // the same PMF's CDF: the only difference between the two. "Valued" adds the
 // table's BRDF at the direction, as sample() does (the renderer takes the
 // value from eval instead, with all three channels).
-struct AliasPick {
+struct AliasPick {  // the sampler's own: sample_direction() and sample()
   const Fixture* f;
-  uint32_t operator()(int row, double u) const { return f->sampler.rows()[row].pick(u); }
 };
 struct CdfPick {
   const Fixture* f;
-  uint32_t operator()(int row, double u) const {
-    const std::vector<double>& c = f->cdf[row];
-    const size_t i = std::upper_bound(c.begin(), c.end(), u * c.back()) - c.begin();
-    return static_cast<uint32_t>(std::min(i, c.size() - 1));
+  uint32_t operator()(TableSampler::ChosenRow row, double u) const {
+    const double* c = f->cdf_row(row.index);
+    const size_t n = Fixture::kCells;
+    const size_t i = std::upper_bound(c, c + n, u * c[n - 1]) - c;
+    return static_cast<uint32_t>(std::min(i, n - 1));
+  }
+};
+
+// Every cell equally likely, the PMF not read: what a sampled direction costs
+// without any pick by the PMF (the part the alias maps and the CDF share).
+struct UniformPick {
+  const Fixture* f;
+  uint32_t operator()(TableSampler::ChosenRow, double u) const {
+    const uint32_t n = static_cast<uint32_t>(Fixture::kCells);
+    return std::min(static_cast<uint32_t>(u * n), n - 1);
   }
 };
 
 template <class Pick, bool kValued>
 DirectionSample sample_one(const Fixture& f, const TableSampler::Receiver& rc, Rng& rng, const Pick& pick) {
   const std::array<double, 4> u{rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()};
-  if constexpr (kValued) return f.sampler.sample_with(rc, u, pick);
-  const SampledDirection d = f.sampler.sample_direction_with(rc, u, pick);
+  constexpr bool kAlias = std::is_same_v<Pick, AliasPick>;
+  if constexpr (kValued && kAlias) return f.sampler.sample(rc, u);
+  if constexpr (kValued && !kAlias) return f.sampler.sample_with(rc, u, pick);
+  SampledDirection d;
+  if constexpr (kAlias) d = f.sampler.sample_direction(rc, u);
+  else d = f.sampler.sample_direction_with(rc, u, pick);
   return {d.wi, 0.0, d.pdf, d.valid};
 }
 
@@ -162,6 +179,7 @@ void BM_SampleOneReceiver(benchmark::State& state) {
 }
 BENCHMARK(BM_SampleOneReceiver<AliasPick, false>)->Name("BM_SampleOneReceiverAlias");
 BENCHMARK(BM_SampleOneReceiver<CdfPick, false>)->Name("BM_SampleOneReceiverCdf");
+BENCHMARK(BM_SampleOneReceiver<UniformPick, false>)->Name("BM_SampleOneReceiverUniformCell");
 BENCHMARK(BM_SampleOneReceiver<AliasPick, true>)->Name("BM_SampleOneReceiverAliasValued");
 BENCHMARK(BM_SampleOneReceiver<CdfPick, true>)->Name("BM_SampleOneReceiverCdfValued");
 
@@ -222,8 +240,9 @@ void BM_PickCdfBinarySearch(benchmark::State& state) {
   Rng rng(1);
   size_t row = 0;
   for (auto _ : state) {
-    const std::vector<double>& c = f.cdf[row++ % 40];
-    benchmark::DoNotOptimize(std::upper_bound(c.begin(), c.end(), rng.uniform() * c.back()) - c.begin());
+    const double* c = f.cdf_row(static_cast<int>(row++ % 40));
+    const size_t n = Fixture::kCells;
+    benchmark::DoNotOptimize(std::upper_bound(c, c + n, rng.uniform() * c[n - 1]) - c);
   }
   state.SetItemsProcessed(state.iterations());
 }

@@ -76,6 +76,29 @@ TEST(AliasMap, SamplesFollowThePmf) {
   EXPECT_NEAR(remapped_mean / n, 0.5, 2e-3);  // the leftover of u is uniform
 }
 
+// pick() is sample() without the remapped number, and a Layout of the same
+// size placed apart from the map (as the table sampler's is) draws the same.
+TEST(AliasMap, PickDrawsWhatSampleDraws) {
+  Rng rng(11);
+  for (size_t n : {1u, 3u, 1000u, 12800u}) {
+    std::vector<double> w(n);
+    for (double& x : w) x = rng.uniform() < 0.3 ? 0.0 : rng.uniform();
+    w[n - 1] += 0.5;
+    const AliasMap a(w);
+    const AliasMap::Layout shared(n);
+    std::vector<double> us{0.0, 1.0 - 0x1p-53, 0.5};
+    for (size_t k = 0; k < n; k += 1 + n / 50) us.push_back(static_cast<double>(k) / n);
+    for (int i = 0; i < 20000; ++i) us.push_back(rng.uniform());
+    for (double u : us) {
+      const uint32_t picked = a.pick(u);
+      ASSERT_LT(picked, n);
+      ASSERT_EQ(picked, a.sample(u).index) << "n " << n << " u " << u;
+      ASSERT_EQ(picked, shared.pick(a.bins().data(), shared.slot(u))) << "n " << n << " u " << u;
+      ASSERT_GT(a.pmf(picked), 0.0);  // never an index the map cannot draw
+    }
+  }
+}
+
 TEST(AliasMap, FromPartsRejectsInconsistentParts) {
   const AliasMap a(std::vector<double>{1, 2, 3});
   auto bins = a.bins();
