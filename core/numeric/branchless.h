@@ -20,6 +20,11 @@ inline double select_bits(bool c, double a, double b) {
   return std::bit_cast<double>((std::bit_cast<uint64_t>(a) & m) | (std::bit_cast<uint64_t>(b) & ~m));
 }
 
+// -x when c, else x: the sign bit flipped, exactly as multiplying by -1.
+inline double negate_if(bool c, double x) {
+  return std::bit_cast<double>(std::bit_cast<uint64_t>(x) ^ (static_cast<uint64_t>(c) << 63));
+}
+
 template <class T>
 const T* select_bits(bool c, const T* a, const T* b) {
   const uintptr_t m = uintptr_t{0} - static_cast<uintptr_t>(c);

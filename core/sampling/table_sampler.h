@@ -178,8 +178,7 @@ SampledDirection TableSampler::draw(const Receiver& rc, const std::array<double,
   const bool first = u[0] < mix.w0;
   const ChosenRow row{static_cast<int>(select_bits(first, static_cast<uint32_t>(mix.i0), static_cast<uint32_t>(mix.i1))),
                       select_bits(first, rc.words0, rc.words1)};
-  const bool positive = (u[0] < rc.half0) | (!first & (u[0] < rc.mid1));
-  const double sign = select_bits(positive, 1.0, -1.0);
+  const bool negative = !(u[0] < select_bits(first, rc.half0, rc.mid1));
   const Resolution& res = table_->resolution();
   const uint32_t cell = pick(row, u[1]);
   const int j = static_cast<int>((cell * r_reciprocal_) >> kReciprocalShift), k = static_cast<int>(cell) - j * res.r;
@@ -198,7 +197,7 @@ SampledDirection TableSampler::draw(const Receiver& rc, const std::array<double,
                    : phi_series_ == PhiSeries::small ? small_sincos(in_cell)
                                                      : SinCos{std::sin(in_cell), std::cos(in_cell)};
   const SinCos p = phi_edges_[k];
-  const double cd = p.cos * a.cos - p.sin * a.sin, sd = sign * (p.sin * a.cos + p.cos * a.sin);
+  const double cd = p.cos * a.cos - p.sin * a.sin, sd = negate_if(negative, p.sin * a.cos + p.cos * a.sin);
   // phi_i = phi_r - sign * dphi.
   s.wi = {sin_t * (rc.cos_phi * cd + rc.sin_phi * sd), sin_t * (rc.sin_phi * cd - rc.cos_phi * sd), cos_t};
   s.pdf = cos_t * col.inv_two_area * (mix.w0 * rc.pmf0[cell] + mix.w1 * rc.pmf1[cell]);
