@@ -49,7 +49,12 @@ Rgb TabulatedMaterial::eval(const Vec3& wo, const Vec3& wi, const Rgb& t) const 
 
 double TabulatedMaterial::pdf(const Vec3& wo, const Vec3& wi) const {
   if (!has_sampler_) return 0.0;
-  return (split_[0]->pdf(wo, wi) + split_[1]->pdf(wo, wi) + split_[2]->pdf(wo, wi)) / 3.0;
+  // wo's and wi's angles once for the three channels' tables.
+  const TableSampler::Orientation o = TableSampler::orientation(wo);
+  const TableSampler::Incident in = TableSampler::incident(o, wi);
+  double pdf = 0.0;
+  for (int c = 0; c < 3; ++c) pdf += split_[c]->pdf(split_[c]->receiver(o), in);
+  return pdf / 3.0;
 }
 
 SurfaceSample TabulatedMaterial::sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& t) const {
@@ -57,12 +62,14 @@ SurfaceSample TabulatedMaterial::sample(const Vec3& wo, const std::array<double,
   if (!has_sampler_ || !(wo.z > 0.0)) return s;
   const int c = std::min(2, static_cast<int>(u[0] * 3.0));
   const double u0 = u[0] * 3.0 - c;
-  const SampledDirection d = split_[c]->sample_direction(wo, {u0, u[1], u[2], u[3]});
+  const TableSampler::Orientation o = TableSampler::orientation(wo);
+  const SampledDirection d = split_[c]->sample_direction(split_[c]->receiver(o), {u0, u[1], u[2], u[3]});
   if (!d.valid) return s;
   s.wi = d.wi;
+  const TableSampler::Incident in = TableSampler::incident(o, d.wi);
   double pdf = d.pdf;
-  for (int o = 0; o < 3; ++o)
-    if (o != c) pdf += split_[o]->pdf(wo, d.wi);
+  for (int k = 0; k < 3; ++k)
+    if (k != c) pdf += split_[k]->pdf(split_[k]->receiver(o), in);
   s.pdf = pdf / 3.0;
   s.f = eval(wo, d.wi, t);
   s.valid = s.pdf > 0.0;

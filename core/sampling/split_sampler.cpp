@@ -20,31 +20,43 @@ double SplitSampler::eval(const Vec3& wr, const Vec3& wi) const {
   return t.lookup(BrdfTable::coords(wr, wi, t.resolution()));
 }
 
-double SplitSampler::pdf(const Vec3& wr, const Vec3& wi) const {
-  if (!(wr.z > 0.0) || !(wi.z > 0.0)) return 0.0;
-  const TableSampler::Receiver rc = specular_->receiver(wr);
-  const double pd = diffuse_probability(rc.mix);
-  return pd * cosine_pdf(wi) + (1.0 - pd) * specular_->pdf(rc, wi);
+SplitSampler::Receiver SplitSampler::receiver(const TableSampler::Orientation& o) const {
+  Receiver r{specular_->receiver(o), 0.0};
+  if (o.valid) r.diffuse = diffuse_probability(r.table.mix);
+  return r;
 }
 
-SampledDirection SplitSampler::sample_direction(const Vec3& wr, const std::array<double, 4>& u) const {
+double SplitSampler::pdf(const Receiver& r, const TableSampler::Incident& wi) const {
+  if (!r.table.valid || !(wi.wi.z > 0.0)) return 0.0;
+  return r.diffuse * cosine_pdf(wi.wi) + (1.0 - r.diffuse) * specular_->pdf(r.table, wi);
+}
+
+double SplitSampler::pdf(const Vec3& wr, const Vec3& wi) const {
+  const Receiver r = receiver(TableSampler::orientation(wr));
+  return pdf(r, TableSampler::incident(r.table, wi));
+}
+
+SampledDirection SplitSampler::sample_direction(const Receiver& r, const std::array<double, 4>& u) const {
   SampledDirection s;
-  if (!(wr.z > 0.0)) return s;
-  const TableSampler::Receiver rc = specular_->receiver(wr);
-  const double pd = diffuse_probability(rc.mix);
+  if (!r.table.valid) return s;
+  const double pd = r.diffuse;
   if (u[0] < pd) {
     s.wi = sample_cosine(u[1], u[2]);
     if (!(s.wi.z > 0.0)) return s;
-    s.pdf = pd * cosine_pdf(s.wi) + (1.0 - pd) * specular_->pdf(rc, s.wi);
+    s.pdf = pd * cosine_pdf(s.wi) + (1.0 - pd) * specular_->pdf(r.table, s.wi);
   } else {
     const double ur = (u[0] - pd) / (1.0 - pd);
-    const SampledDirection spec = specular_->sample_direction(rc, {ur, u[1], u[2], u[3]});
+    const SampledDirection spec = specular_->sample_direction(r.table, {ur, u[1], u[2], u[3]});
     if (!spec.valid) return s;
     s = spec;
     s.pdf = pd * cosine_pdf(s.wi) + (1.0 - pd) * spec.pdf;
   }
   s.valid = s.pdf > 0.0;
   return s;
+}
+
+SampledDirection SplitSampler::sample_direction(const Vec3& wr, const std::array<double, 4>& u) const {
+  return sample_direction(receiver(TableSampler::orientation(wr)), u);
 }
 
 DirectionSample SplitSampler::sample(const Vec3& wr, const std::array<double, 4>& u) const {

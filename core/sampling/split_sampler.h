@@ -24,6 +24,17 @@ class SplitSampler {
  public:
   explicit SplitSampler(const TableSampler& specular) : specular_(&specular) {}
 
+  // The table's receiver at wr and the diffuse branch's probability there:
+  // what sample and pdf calls at one wr share.
+  struct Receiver {
+    TableSampler::Receiver table;
+    double diffuse = 0.0;
+  };
+  Receiver receiver(const TableSampler::Orientation& o) const;
+
+  SampledDirection sample_direction(const Receiver& r, const std::array<double, 4>& u) const;
+  double pdf(const Receiver& r, const TableSampler::Incident& wi) const;
+
   // u[0] picks diffuse or residual (and is remapped for the residual's row
   // choice); u[1..3] drive the chosen strategy. The direction and the mixture pdf.
   SampledDirection sample_direction(const Vec3& wr, const std::array<double, 4>& u) const;

@@ -81,19 +81,38 @@ size_t TableSampler::bytes() const {
   return b;
 }
 
-TableSampler::Receiver TableSampler::receiver(const Vec3& wr) const {
-  Receiver rc;
-  rc.wr = wr;
-  if (!(wr.z > 0.0)) return rc;
-  rc.valid = true;
+TableSampler::Orientation TableSampler::orientation(const Vec3& wr) {
+  Orientation o;
+  o.wr = wr;
+  if (!(wr.z > 0.0)) return o;
+  o.valid = true;
   const double sr = std::sqrt(wr.x * wr.x + wr.y * wr.y);
   if (sr > 0.0) {
     const double inv = 1.0 / sr;
-    rc.cos_phi = wr.x * inv, rc.sin_phi = wr.y * inv;
+    o.cos_phi = wr.x * inv, o.sin_phi = wr.y * inv;
   }
+  o.theta_r = polar_angle(wr, sr);
+  return o;
+}
+
+TableSampler::Incident TableSampler::incident(const Orientation& o, const Vec3& wi) {
+  Incident in;
+  in.wi = wi;
+  in.sin2_theta = wi.x * wi.x + wi.y * wi.y;
+  // |dphi| by its cosine, compared with the cells' edge cosines: no atan2,
+  // and the same cell as sample() up to rounding on an edge.
+  const double sxy = std::sqrt(in.sin2_theta);
+  in.minus_cos_dphi = sxy > 0.0 ? -(o.cos_phi * wi.x + o.sin_phi * wi.y) / sxy : -1.0;
+  return in;
+}
+
+TableSampler::Receiver TableSampler::receiver(const Orientation& o) const {
+  Receiver rc;
+  static_cast<Orientation&>(rc) = o;
+  if (!o.valid) return rc;
   const int m = table_->resolution().m;
   RowMix& mix = rc.mix;
-  mix.row = polar_angle(wr, sr) * (m / (kPi / 2)) - 0.5;
+  mix.row = o.theta_r * (m / (kPi / 2)) - 0.5;
   if (!(mix.row > 0.0)) {
     mix.i0 = mix.i1 = 0;
     mix.w0 = 1.0, mix.w1 = 0.0;
@@ -121,23 +140,17 @@ TableSampler::Receiver TableSampler::receiver(const Vec3& wr) const {
   return rc;
 }
 
-int TableSampler::cell_of(const Receiver& rc, const Vec3& wi) const {
-  const double v = wi.x * wi.x + wi.y * wi.y;  // sin^2 theta_i
-  const int j = theta_cells_.find(v);
-  // |dphi| from its cosine against the cells' edge cosines: no atan2, and the
-  // same cell as sample() up to rounding on an edge.
-  const double sxy = std::sqrt(v);
-  const double cos_d = sxy > 0.0 ? (rc.cos_phi * wi.x + rc.sin_phi * wi.y) / sxy : 1.0;
-  return j * table_->resolution().r + phi_cells_.find(-cos_d);
+TableSampler::Cell TableSampler::cell_of(const Incident& wi) const {
+  const int j = theta_cells_.find(wi.sin2_theta);
+  return {j, j * table_->resolution().r + phi_cells_.find(wi.minus_cos_dphi)};
 }
 
-double TableSampler::pdf(const Receiver& rc, const Vec3& wi) const {
-  if (!rc.valid || !(wi.z > 0.0)) return 0.0;
+double TableSampler::pdf(const Receiver& rc, const Incident& wi) const {
+  if (!rc.valid || !(wi.wi.z > 0.0)) return 0.0;
   const RowMix& mix = rc.mix;
   if (mix.w0 + mix.w1 <= 0.0) return 0.0;
-  const int cell = cell_of(rc, wi);
-  const int j = cell / table_->resolution().r;
-  return wi.z * columns_[j].inv_two_area * (mix.w0 * rc.pmf0[cell] + mix.w1 * rc.pmf1[cell]);
+  const Cell c = cell_of(wi);
+  return wi.wi.z * columns_[c.j].inv_two_area * (mix.w0 * rc.pmf0[c.index] + mix.w1 * rc.pmf1[c.index]);
 }
 
 void TableSampler::self_check() const {

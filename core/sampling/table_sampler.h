@@ -61,11 +61,30 @@ class TableSampler {
     double row;     // continuous row coordinate
   };
 
-  // What every query at one receiver direction shares: its rows and azimuth.
-  // A path vertex prepares it once for its sample, pdf and eval calls.
-  struct Receiver {
+  // What a receiver direction gives every table, whatever its resolution:
+  // its azimuth and polar angle. A material of three channels computes it
+  // once for all three.
+  struct Orientation {
     Vec3 wr;
     double cos_phi = 1.0, sin_phi = 0.0;  // of wr's azimuth (0 on the normal)
+    double theta_r = 0.0;                 // rad
+    bool valid = false;                   // wr above the surface
+  };
+  static Orientation orientation(const Vec3& wr);
+
+  // wi as a pdf query needs it, relative to an orientation: its cell is
+  // found from these in every table.
+  struct Incident {
+    Vec3 wi;
+    double sin2_theta = 0.0;     // sin^2 theta_i
+    double minus_cos_dphi = -1.0;  // -cos of the relative azimuth |phi_r - phi_i|
+  };
+  static Incident incident(const Orientation& o, const Vec3& wi);
+
+  // What every query at one receiver direction shares: its orientation, and
+  // this table's rows there. A path vertex prepares it once for its sample,
+  // pdf and eval calls.
+  struct Receiver : Orientation {
     RowMix mix{0, 0, 0.0, 0.0, 0.0};
     // Where u[0] picks the sign of dphi inside each row's share: positive
     // below half0 (first row, [0, w0)) or below mid1 (second row, [w0, 1)).
@@ -76,9 +95,9 @@ class TableSampler {
     const uint64_t* words1 = nullptr;
     const double* pmf0 = nullptr;
     const double* pmf1 = nullptr;
-    bool valid = false;                   // wr above the surface
   };
-  Receiver receiver(const Vec3& wr) const;
+  Receiver receiver(const Orientation& o) const;
+  Receiver receiver(const Vec3& wr) const { return receiver(orientation(wr)); }
 
   // Stochastic linear interpolation between the two nearest theta_r rows (u[0],
   // which also picks the sign of dphi), an alias pick of a cell (u[1]), a
@@ -112,7 +131,8 @@ class TableSampler {
   }
 
   // The density sample() has at wi given wr (1/sr).
-  double pdf(const Receiver& r, const Vec3& wi) const;
+  double pdf(const Receiver& r, const Incident& wi) const;
+  double pdf(const Receiver& r, const Vec3& wi) const { return pdf(r, incident(r, wi)); }
   double pdf(const Vec3& wr, const Vec3& wi) const { return pdf(receiver(wr), wi); }
 
   // The albedo of row i's piecewise-constant residual (what the map sums).
@@ -138,7 +158,10 @@ class TableSampler {
   template <bool kCoords, class Pick>
   SampledDirection draw(const Receiver& r, const std::array<double, 4>& u, Pick pick, TableCoords* at) const;
   void init_geometry();
-  int cell_of(const Receiver& r, const Vec3& wi) const;
+  struct Cell {
+    int j, index;  // theta_i column, and the cell's index in its row's map
+  };
+  Cell cell_of(const Incident& wi) const;
   void self_check() const;
 
   const BrdfTable* table_;
