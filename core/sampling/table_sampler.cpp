@@ -66,6 +66,7 @@ void TableSampler::init_geometry() {
     throw SamplerCheckError("table too large for the sampler's cell indexing");
   r_reciprocal_ = (uint64_t{1} << kReciprocalShift) / res.r + 1;
   d_theta_rad_ = kPi / 2 / res.n;
+  rows_per_rad_ = res.m / (kPi / 2);
   theta_cells_per_rad_ = res.n / (kPi / 2);
   small_theta_cells_ = d_theta_rad_ <= kSmallAngleMax / 2;
   phi_series_ = d_phi_rad_ <= kTinyAngleMax ? PhiSeries::tiny : d_phi_rad_ <= kSmallAngleMax ? PhiSeries::small : PhiSeries::library;
@@ -106,13 +107,13 @@ TableSampler::Incident TableSampler::incident(const Orientation& o, const Vec3& 
   return in;
 }
 
+TableSampler::Receiver TableSampler::receiver(const Vec3& wr) const { return receiver(orientation(wr)); }
+
 TableSampler::Receiver TableSampler::receiver(const Orientation& o) const {
-  Receiver rc;
-  static_cast<Orientation&>(rc) = o;
-  if (!o.valid) return rc;
+  if (!o.valid) return Receiver{o};
   const int m = table_->resolution().m;
-  RowMix& mix = rc.mix;
-  mix.row = o.theta_r * (m / (kPi / 2)) - 0.5;
+  RowMix mix;
+  mix.row = o.theta_r * rows_per_rad_ - 0.5;
   if (!(mix.row > 0.0)) {
     mix.i0 = mix.i1 = 0;
     mix.w0 = 1.0, mix.w1 = 0.0;
@@ -126,18 +127,17 @@ TableSampler::Receiver TableSampler::receiver(const Orientation& o) const {
     mix.w0 = 1.0 - mix.w1;
   }
   // A row without residual mass cannot be sampled: the other row takes its share.
-  if (rows_[mix.i0].empty()) mix.w0 = 0.0;
-  if (rows_[mix.i1].empty()) mix.w1 = 0.0;
+  const AliasMap &r0 = rows_[mix.i0], &r1 = rows_[mix.i1];
+  if (r0.empty()) mix.w0 = 0.0;
+  if (r1.empty()) mix.w1 = 0.0;
   const double sum = mix.w0 + mix.w1;
-  if (sum > 0.0) {
+  if (sum > 0.0 && sum != 1.0) {  // (x / 1 is x: no division in the common case)
     mix.w0 /= sum;
-    mix.w1 = mix.i1 == mix.i0 ? 0.0 : mix.w1 / sum;
+    mix.w1 /= sum;
   }
-  rc.half0 = 0.5 * mix.w0;
-  rc.mid1 = mix.w0 + 0.5 * mix.w1;
-  rc.words0 = rows_[mix.i0].bins().data(), rc.words1 = rows_[mix.i1].bins().data();
-  rc.pmf0 = rows_[mix.i0].pmf().data(), rc.pmf1 = rows_[mix.i1].pmf().data();
-  return rc;
+  // Every field written once, not zeroed first.
+  return Receiver{o, mix, 0.5 * mix.w0, mix.w0 + 0.5 * mix.w1, r0.bins().data(), r1.bins().data(), r0.pmf().data(),
+                  r1.pmf().data()};
 }
 
 TableSampler::Cell TableSampler::cell_of(const Incident& wi) const {

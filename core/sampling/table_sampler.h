@@ -97,7 +97,7 @@ class TableSampler {
     const double* pmf1 = nullptr;
   };
   Receiver receiver(const Orientation& o) const;
-  Receiver receiver(const Vec3& wr) const { return receiver(orientation(wr)); }
+  Receiver receiver(const Vec3& wr) const;
 
   // Stochastic linear interpolation between the two nearest theta_r rows (u[0],
   // which also picks the sign of dphi), an alias pick of a cell (u[1]), a
@@ -181,6 +181,7 @@ class TableSampler {
   IntervalIndex phi_cells_;                   // |dphi| cell of -cos dphi
   std::vector<double> proj_area_;             // A_cell for one sign of dphi, per theta_i cell
   double d_theta_rad_, theta_cells_per_rad_, d_phi_rad_;
+  double rows_per_rad_;  // theta_r rows a radian: m / (pi / 2)
   // cell / r as (cell * r_reciprocal_) >> kReciprocalShift, without a
   // division: exact while n * r * r < 2^40, which init_geometry() checks.
   static constexpr int kReciprocalShift = 40;
