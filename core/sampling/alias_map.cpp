@@ -12,7 +12,7 @@ namespace {
 constexpr size_t kMaxEntries = size_t{1} << 32;  // indices are uint32_t
 }  // namespace
 
-AliasMap::Layout::Layout(size_t n) : n_(n) {
+AliasMap::Layout::Layout(size_t n) {
   if (n > kMaxEntries) throw std::invalid_argument("alias map of more than 2^32 entries");
   n_double_ = static_cast<double>(n);
   last_ = n > 0 ? static_cast<uint32_t>(n - 1) : 0;

@@ -29,7 +29,6 @@ class AliasMap {
     Layout() : Layout(0) {}
     explicit Layout(size_t n);  // std::invalid_argument above 2^32 entries
 
-    size_t size() const { return n_; }
     int alias_bits() const { return alias_bits_; }
     int threshold_bits() const { return threshold_bits_; }
     uint64_t one() const { return uint64_t{1} << threshold_bits_; }  // a whole bin, in threshold units
@@ -61,8 +60,7 @@ class AliasMap {
     }
 
    private:
-    size_t n_;
-    double n_double_;
+    double n_double_;  // n
     uint32_t last_;  // n - 1 (0 for an empty layout)
     int alias_bits_, threshold_bits_;
     uint64_t alias_mask_;
@@ -79,7 +77,6 @@ class AliasMap {
   // (std::invalid_argument when one is not); pmf() follows from the words.
   static AliasMap from_parts(std::vector<uint64_t> bins, double total);
   const std::vector<uint64_t>& bins() const { return bins_; }
-  const Layout& layout() const { return layout_; }
 
   bool empty() const { return total_ == 0.0; }
   size_t size() const { return bins_.size(); }

@@ -82,8 +82,8 @@ class TableSampler {
   static Incident incident(const Orientation& o, const Vec3& wi);
 
   // What every query at one receiver direction shares: its orientation, and
-  // this table's rows there. A path vertex prepares it once for its sample,
-  // pdf and eval calls.
+  // this table's rows there. A caller with several queries at one wr (a
+  // sample and the pdfs that weigh it) prepares it once for all of them.
   struct Receiver : Orientation {
     RowMix mix{0, 0, 0.0, 0.0, 0.0};
     // Where u[0] picks the sign of dphi inside each row's share: positive
