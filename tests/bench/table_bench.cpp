@@ -39,6 +39,20 @@ Material three_reference_paint() {
 
 constexpr Resolution kRes{40, 40, 80};
 
+constexpr size_t kCells = static_cast<size_t>(kRes.n) * kRes.r;
+
+// A sampler's PMFs as cumulative sums, for the binary-search comparison: all
+// rows in one array, so a row's start is arithmetic (as the alias side's
+// words come from the receiver without a load).
+std::vector<double> cdf_rows(const TableSampler& sampler) {
+  std::vector<double> cdf;
+  for (const AliasMap& a : sampler.rows()) {
+    double s = 0;
+    for (size_t i = 0; i < a.size(); ++i) cdf.push_back(s += a.pmf(i));
+  }
+  return cdf;
+}
+
 struct Fixture {
   Material m = three_reference_paint();
   BrdfTable table = std::move(build_tables(m, {m.weights_for(default_channels()[1])}, kRes).front());
@@ -46,15 +60,7 @@ struct Fixture {
   // The same PMFs as cumulative sums, for the binary-search comparison: all
   // rows in one array, so a row's start is arithmetic (as the alias side's
   // words come from the receiver without a load).
-  static constexpr size_t kCells = static_cast<size_t>(kRes.n) * kRes.r;
-  std::vector<double> cdf;
-  Fixture() {
-    for (const AliasMap& a : sampler.rows()) {
-      double s = 0;
-      for (size_t i = 0; i < a.size(); ++i) cdf.push_back(s += a.pmf(i));
-    }
-  }
-  const double* cdf_row(int row) const { return cdf.data() + row * kCells; }
+  std::vector<double> cdf = cdf_rows(sampler);
 };
 
 Fixture& fixture() {
@@ -98,38 +104,39 @@ BENCHMARK(BM_BuildTablesOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 // the same PMF's CDF: the only difference between the two. "Valued" adds the
 // table's BRDF at the direction, as sample() does (the renderer takes the
 // value from eval instead, with all three channels).
+// Each holds the CDF rows of the table it picks in (cdf_rows()), which only
+// CdfPick reads.
 struct AliasPick {  // the sampler's own: sample_direction() and sample()
-  const Fixture* f;
+  const double* cdf;
 };
 struct CdfPick {
-  const Fixture* f;
+  const double* cdf;
   uint32_t operator()(TableSampler::ChosenRow row, double u) const {
-    const double* c = f->cdf_row(row.index);
-    const size_t n = Fixture::kCells;
-    const size_t i = std::upper_bound(c, c + n, u * c[n - 1]) - c;
-    return static_cast<uint32_t>(std::min(i, n - 1));
+    const double* c = cdf + row.index * kCells;
+    const size_t i = std::upper_bound(c, c + kCells, u * c[kCells - 1]) - c;
+    return static_cast<uint32_t>(std::min(i, kCells - 1));
   }
 };
 
 // Every cell equally likely, the PMF not read: what a sampled direction costs
 // without any pick by the PMF (the part the alias maps and the CDF share).
 struct UniformPick {
-  const Fixture* f;
+  const double* cdf;
   uint32_t operator()(TableSampler::ChosenRow, double u) const {
-    const uint32_t n = static_cast<uint32_t>(Fixture::kCells);
+    const uint32_t n = static_cast<uint32_t>(kCells);
     return std::min(static_cast<uint32_t>(u * n), n - 1);
   }
 };
 
 template <class Pick, bool kValued>
-DirectionSample sample_one(const Fixture& f, const TableSampler::Receiver& rc, Rng& rng, const Pick& pick) {
+DirectionSample sample_one(const TableSampler& sampler, const TableSampler::Receiver& rc, Rng& rng, const Pick& pick) {
   const std::array<double, 4> u{rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()};
   constexpr bool kAlias = std::is_same_v<Pick, AliasPick>;
-  if constexpr (kValued && kAlias) return f.sampler.sample(rc, u);
-  if constexpr (kValued && !kAlias) return f.sampler.sample_with(rc, u, pick);
+  if constexpr (kValued && kAlias) return sampler.sample(rc, u);
+  if constexpr (kValued && !kAlias) return sampler.sample_with(rc, u, pick);
   SampledDirection d;
-  if constexpr (kAlias) d = f.sampler.sample_direction(rc, u);
-  else d = f.sampler.sample_direction_with(rc, u, pick);
+  if constexpr (kAlias) d = sampler.sample_direction(rc, u);
+  else d = sampler.sample_direction_with(rc, u, pick);
   return {d.wi, 0.0, d.pdf, d.valid};
 }
 
@@ -139,10 +146,10 @@ template <class Pick, bool kValued>
 void BM_Sample(benchmark::State& state) {
   const Fixture& f = fixture();
   const std::vector<Vec3> wr = receivers();
-  const Pick pick{&f};
+  const Pick pick{f.cdf.data()};
   Rng rng(1);
   size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(sample_one<Pick, kValued>(f, f.sampler.receiver(wr[i++ & 1023]), rng, pick));
+  for (auto _ : state) benchmark::DoNotOptimize(sample_one<Pick, kValued>(f.sampler, f.sampler.receiver(wr[i++ & 1023]), rng, pick));
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_Sample<AliasPick, false>)->Name("BM_SampleAlias");
@@ -155,10 +162,10 @@ void BM_SamplePrepared(benchmark::State& state) {
   const Fixture& f = fixture();
   std::vector<TableSampler::Receiver> rc;
   for (const Vec3& w : receivers()) rc.push_back(f.sampler.receiver(w));
-  const Pick pick{&f};
+  const Pick pick{f.cdf.data()};
   Rng rng(1);
   size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(sample_one<Pick, kValued>(f, rc[i++ & 1023], rng, pick));
+  for (auto _ : state) benchmark::DoNotOptimize(sample_one<Pick, kValued>(f.sampler, rc[i++ & 1023], rng, pick));
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SamplePrepared<AliasPick, false>)->Name("BM_SamplePreparedAlias");
@@ -166,15 +173,63 @@ BENCHMARK(BM_SamplePrepared<CdfPick, false>)->Name("BM_SamplePreparedCdf");
 BENCHMARK(BM_SamplePrepared<AliasPick, true>)->Name("BM_SamplePreparedAliasValued");
 BENCHMARK(BM_SamplePrepared<CdfPick, true>)->Name("BM_SamplePreparedCdfValued");
 
+// A catalog scene's worth of tables: 33 (11 materials x 3 channels) of the
+// fixture's size, 3 MB of alias words and PMFs and 1 MB of CDF each, about
+// twice this host's last-level cache (48 MiB) on the alias side and as much as
+// it on the CDF side. Receivers prepared once, each at a random table: where a
+// render's samples stand when its materials no longer fit in cache.
+struct Catalog {
+  static constexpr int kTables = 33;
+  Material m = three_reference_paint();
+  std::vector<std::unique_ptr<BrdfTable>> tables;
+  std::vector<std::unique_ptr<TableSampler>> samplers;
+  std::vector<std::vector<double>> cdfs;
+  Catalog() {
+    std::vector<ReferenceWeights> w;
+    for (const Channel& c : default_channels()) w.push_back(m.weights_for(c));
+    const std::vector<BrdfTable> channels = build_tables(m, w, kRes);
+    for (int t = 0; t < kTables; ++t) {
+      tables.push_back(std::make_unique<BrdfTable>(channels[t % channels.size()]));
+      samplers.push_back(std::make_unique<TableSampler>(*tables.back()));
+      cdfs.push_back(cdf_rows(*samplers.back()));
+    }
+  }
+};
+
+template <class Pick>
+void BM_SampleCatalog(benchmark::State& state) {
+  static const Catalog c;
+  Rng pick_table(5);
+  struct At {
+    int table;
+    TableSampler::Receiver rc;
+  };
+  std::vector<At> at;
+  for (const Vec3& w : receivers()) {
+    const int t = std::min(static_cast<int>(pick_table.uniform() * Catalog::kTables), Catalog::kTables - 1);
+    at.push_back({t, c.samplers[t]->receiver(w)});
+  }
+  Rng rng(1);
+  size_t i = 0;
+  for (auto _ : state) {
+    const At& a = at[i++ & 1023];
+    benchmark::DoNotOptimize(sample_one<Pick, false>(*c.samplers[a.table], a.rc, rng, Pick{c.cdfs[a.table].data()}));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SampleCatalog<AliasPick>)->Name("BM_SampleCatalogAlias");
+BENCHMARK(BM_SampleCatalog<CdfPick>)->Name("BM_SampleCatalogCdf");
+BENCHMARK(BM_SampleCatalog<UniformPick>)->Name("BM_SampleCatalogUniformCell");
+
 // One receiver, prepared once: its two rows stay in cache, so this is the
 // arithmetic alone.
 template <class Pick, bool kValued>
 void BM_SampleOneReceiver(benchmark::State& state) {
   const Fixture& f = fixture();
   const TableSampler::Receiver rc = f.sampler.receiver(direction(Degrees(37.0), Degrees(20.0)));
-  const Pick pick{&f};
+  const Pick pick{f.cdf.data()};
   Rng rng(1);
-  for (auto _ : state) benchmark::DoNotOptimize(sample_one<Pick, kValued>(f, rc, rng, pick));
+  for (auto _ : state) benchmark::DoNotOptimize(sample_one<Pick, kValued>(f.sampler, rc, rng, pick));
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SampleOneReceiver<AliasPick, false>)->Name("BM_SampleOneReceiverAlias");
@@ -240,9 +295,8 @@ void BM_PickCdfBinarySearch(benchmark::State& state) {
   Rng rng(1);
   size_t row = 0;
   for (auto _ : state) {
-    const double* c = f.cdf_row(static_cast<int>(row++ % 40));
-    const size_t n = Fixture::kCells;
-    benchmark::DoNotOptimize(std::upper_bound(c, c + n, rng.uniform() * c[n - 1]) - c);
+    const double* c = f.cdf.data() + (row++ % 40) * kCells;
+    benchmark::DoNotOptimize(std::upper_bound(c, c + kCells, rng.uniform() * c[kCells - 1]) - c);
   }
   state.SetItemsProcessed(state.iterations());
 }
