@@ -29,7 +29,7 @@ std::vector<std::string> resolve_auto_resolutions(JobSpec& job, const std::strin
   }
   std::vector<std::string> lines;
   for (const std::string& id : ids) {
-    const LoadedMaterial lm = load_material_file(catalog.find(id, "materials").path);
+    const LoadedMaterial lm = load_material_file(catalog.find(id, {catalog.dir(), 0, 0}, "materials").path);
     ChannelResolutions chosen;
     std::string line = id + ":";
     for (int c = 0; c < 3; ++c) {

@@ -32,18 +32,18 @@ Catalog::Catalog(const std::string& dir) : dir_(dir) {
     const YamlField root = load_yaml_file(f.string());
     if (!root.is_map()) root.fail("a material file must be a mapping (id, name, category, reference, ...)");
     const YamlField id = root.require("id");
-    CatalogEntry entry{id.text(), root.require("name").text(), root.require("category").text(), f.string()};
+    CatalogEntry entry{catalog_id(id, "id"), root.require("name").text(), root.require("category").text(), f.string()};
     for (const CatalogEntry& e : entries_)
       if (e.id == entry.id) id.fail("duplicate id \"" + entry.id + "\", also in " + e.path);
     entries_.push_back(std::move(entry));
   }
 }
 
-const CatalogEntry& Catalog::find(const std::string& id, const std::string& field) const {
+const CatalogEntry& Catalog::find(const std::string& id, const FileLocation& where, const std::string& field) const {
   for (const CatalogEntry& e : entries_)
     if (e.id == id) return e;
-  throw InputError({dir_, 0, 0}, field,
-                   "no material with id \"" + id + "\" in the catalog (nefbm materials lists them)");
+  throw InputError(where, field,
+                   "no material with id \"" + id + "\" in the catalog " + dir_ + " (nefbm materials lists them)");
 }
 
 const Catalog& shared_catalog(const std::string& dir) {
@@ -61,7 +61,7 @@ LoadedMaterial resolve_material(const std::string& path_or_id, const std::string
                                fs::path(path_or_id).extension() == ".yaml" ||
                                fs::is_regular_file(path_or_id, ec);
   if (looks_like_path) return load_material_file(path_or_id);
-  return load_material_file(shared_catalog(catalog_dir).find(path_or_id, "--material").path);
+  return load_material_file(shared_catalog(catalog_dir).find(path_or_id, {"<command line>", 0, 0}, "--material").path);
 }
 
 }  // namespace nefbm

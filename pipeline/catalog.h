@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/material_file.h"
+#include "util/error.h"
 
 namespace nefbm {
 
@@ -23,8 +24,9 @@ class Catalog {
   const std::vector<CatalogEntry>& entries() const { return entries_; }
   const std::string& dir() const { return dir_; }
 
-  // The entry with this id; an InputError naming `field` when there is none.
-  const CatalogEntry& find(const std::string& id, const std::string& field) const;
+  // The entry with this id; an InputError at `where` (the reference to it)
+  // naming `field` when there is none.
+  const CatalogEntry& find(const std::string& id, const FileLocation& where, const std::string& field) const;
 
  private:
   std::string dir_;

@@ -31,13 +31,6 @@ void refuse_unknown_keys(const YamlField& map, const std::vector<std::string>& k
   }
 }
 
-int integer(const YamlField& f, int lo, int hi) {
-  const double v = f.number();
-  if (v != std::floor(v)) f.fail("must be a whole number, got " + f.text());
-  if (v < lo || v > hi) f.fail("must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + f.text());
-  return static_cast<int>(v);
-}
-
 Resolution resolution(const YamlField& f) {
   const std::string t = f.text();
   if (auto r = parse_resolution(t, 1024)) return *r;
@@ -66,10 +59,8 @@ MaterialSelection material(const YamlField& f, const std::string& catalog_dir) {
   if (id && all) f.fail("give either id or all: true, not both");
   if (!id && !all) f.fail("give id: \"NNNN\" or all: true");
   if (id) {
-    m.id = id->text();
-    if (id->plain() && std::all_of(m.id.begin(), m.id.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      id->fail("must be a quoted string; write id: \"" + m.id + "\"");
-    shared_catalog(catalog_dir).find(m.id, id->path());
+    m.id = catalog_id(*id, "id");
+    shared_catalog(catalog_dir).find(m.id, id->location(), id->path());
   } else {
     if (all->text() != "true") all->fail("only all: true is meaningful");
     m.all = true;
@@ -101,18 +92,24 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
     file.fail("no such scene file: " + p.string() + (ec ? " (" + ec.message() + ")" : ""));
   if (!std::filesystem::is_regular_file(p, ec)) file.fail("not a regular file: " + p.string());
   s.file = p.string();
-  s.name = p.stem().string();
+  // The scene's name names its output folder: letters, digits, '-' and '_'.
+  const auto is_name = [](const std::string& n) {
+    return !n.empty() && n.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") ==
+                             std::string::npos;
+  };
   if (const auto n = f.find("name")) {
     s.name = n->text();
-    if (s.name.empty() || s.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") !=
-                              std::string::npos)
-      n->fail("must be a name of letters, digits, '-' and '_' (it names the scene's output folder)");
+    if (!is_name(s.name)) n->fail("must be a name of letters, digits, '-' and '_' (it names the scene's output folder)");
+  } else {
+    s.name = p.stem().string();
+    if (!is_name(s.name))
+      file.fail("the scene's name, its file name less .yaml ('" + s.name +
+                "'), names its output folder and must be letters, digits, '-' and '_'; give name: ...");
   }
-  require_plain_name(s.name, file.location(), file.path(), "the scene's name (its file name less .yaml)");
   s.spec = load_scene_file(s.file);
   for (const ObjectSpec& o : s.spec.objects)
     if (!o.material.catalog_id.empty())
-      shared_catalog(catalog_dir).find(o.material.catalog_id, o.material.where.str() + " material");
+      shared_catalog(catalog_dir).find(o.material.catalog_id, o.material.where, o.material.field);
   const auto budget = f.find("time_budget_s");
   const auto spp = f.find("spp");
   const auto target = f.find("target_rel_error");
@@ -120,7 +117,7 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
     (budget ? *budget : *target).fail("give one of spp, time_budget_s and target_rel_error");
   if (const auto cap = f.find("max_spp")) {
     if (!target) cap->fail("max_spp caps target_rel_error; with spp or time_budget_s it has no meaning");
-    s.max_spp = integer(*cap, 1, 1 << 24);
+    s.max_spp = cap->integer(1, 1 << 24);
   }
   if (target) {
     s.target_rel_error = target->number();
@@ -131,7 +128,7 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
     if (!(s.time_budget_s > 0.0) || s.time_budget_s > 7 * 86400.0) budget->fail("must lie in (0, 604800] seconds");
     s.spp = 0;  // chosen by the run (see time_budget.h)
   } else {
-    s.spp = integer(f.require("spp"), 1, 1 << 24);
+    s.spp = f.require("spp").integer(1, 1 << 24);
   }
   if (const auto v = f.find("sampling"))
     if (!parse_strategy(v->text(), s.sampling)) {
@@ -139,8 +136,8 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
       if (auto like = resembles(v->text(), {"mis", "brdf", "light", "cosine"})) hint = "; did you mean '" + *like + "'?";
       v->fail("one of mis, brdf, light, cosine, got '" + v->text() + "'" + hint);
     }
-  if (const auto v = f.find("max_depth")) s.max_depth = integer(*v, 1, 64);
-  if (const auto v = f.find("tile")) s.tile = integer(*v, 1, 4096);
+  if (const auto v = f.find("max_depth")) s.max_depth = v->integer(1, 64);
+  if (const auto v = f.find("tile")) s.tile = v->integer(1, 4096);
   if (const auto v = f.find("clamp")) {
     s.clamp_luminance = v->number();
     if (!(s.clamp_luminance > 0.0) || !std::isfinite(s.clamp_luminance)) v->fail("must be a luminance > 0 in W/(sr m^2)");
@@ -148,7 +145,7 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
   if (const auto r = f.find("reference")) {
     r->expect_map();
     refuse_unknown_keys(*r, {"spp"});
-    s.reference_spp = integer(r->require("spp"), 1, 1 << 24);
+    s.reference_spp = r->require("spp").integer(1, 1 << 24);
   }
   const auto each = f.find("for_each_material");
   if (!each) return {s};
@@ -161,8 +158,8 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
     each->expect_sequence(true);
     for (size_t i = 0; i < each->size(); ++i) {
       const YamlField id = (*each)[i];
-      shared_catalog(catalog_dir).find(id.text(), id.path());
-      ids.push_back(id.text());
+      ids.push_back(catalog_id(id, ""));
+      shared_catalog(catalog_dir).find(ids.back(), id.location(), id.path());
     }
   }
   std::vector<SceneJob> out;
@@ -171,7 +168,7 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
     one.name = s.name + "-" + id;
     one.material_override = id;
     for (ObjectSpec& o : one.spec.objects)
-      if (!o.material.lambert) o.material = MaterialRef{id, "", std::nullopt, o.material.where};
+      if (!o.material.lambert) o.material = MaterialRef{id, "", std::nullopt, o.material.where, o.material.field};
     out.push_back(std::move(one));
   }
   return out;
@@ -223,10 +220,10 @@ ReportSpec report(const YamlField& f) {
     }
   }
   if (const auto v = f.find("max_spp")) {
-    r.max_spp = integer(*v, 1, 1 << 16);
+    r.max_spp = v->integer(1, 1 << 16);
     if ((r.max_spp & (r.max_spp - 1)) != 0) v->fail("must be a power of two (the levels are 1, 2, 4, ..., max_spp)");
   }
-  if (const auto v = f.find("reference_spp")) r.reference_spp = integer(*v, 1, 1 << 24);
+  if (const auto v = f.find("reference_spp")) r.reference_spp = v->integer(1, 1 << 24);
   if (const auto v = f.find("albedo_error")) {
     r.albedo_error = v->number();
     if (!(r.albedo_error > 0.0) || r.albedo_error >= 1.0) v->fail("must lie in (0, 1), e.g. 0.01 for 1 percent");
@@ -274,10 +271,17 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
   j.job = name.text();
   if (j.job.empty() || j.job.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") != std::string::npos)
     name.fail("must be a name of letters, digits, '-' and '_' (it names the output folder)");
-  if (const auto s = root.find("seed")) j.seed = static_cast<uint64_t>(integer(*s, 0, 2147483647));
+  if (const auto s = root.find("seed")) j.seed = static_cast<uint64_t>(s->integer(0, 2147483647));
   if (const auto m = root.find("materials")) {
     m->expect_sequence(true);
-    for (size_t i = 0; i < m->size(); ++i) j.materials.push_back(material((*m)[i], catalog_dir));
+    for (size_t i = 0; i < m->size(); ++i) {
+      MaterialSelection sel = material((*m)[i], catalog_dir);
+      for (const MaterialSelection& other : j.materials)
+        if (other.all == sel.all && other.id == sel.id)
+          (*m)[i].fail((sel.all ? std::string("a second all: true") : "a second entry for id \"" + sel.id + "\"") +
+                       ", also at line " + std::to_string(other.where.line) + "; give each material one entry");
+      j.materials.push_back(std::move(sel));
+    }
   }
   const YamlField scenes = root.require("scenes");
   scenes.expect_sequence(false);
@@ -293,11 +297,20 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
     refuse_unknown_keys(*sw, kSweepKeys);
     if (const auto r = sw->find("resolution")) {
       r->expect_sequence(true);
-      for (size_t i = 0; i < r->size(); ++i) j.sweep_resolution.push_back(resolution((*r)[i]));
+      for (size_t i = 0; i < r->size(); ++i) {
+        const Resolution res = resolution((*r)[i]);
+        if (std::find(j.sweep_resolution.begin(), j.sweep_resolution.end(), res) != j.sweep_resolution.end())
+          (*r)[i].fail("given twice");
+        j.sweep_resolution.push_back(res);
+      }
     }
     if (const auto s = sw->find("spp")) {
       s->expect_sequence(true);
-      for (size_t i = 0; i < s->size(); ++i) j.sweep_spp.push_back(integer((*s)[i], 1, 1 << 24));
+      for (size_t i = 0; i < s->size(); ++i) {
+        const int spp = (*s)[i].integer(1, 1 << 24);
+        if (std::find(j.sweep_spp.begin(), j.sweep_spp.end(), spp) != j.sweep_spp.end()) (*s)[i].fail("given twice");
+        j.sweep_spp.push_back(spp);
+      }
     }
   }
   if (const auto r = root.find("reports")) {

@@ -168,7 +168,7 @@ class Builder {
   }
 
   std::string material_file(const MaterialRef& ref) {
-    return ref.catalog_id.empty() ? ref.file : catalog().find(ref.catalog_id, "material").path;
+    return ref.catalog_id.empty() ? ref.file : catalog().find(ref.catalog_id, ref.where, ref.field).path;
   }
 
   void add_scene_point(int s, int p, int& tile_counter) {
@@ -222,7 +222,7 @@ class Builder {
       if (m.all)
         for (const CatalogEntry& e : catalog().entries()) files.push_back(e.path);
       else
-        files.push_back(catalog().find(m.id, "materials").path);
+        files.push_back(catalog().find(m.id, m.where, "materials.id").path);
     }
     std::sort(files.begin(), files.end());
     files.erase(std::unique(files.begin(), files.end()), files.end());

@@ -1,6 +1,7 @@
 #include "resource_caps.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <thread>
@@ -11,12 +12,16 @@
 namespace nefbm {
 
 namespace {
+// The environment variable `name` as a finite number > 0; `fallback` when it
+// is unset or empty. Anything else is bad input, not silently the default.
 double env_number(const char* name, double fallback) {
   const char* v = std::getenv(name);
   if (!v || !*v) return fallback;
   char* end = nullptr;
   const double x = std::strtod(v, &end);
-  return (end && *end == '\0' && x > 0.0) ? x : fallback;
+  if (!(end && *end == '\0' && x > 0.0 && std::isfinite(x)))
+    throw InputError({"<environment>", 0, 0}, name, std::string("expected a number > 0, got '") + v + "'");
+  return x;
 }
 
 std::string gib(double bytes) {

@@ -1,6 +1,8 @@
 #include "scene_assembly.h"
 
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "catalog.h"
 #include "image/exr_file.h"
@@ -10,9 +12,25 @@ namespace nefbm {
 
 namespace {
 
+// An image's pixels must be finite and in [0, max]: refused naming the file
+// and the first pixel that is not (an EXR can hold NaN, Inf and negatives).
+std::shared_ptr<const Image> checked(Image image, const std::string& path, double max, const std::string& what) {
+  for (size_t i = 0; i < image.rgb.size(); ++i) {
+    const double v = image.rgb[i];
+    if (v >= 0.0 && v <= max) continue;
+    const size_t px = i / 3;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "pixel (%zu, %zu) channel %c is %g; %s takes values in [0, %g]",
+                  px % static_cast<size_t>(image.width), px / static_cast<size_t>(image.width), "RGB"[i % 3], v,
+                  what.c_str(), max);
+    throw InputError({path, 0, 0}, "file", buf);
+  }
+  return std::make_shared<const Image>(std::move(image));
+}
+
 std::shared_ptr<const Image> read_texture(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".exr") return std::make_shared<const Image>(read_exr_rgb(path));
+  if (ext == ".exr") return checked(read_exr_rgb(path), path, std::numeric_limits<float>::max(), "a texture");
   return std::make_shared<const Image>(read_png(path, true));
 }
 
@@ -44,11 +62,7 @@ AssembledScene assemble_scene(const SceneSpec& spec, const AssemblyOptions& o) {
     } else {
       std::string path = ref.file;
       if (!ref.catalog_id.empty()) {
-        try {
-          path = shared_catalog(o.catalog_dir).find(ref.catalog_id, "material").path;
-        } catch (const InputError& e) {
-          throw InputError(ref.where, "material", "no material with id \"" + ref.catalog_id + "\" in the catalog");
-        }
+        path = shared_catalog(o.catalog_dir).find(ref.catalog_id, ref.where, ref.field).path;
       }
       auto& m = built[path];
       const LoadedMaterial lm = load_material_file(path);
@@ -77,7 +91,7 @@ AssembledScene assemble_scene(const SceneSpec& spec, const AssemblyOptions& o) {
   std::shared_ptr<const Image> env_map;
   for (const LightSpec& l : out.spec.lights)
     if (const auto* e = std::get_if<EnvironmentLight>(&l); e && !e->map.empty())
-      env_map = std::make_shared<const Image>(read_exr_rgb(e->map));
+      env_map = checked(read_exr_rgb(e->map), e->map, kMaxEmission, "an environment map (radiance, W/(sr m^2))");
   out.scene = std::make_unique<RenderScene>(out.spec, std::move(materials), std::move(textures), env_map);
   return out;
 }

@@ -1,5 +1,6 @@
 #include "slurm.h"
 
+#include <algorithm>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,25 @@ std::string shell_quote(const std::string& word) {
   std::string q = "'";
   for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
+}
+
+bool is_slurm_time(const std::string& t) {
+  if (t == "UNLIMITED" || t == "INFINITE") return true;
+  // [days-]fields: days-hours[:minutes[:seconds]], or minutes[:seconds] or
+  // hours:minutes:seconds without days; each field digits.
+  const size_t dash = t.find('-');
+  const std::string days = dash == std::string::npos ? "" : t.substr(0, dash);
+  const std::string rest = dash == std::string::npos ? t : t.substr(dash + 1);
+  const auto digits = [](const std::string& f) { return !f.empty() && f.find_first_not_of("0123456789") == std::string::npos; };
+  if (dash != std::string::npos && !digits(days)) return false;
+  int fields = 0;
+  for (size_t start = 0;; ++fields) {
+    const size_t colon = std::min(rest.find(':', start), rest.size());
+    if (!digits(rest.substr(start, colon - start))) return false;
+    if (colon == rest.size()) break;
+    start = colon + 1;
+  }
+  return fields <= 2;
 }
 
 namespace {

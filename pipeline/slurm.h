@@ -23,6 +23,11 @@ struct SlurmSubmission {
   int cpus_per_task = 0;
 };
 
+// Whether `t` is a time limit sbatch --time takes: minutes, minutes:seconds,
+// hours:minutes:seconds, days-hours, days-hours:minutes,
+// days-hours:minutes:seconds, UNLIMITED or INFINITE.
+bool is_slurm_time(const std::string& t);
+
 // <run>/slurm: the scripts, submit.json and the tasks' logs.
 std::string slurm_dir(const std::string& run_dir);
 // The array of shards: task I runs `nefbm run JOB --run-id ID --shard I/N`.

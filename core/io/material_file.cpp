@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 
+#include "io/path_rules.h"
 #include "io/yaml_field.h"
 #include "util/hash.h"
 
@@ -54,14 +55,7 @@ class Reader {
     return s;
   }
 
-  void read_id(const YamlField& root) {
-    const YamlField f = root.require("id");
-    const std::string s = f.text();
-    if (s.empty()) f.fail("must not be empty");
-    if (f.plain() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      f.fail("must be a quoted string (a plain " + s + " is a number to YAML and loses leading zeros); write id: \"" + s + "\"");
-    info.id = s;
-  }
+  void read_id(const YamlField& root) { info.id = catalog_id(root.require("id"), "id"); }
 
   void read_category(const YamlField& root) {
     const YamlField f = root.require("category");
@@ -191,6 +185,16 @@ LoadedMaterial read(const YamlField& root, const std::string& bytes) {
 
 LoadedMaterial parse_material(const std::string& yaml_text, const std::string& file_label) {
   return read(parse_yaml(yaml_text, file_label), yaml_text);
+}
+
+std::string catalog_id(const YamlField& f, const std::string& key) {
+  const std::string s = f.text();
+  if (s.empty()) f.fail("must not be empty");
+  if (f.plain() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    f.fail("a catalog id must be a quoted string (a plain " + s + " is a number to YAML and loses leading zeros); write " +
+           (key.empty() ? "" : key + ": ") + "\"" + s + "\"");
+  require_plain_name(s, f.location(), f.path(), "the catalog id (output folders are named <scene>-<id>)");
+  return s;
 }
 
 LoadedMaterial load_material_file(const std::string& path) {

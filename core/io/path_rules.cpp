@@ -1,5 +1,6 @@
 #include "io/path_rules.h"
 
+#include <algorithm>
 #include <system_error>
 
 namespace nefbm {
@@ -63,6 +64,44 @@ fs::path contained_path(const fs::path& root, const fs::path& candidate, const F
   return candidate;
 }
 
+namespace {
+
+// The nearest ancestor of `p` (resolved) that exists; a folder is required there.
+void require_folder_ancestor(const fs::path& p, const FileLocation& where, const std::string& field) {
+  std::error_code ec;
+  for (fs::path a = p.parent_path();; a = a.parent_path()) {
+    if (fs::exists(a, ec)) {
+      if (!fs::is_directory(a, ec)) throw InputError(where, field, a.string() + " is not a folder, so nothing can be written under it");
+      return;
+    }
+    if (a == a.parent_path()) return;
+  }
+}
+
+}  // namespace
+
+fs::path output_file_path(const fs::path& root, const fs::path& candidate, const FileLocation& where,
+                          const std::string& field) {
+  contained_path(root, candidate, where, field);
+  const fs::path c = resolved_path(candidate, where, field);
+  std::error_code ec;
+  if (fs::exists(c, ec) && !fs::is_regular_file(c, ec))
+    throw InputError(where, field, c.string() + (fs::is_directory(c, ec) ? " is a folder" : " is not a regular file") +
+                                       "; give a file name");
+  require_folder_ancestor(c, where, field);
+  return candidate;
+}
+
+void require_folder_path(const fs::path& folder, const FileLocation& where, const std::string& field) {
+  const fs::path f = resolved_path(folder, where, field);
+  std::error_code ec;
+  if (fs::exists(f, ec)) {
+    if (!fs::is_directory(f, ec)) throw InputError(where, field, f.string() + " is not a folder");
+    return;
+  }
+  require_folder_ancestor(f, where, field);
+}
+
 fs::path spec_repository(const fs::path& spec_folder) {
   std::error_code ec;
   fs::path p = fs::absolute(spec_folder.empty() ? fs::path(".") : spec_folder, ec);
@@ -95,11 +134,12 @@ fs::path spec_input_path(const fs::path& spec_folder, const std::string& written
 
 void require_plain_name(const std::string& name, const FileLocation& where, const std::string& field,
                         const std::string& what) {
-  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos ||
-      name.find('\0') != std::string::npos)
+  const bool control =
+      std::any_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos || control)
     throw InputError(where, field,
                      (what.empty() ? "" : what + " ") + "'" + name +
-                         "' names a folder and must be a plain name (not empty, no '/', not '.' or '..')");
+                         "' names a folder and must be a plain name (not empty, no '/' or control character, not '.' or '..')");
 }
 
 }  // namespace nefbm

@@ -34,6 +34,17 @@ bool lies_within(const std::filesystem::path& root, const std::filesystem::path&
 std::filesystem::path contained_path(const std::filesystem::path& root, const std::filesystem::path& candidate,
                                      const FileLocation& where, const std::string& field);
 
+// An output file: contained_path(), and then refused unless a file can stand
+// there: not an existing folder (or anything but a regular file), and its
+// nearest existing ancestor a folder. Checked before any work, so that a
+// render does not run only to fail at its last rename.
+std::filesystem::path output_file_path(const std::filesystem::path& root, const std::filesystem::path& candidate,
+                                       const FileLocation& where, const std::string& field);
+
+// A folder outputs go under (the results root): refused when something other
+// than a folder stands at it or at its nearest existing ancestor.
+void require_folder_path(const std::filesystem::path& folder, const FileLocation& where, const std::string& field);
+
 // The repository a spec in `spec_folder` belongs to: the nearest folder at or
 // above it (resolved) holding a .git entry; empty when there is none.
 std::filesystem::path spec_repository(const std::filesystem::path& spec_folder);

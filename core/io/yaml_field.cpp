@@ -4,7 +4,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -107,6 +109,21 @@ std::pair<double, double> YamlField::number_pair() const {
   return {(*this)[0].number(), (*this)[1].number()};
 }
 
+int YamlField::integer(int lo, int hi) const {
+  number();  // a plain, finite number
+  const std::string s = text();
+  const char* first = s.data() + (s[0] == '+' ? 1 : 0);
+  const char* last = s.data() + s.size();
+  long long v = 0;
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  if (ec == std::errc::invalid_argument || ptr != last) fail("must be an integer, got " + s);
+  const std::string range = hi == std::numeric_limits<int>::max()
+                                ? ">= " + std::to_string(lo)
+                                : "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (ec == std::errc::result_out_of_range || v < lo || v > hi) fail("must be an integer " + range + ", got " + s);
+  return static_cast<int>(v);
+}
+
 std::string YamlField::dump() const {
   if (node_.IsScalar()) return node_.Scalar();
   YAML::Emitter out;
@@ -121,13 +138,19 @@ std::string YamlField::dump() const {
 YamlField parse_yaml(const std::string& text, const std::string& file) {
   auto name = std::make_shared<const std::string>(file);
   try {
-    return YamlField(YAML::Load(text), name, "");
+    // One document a file: a second one would be silently ignored.
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      throw InputError(at(file, docs[1].Mark()), "", "a second YAML document ('---'); a file holds one");
+    return YamlField(docs.empty() ? YAML::Node() : docs[0], name, "");
   } catch (const YAML::Exception& e) {
     throw InputError(at(file, e.mark), "", "YAML syntax error: " + e.msg);
   }
 }
 
 std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError({path, 0, 0}, "", "is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, 0}, "", "cannot open the file");
   std::ostringstream ss;

@@ -42,6 +42,8 @@ class YamlField {
 
   // Scalars. number() accepts only a plain (unquoted) finite decimal number.
   double number() const;
+  // An integer written as one (640, not 640.0 or 6.4e2) in [lo, hi].
+  int integer(int lo, int hi) const;
   std::string text() const;
   // True for an unquoted scalar (YAML's "?" tag).
   bool plain() const;

@@ -79,6 +79,12 @@ void load_obj(std::vector<Vec3>& v, std::vector<uint32_t>& idx, std::vector<Vec3
     Vec3 p{attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]};
     p = {p.x * scale.x, p.y * scale.y, p.z * scale.z};
     v.push_back(rotate(p, m.transform.rotate_deg) + m.transform.translate);
+    const Vec3& q = v.back();
+    if (!(std::fabs(q.x) <= kMaxSceneCoordinate && std::fabs(q.y) <= kMaxSceneCoordinate &&
+          std::fabs(q.z) <= kMaxSceneCoordinate))
+      throw InputError({m.file, 0, 0}, "file",
+                       "vertex " + std::to_string(i / 3 + 1) + " lies beyond +-1e12 scene units once transformed "
+                       "(rays are traced in single precision)");
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const auto& shape : reader.GetShapes())

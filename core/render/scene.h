@@ -65,6 +65,7 @@ struct MaterialRef {
   std::string file;        // resolved against the scene file's folder
   std::optional<Rgb> lambert;
   FileLocation where;      // for messages about it
+  std::string field;       // its field in the scene file, e.g. objects[0].material
 };
 
 struct TextureRef {
@@ -88,6 +89,19 @@ struct MeshObject {
   std::string file;  // OBJ, resolved against the scene file's folder
   Transform transform;
 };
+// Bounds on what a scene file may give, so that every ray Embree traces (in
+// single precision) and every image value stays finite: coordinates and
+// lengths within +-kMaxSceneCoordinate scene units (float holds 1e38, Embree
+// refuses ray origins beyond 1.8e19), emission (radiance W/(sr m^2),
+// irradiance W/m^2, intensity W/sr) at most kMaxEmission, far above the sun's
+// 2e7 W/(sr m^2) and low enough that a pixel's variance (its square) stays
+// within float range.
+constexpr double kMaxSceneCoordinate = 1e12;
+constexpr double kMaxEmission = 1e15;
+
+// A lathe's size limit: its quads (segments x profile steps), two triangles
+// each, about 100 bytes a triangle once built (vertices, indices, BVH).
+constexpr int kMaxLatheQuads = 1 << 22;
 struct LatheObject {
   std::vector<std::array<double, 2>> profile;  // [r, z] pairs, revolved about +z
   int segments = 96;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <system_error>
 
+#include "io/material_file.h"
 #include "io/path_rules.h"
 #include "io/yaml_field.h"
 
@@ -75,30 +76,31 @@ double between(const YamlField& f, double lo, double hi) {
   return v;
 }
 
-// An integer written as one (640, not 640.0 or 6.4e2) in [lo, hi].
-int integer(const YamlField& f, int lo, int hi) {
-  f.number();  // a plain, finite number
-  const std::string s = f.text();
-  const char* first = s.data() + (s[0] == '+' ? 1 : 0);
-  const char* last = s.data() + s.size();
-  long long v = 0;
-  const auto [ptr, ec] = std::from_chars(first, last, v);
-  if (ec == std::errc::invalid_argument || ptr != last) f.fail("must be an integer, got " + s);
-  const std::string range = hi == std::numeric_limits<int>::max()
-                                ? ">= " + std::to_string(lo)
-                                : "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  if (ec == std::errc::result_out_of_range || v < lo || v > hi)
-    f.fail("must be an integer " + range + ", got " + s);
-  return static_cast<int>(v);
+// A coordinate or length within the scene's bounds (kMaxSceneCoordinate).
+double coordinate(const YamlField& f) {
+  const double v = f.number();
+  if (std::fabs(v) > kMaxSceneCoordinate)
+    f.fail("must lie within +-" + fmt(kMaxSceneCoordinate) + " scene units (rays are traced in single precision), got " + fmt(v));
+  return v;
 }
 
 Vec3 vec3(const YamlField& f) {
   if (!f.is_sequence() || f.size() != 3) f.fail("expected [x, y, z], a sequence of 3 numbers");
-  return {f[0].number(), f[1].number(), f[2].number()};
+  return {coordinate(f[0]), coordinate(f[1]), coordinate(f[2])};
 }
 
-// Three numbers in [0, max].
-Rgb colour(const YamlField& f, double max = std::numeric_limits<double>::infinity()) {
+// Lengths within the scene's bounds: > 0, or >= 0.
+double positive_length(const YamlField& f) {
+  coordinate(f);
+  return positive(f);
+}
+double non_negative_length(const YamlField& f) {
+  coordinate(f);
+  return non_negative(f);
+}
+
+// Three numbers in [0, max]: an albedo (max 1) or an emission (kMaxEmission).
+Rgb colour(const YamlField& f, double max) {
   if (!f.is_sequence() || f.size() != 3) f.fail("expected [r, g, b], a sequence of 3 numbers");
   Rgb c;
   for (size_t i = 0; i < 3; ++i) {
@@ -175,15 +177,15 @@ class Reader {
       f.fail("the default up [0, 0, 1] is parallel to the view direction look_at - position; give up:");
     }
     if (const auto fov = f.find("fov_deg")) c.fov_deg = between(*fov, 0.0, 180.0);
-    if (const auto a = f.find("aperture")) c.aperture = non_negative(*a);
-    if (const auto d = f.find("focus")) c.focus = non_negative(*d);
+    if (const auto a = f.find("aperture")) c.aperture = non_negative_length(*a);
+    if (const auto d = f.find("focus")) c.focus = non_negative_length(*d);
     return c;
   }
 
   static ImageSpec read_image(const YamlField& f) {
     f.expect_map();
     only_keys(f, kImageKeys, "the image");
-    return {integer(f.require("width"), 1, 65536), integer(f.require("height"), 1, 65536)};
+    return {f.require("width").integer(1, 65536), f.require("height").integer(1, 65536)};
   }
 
   LightSpec read_light(const YamlField& f) const {
@@ -192,7 +194,7 @@ class Reader {
     if (type == "environment") {
       only_keys(f, {"type", "radiance", "map"}, "an environment light");
       EnvironmentLight l;
-      if (const auto r = f.find("radiance")) l.radiance = colour(*r);
+      if (const auto r = f.find("radiance")) l.radiance = colour(*r, kMaxEmission);
       if (const auto m = f.find("map")) l.map = existing_file(*m);
       return l;
     }
@@ -200,13 +202,13 @@ class Reader {
       only_keys(f, {"type", "corner", "edge_u", "edge_v", "radiance"}, "a quad light");
       QuadLight l;
       read_quad(f, l.corner, l.edge_u, l.edge_v);
-      l.radiance = colour(f.require("radiance"));
+      l.radiance = colour(f.require("radiance"), kMaxEmission);
       return l;
     }
     if (type == "sphere") {
       only_keys(f, {"type", "center", "radius", "radiance"}, "a sphere light");
-      return SphereLight{vec3(f.require("center")), positive(f.require("radius")),
-                         colour(f.require("radiance"))};
+      return SphereLight{vec3(f.require("center")), positive_length(f.require("radius")),
+                         colour(f.require("radiance"), kMaxEmission)};
     }
     if (type == "sun") {
       only_keys(f, {"type", "direction", "irradiance", "angular_diameter_deg"}, "a sun light");
@@ -215,12 +217,12 @@ class Reader {
       l.direction = vec3(d);
       if (!(length(l.direction) > 0.0)) d.fail("must not be zero");
       l.direction = normalize(l.direction);
-      l.irradiance = colour(f.require("irradiance"));
+      l.irradiance = colour(f.require("irradiance"), kMaxEmission);
       if (const auto a = f.find("angular_diameter_deg")) l.angular_diameter_deg = between(*a, 0.0, 90.0);
       return l;
     }
     only_keys(f, {"type", "position", "intensity"}, "a point light");
-    return PointLight{vec3(f.require("position")), colour(f.require("intensity"))};
+    return PointLight{vec3(f.require("position")), colour(f.require("intensity"), kMaxEmission)};
   }
 
   ObjectSpec read_object(const YamlField& f) const {
@@ -234,7 +236,7 @@ class Reader {
     ObjectSpec o;
     if (type == "sphere") {
       keys({"center", "radius"});
-      o.shape = SphereObject{vec3(f.require("center")), positive(f.require("radius"))};
+      o.shape = SphereObject{vec3(f.require("center")), positive_length(f.require("radius"))};
     } else if (type == "mesh") {
       keys({"file", "transform"});
       MeshObject m;
@@ -271,11 +273,18 @@ class Reader {
     if (profile.size() < 2)
       profile.fail("needs at least 2 [r, z] pairs, got " + std::to_string(profile.size()));
     for (size_t i = 0; i < profile.size(); ++i) {
-      const auto [r, z] = profile[i].number_pair();
+      profile[i].number_pair();  // its shape: [r, z]
+      const double r = coordinate(profile[i][0]), z = coordinate(profile[i][1]);
       if (r < 0.0) profile[i][0].fail("radius r must be >= 0, got " + fmt(r));
       l.profile.push_back({r, z});
     }
-    if (const auto s = f.find("segments")) l.segments = integer(*s, 3, std::numeric_limits<int>::max());
+    const auto s = f.find("segments");
+    if (s) l.segments = s->integer(3, kMaxLatheQuads);
+    const long long quads = static_cast<long long>(l.segments) * (l.profile.size() - 1);
+    if (quads > kMaxLatheQuads)
+      (s ? *s : profile)
+          .fail("segments x profile steps is " + std::to_string(quads) + " quads, more than the " +
+                std::to_string(kMaxLatheQuads) + " a lathe may have (about 100 bytes a triangle, two a quad)");
     if (const auto c = f.find("center")) l.center = vec3(*c);
     return l;
   }
@@ -297,13 +306,9 @@ class Reader {
   MaterialRef read_material(const YamlField& f) const {
     MaterialRef m;
     m.where = f.location();
+    m.field = f.path();
     if (f.is_scalar()) {
-      const std::string s = f.text();
-      if (s.empty()) f.fail("must not be empty");
-      if (f.plain() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
-        f.fail("a catalog id must be a quoted string (a plain " + s +
-               " is a number to YAML and loses leading zeros); write material: \"" + s + "\"");
-      m.catalog_id = s;
+      m.catalog_id = catalog_id(f, "material");
       return m;
     }
     if (!f.is_map()) f.fail("expected a quoted catalog id such as \"0221\", or a map with file: or lambert:");
@@ -322,7 +327,7 @@ class Reader {
     only_keys(f, kTextureKeys, "a texture");
     TextureRef t;
     t.file = existing_file(f.require("file"));
-    if (const auto s = f.find("scale")) t.scale = positive(*s);
+    if (const auto s = f.find("scale")) t.scale = positive_length(*s);
     return t;
   }
 };

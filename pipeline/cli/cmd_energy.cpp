@@ -1,5 +1,6 @@
 // nefbm energy: directional albedo per term against theta_i.
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -20,7 +21,8 @@ namespace {
 struct EnergyOptions {
   std::string material;
   SpectralOption spectral;
-  std::vector<double> theta_i{0, 10, 20, 30, 40, 50, 60, 70, 80, 85, 89};
+  std::string theta_text = "0,10,20,30,40,50,60,70,80,85,89";
+  std::vector<double> theta_i;  // parsed from theta_text
   bool json = false;
   std::string table;  // MxNxR: also the tabulated BRDF's albedo, computed and sampled
   int samples = 65536;
@@ -60,10 +62,27 @@ void add_table_albedo(const EnergyOptions& o, const TableOptions& table, const M
   }
 }
 
-void run(const EnergyOptions& o, const GlobalOptions& g) {
-  for (double t : o.theta_i)
+// --theta-i: comma-separated degrees in [0, 90], none empty.
+std::vector<double> parse_angles(const std::string& text) {
+  std::vector<double> out;
+  size_t start = 0;
+  for (;;) {
+    const size_t end = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, end - start);
+    double t = 0.0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), t);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size())
+      throw InputError({"<command line>", 0, 0}, "--theta-i", "expected angles in degrees, comma-separated; got '" + text + "'");
     if (!std::isfinite(t) || t < 0.0 || t > 90.0)
       throw InputError({"<command line>", 0, 0}, "--theta-i", "each angle must lie in [0, 90] deg");
+    out.push_back(t);
+    if (end == text.size()) return out;
+    start = end + 1;
+  }
+}
+
+void run(EnergyOptions o, const GlobalOptions& g) {
+  o.theta_i = parse_angles(o.theta_text);
   const std::optional<TableOptions> table = table_options(o, g);
   const LoadedMaterial m = resolve_material(o.material, g.catalog_dir);
   for (const std::string& w : m.warnings) std::cerr << "nefbm: " << w << "\n";
@@ -99,13 +118,13 @@ void add_energy_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glo
   CLI::App* cmd = app.add_subcommand("energy", "Directional albedo per term against incidence angle");
   cmd->add_option("--material", o->material, "Material file or catalog id")->required();
   o->spectral.add_to(*cmd);
-  cmd->add_option("--theta-i", o->theta_i, "Incidence angles, degrees, comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
+  cmd->add_option("--theta-i", o->theta_text, "Incidence angles, degrees, comma-separated")->capture_default_str();
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_option("--table", o->table, "MxNxR: add the tabulated BRDF's albedo (quadrature and sampled)");
   cmd->add_option("--samples", o->samples, "Monte Carlo samples per angle for albedo_sampled")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of the Monte Carlo estimate")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of the Monte Carlo estimate, 0 to 2147483647")
+      ->check(CLI::Range(uint64_t{0}, uint64_t{2147483647}))
+      ->capture_default_str();
   cmd->callback([o, global] { run(*o, *global); });
 }
 

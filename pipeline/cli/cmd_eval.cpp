@@ -1,6 +1,7 @@
 // nefbm eval: the model at given geometries, one JSON object a line.
 
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -79,6 +80,8 @@ void run(const EvalOptions& o, const GlobalOptions& g) {
   } else if (o.geometry == "-") {
     geometries = read_geometries(std::cin, "<stdin>");
   } else if (!o.geometry.empty()) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(o.geometry, ec)) throw InputError({o.geometry, 0, 0}, "--geometry", "is a folder, not a file");
     std::ifstream in(o.geometry);
     if (!in) throw InputError({o.geometry, 0, 0}, "--geometry", "cannot open the file");
     geometries = read_geometries(in, o.geometry);

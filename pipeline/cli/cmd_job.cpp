@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -27,17 +29,22 @@ namespace nefbm::cli {
 namespace {
 
 struct JobOptions {
-  std::string job, run_id, shard, run_dir;
+  std::string job, run_dir;
+  std::optional<std::string> run_id, shard;  // unset: a timestamp, the whole run
   int threads = 0;
   bool json = false;
 };
 
-void parse_shard(const std::string& text, RunOptions& ro) {
-  if (text.empty()) return;
+// --shard I/N: digits, a slash, digits, nothing else.
+void parse_shard(const std::optional<std::string>& given, RunOptions& ro) {
+  if (!given) return;
+  const std::string& text = *given;
   int i = -1, n = 0;
-  char slash = 0;
-  std::istringstream in(text);
-  if (!(in >> i >> slash >> n) || slash != '/' || !in.eof() || n < 1 || i < 0 || i >= n)
+  const char* end = text.data() + text.size();
+  const auto a = std::from_chars(text.data(), end, i);
+  const bool slash = a.ec == std::errc() && a.ptr != end && *a.ptr == '/';
+  const auto b = slash ? std::from_chars(a.ptr + 1, end, n) : a;
+  if (!slash || b.ec != std::errc() || b.ptr != end || n < 1 || i < 0 || i >= n)
     throw InputError({"<command line>", 0, 0}, "--shard", "expected I/N with 0 <= I < N, e.g. 0/3; got '" + text + "'");
   ro.shard_index = i;
   ro.shard_count = n;
@@ -117,12 +124,13 @@ int run(const JobOptions& o, const GlobalOptions& g) {
   ro.results_root = g.results_dir;
   ro.catalog_dir = g.catalog_dir;
   ro.threads = o.threads;
-  ro.run_id = o.run_id.empty() ? timestamp_run_id() : o.run_id;
+  ro.run_id = o.run_id ? *o.run_id : timestamp_run_id();
   require_plain_name(ro.run_id, {"<command line>", 0, 0}, "--run-id");
   if (ro.run_id == "latest") throw InputError({"<command line>", 0, 0}, "--run-id", "'latest' names the link to the last run");
   ro.progress_bar = ::isatty(2);
   JobSpec j = load_job_spec(o.job, g.catalog_dir);
   // Everything the run writes is in its folder and the cache (io/path_rules.h).
+  require_folder_path(g.results_dir, {"<command line>", 0, 0}, "--results");
   contained_path(g.results_dir, run_dir(ro, j), {"<command line>", 0, 0}, "--results");
   for (const std::string& line : resolve_auto_resolutions(j, g.catalog_dir, g.cache_dir()))
     std::cerr << "resolution: auto: " << line << "\n";

@@ -40,7 +40,7 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
     throw InputError({"<command line>", 0, 0}, "--sampling", "one of mis, brdf, light, cosine; got '" + o.sampling + "'");
   ao.alias_maps = needs_alias_maps(strategy);
   if (o.spp < 1) throw InputError({"<command line>", 0, 0}, "--spp", "must be at least 1");
-  if (o.max_depth < 1) throw InputError({"<command line>", 0, 0}, "--max-depth", "must be at least 1");
+  if (o.max_depth < 1 || o.max_depth > 64) throw InputError({"<command line>", 0, 0}, "--max-depth", "must lie in [1, 64], as in a job spec");
   if (o.tile < 1) throw InputError({"<command line>", 0, 0}, "--tile", "must be at least 1");
   if (o.threads < 0) throw InputError({"<command line>", 0, 0}, "--threads", "must be 0 (all cores) or more");
   if (std::filesystem::path(o.out).extension() != ".exr")
@@ -54,8 +54,8 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   check_caps(estimate_render(spec, res, tabulated, o.spp, ao.alias_maps), ResourceCaps::from_environment(),
              {o.scene, 0, 0}, "render");
   // The image, its preview and the cache stay within the results root (io/path_rules.h).
-  contained_path(g.results_dir, o.out, {"<command line>", 0, 0}, "--out");
-  contained_path(g.results_dir, std::filesystem::path(o.out).replace_extension(".png"), {"<command line>", 0, 0}, "--out");
+  output_file_path(g.results_dir, o.out, {"<command line>", 0, 0}, "--out");
+  output_file_path(g.results_dir, std::filesystem::path(o.out).replace_extension(".png"), {"<command line>", 0, 0}, "--out");
   const AssembledScene a = assemble_scene(spec, ao);
   const auto t_ready = std::chrono::steady_clock::now();
   RenderSettings s;
@@ -85,6 +85,9 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
                         {"nefbm.max_depth", std::to_string(o.max_depth)}, {"nefbm.table", o.table},
                         {"nefbm.seconds", std::to_string(seconds)}});
 
+  const size_t saturated = values_beyond_float_range(film);
+  if (saturated > 0)
+    std::cerr << "nefbm: warning: " << saturated << " image values lie beyond float range and are written as +-FLT_MAX\n";
   nlohmann::ordered_json j = {{"seconds", seconds},
                               {"render_seconds", render_s},
                               {"table_seconds", a.table_seconds},
@@ -95,6 +98,7 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
                               {"samples_per_s", total.samples / render_s},
                               {"rays_per_s", total.rays() / render_s},
                               {"nonfinite_rejected", total.nonfinite},
+                              {"saturated_values", saturated},
                               {"tables_built", a.tables_built},
                               {"tables_cached", a.tables_cached},
                               {"out", o.out}};
@@ -117,7 +121,9 @@ void add_render_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glo
   cmd->add_option("--sampling", o->sampling, "mis, brdf, light or cosine")->capture_default_str();
   cmd->add_option("--max-depth", o->max_depth, "Path length (1: camera ray and direct light)")->capture_default_str();
   cmd->add_option("--table", o->table, "Table resolution per channel, MxNxR")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Random seed, 0 to 2147483647 as in a job spec")
+      ->check(CLI::Range(uint64_t{0}, uint64_t{2147483647}))
+      ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--tile", o->tile, "Tile size in pixels")->capture_default_str();
   cmd->add_option("--out", o->out, "Output EXR (the PNG preview goes beside it)")->required();

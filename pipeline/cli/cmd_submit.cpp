@@ -78,6 +78,10 @@ void submit(const SubmitOptions& o, const GlobalOptions& g) {
   s.run_dir = s.results_dir + "/" + j.job + "/" + s.run_id;
   s.shards = o.shards;
   s.partition = o.partition;
+  if (!o.time_limit.empty() && !is_slurm_time(o.time_limit))
+    throw InputError(cli, "--time",
+                     "expected a Slurm time limit (minutes, minutes:seconds, hours:minutes:seconds, days-hours, "
+                     "days-hours:minutes, days-hours:minutes:seconds or UNLIMITED); got '" + o.time_limit + "'");
   s.time_limit = o.time_limit;
   s.mem = o.mem;
   s.cpus_per_task = o.cpus_per_task;

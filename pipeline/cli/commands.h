@@ -22,6 +22,7 @@ struct GlobalOptions {
   // link named cache leads it out of the results root (io/path_rules.h).
   std::string cache_dir() const {
     const std::string dir = results_dir + "/cache";
+    require_folder_path(results_dir, {"<command line>", 0, 0}, "--results");
     contained_path(results_dir, dir, {"<command line>", 0, 0}, "--results");
     return dir;
   }

@@ -3,6 +3,7 @@
 // 1 a file that cannot be written (message names it and the reason) or an
 // internal error.
 
+#include <csignal>
 #include <iostream>
 
 #include "catalog.h"
@@ -12,6 +13,9 @@
 
 int main(int argc, char** argv) {
   using namespace nefbm;
+  // A file size limit (ulimit -f) must fail the write (EFBIG, reported with
+  // the file's name like a full disk), not kill the process mid-file.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"nefbm: NEF Beard-Maxwell BRDF tables and batch renders", "nefbm"};
   app.require_subcommand(1);
   auto global = std::make_shared<cli::GlobalOptions>();

@@ -1,5 +1,7 @@
 // The shipped catalog: coverage the issue asks for, through `nefbm materials`.
 
+#include <algorithm>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -8,6 +10,7 @@
 
 #include "catalog.h"
 #include "support/run_command.h"
+#include "support/temp_files.h"
 
 namespace nefbm {
 
@@ -51,8 +54,40 @@ TEST(Catalog, EveryMaterialIsSourcedAndHonestAboutItsParameters) {
       EXPECT_GE(m.references().size(), 3u) << e.path;
     }
     // The catalog id is the file's own.
-    EXPECT_EQ(&catalog.find(e.id, "id"), &e);
+    EXPECT_EQ(&catalog.find(e.id, {"test", 1, 1}, "id"), &e);
   }
+}
+
+// Output folders are named <scene>-<id>: an id that is not a plain name is
+// refused where it is written, whether the catalog, a job or a material
+// file reads it, and nothing is written anywhere.
+TEST(Catalog, AnIdThatIsNotAPlainNameIsRefusedAtItsLine) {
+  const test::TempDir d("catalog_id");
+  const std::string good = test::read_bytes(std::string(NEFBM_SOURCE_DIR) + "/configs/materials/0221-red-dirt.yaml");
+  const size_t at = good.find("id: \"0221\"");
+  ASSERT_NE(at, std::string::npos);
+  const int line = 1 + static_cast<int>(std::count(good.begin(), good.begin() + static_cast<long>(at), '\n'));
+  for (const std::string id : {"../../escaped", "a/b", ".", "..", "tab\there"}) {
+    std::filesystem::remove_all(d.path + "/catalog");
+    std::filesystem::create_directories(d.path + "/catalog");
+    std::string text = good;
+    text.replace(at, std::string("id: \"0221\"").size(), "id: \"" + (id == "tab\there" ? std::string("tab\\there") : id) + "\"");
+    const std::string file = d.path + "/catalog/x.yaml";
+    test::write_bytes(file, text);
+    const std::string where = file + ":" + std::to_string(line) + ":5: id: the catalog id (output folders are named <scene>-<id>) '" + id + "' names a folder";
+    const auto listed = test::run_nefbm("--catalog " + d.path + "/catalog materials");
+    EXPECT_EQ(listed.status, 2) << id;
+    EXPECT_NE(listed.err.find(where), std::string::npos) << id << ": " << listed.err;
+    const auto evaluated = test::run_nefbm("eval --material " + file + " --channel G --theta-i 10 --theta-r 10 --phi 180");
+    EXPECT_EQ(evaluated.status, 2) << id;
+    EXPECT_NE(evaluated.err.find(where), std::string::npos) << id << ": " << evaluated.err;
+  }
+  // Through a job rendering every catalog material: refused before any work.
+  test::write_bytes(d.path + "/job.yaml", "job: j\nscenes:\n  - scene: " + std::string(NEFBM_SOURCE_DIR) +
+                                              "/configs/scenes/furnace.yaml\n    spp: 1\n    for_each_material: all\n");
+  const auto run = test::run_nefbm("--catalog " + d.path + "/catalog --results " + d.path + "/results run " + d.path + "/job.yaml");
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(d.path + "/results"));
 }
 
 }  // namespace nefbm

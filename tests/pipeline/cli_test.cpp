@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "support/run_command.h"
 #include "support/temp_files.h"
@@ -171,6 +173,41 @@ TEST(Cli, SweepResolutionReportsEachResolution) {
 }  // namespace nefbm
 
 namespace nefbm {
+
+// Each malformed option or environment value is refused with exit status 2
+// and a message naming it, not read as a default or wrapped around.
+TEST(Cli, MalformedOptionsAreRefusedNamingTheOption) {
+  const test::TempDir d("cli_options");
+  const std::string job = std::string(NEFBM_SOURCE_DIR) + "/jobs/quickstart.yaml";
+  const std::string furnace = std::string(NEFBM_SOURCE_DIR) + "/configs/scenes/furnace.yaml";
+  const std::string out = " --out " + d.path + "/x.exr";
+  struct Case {
+    std::string args, says;
+  };
+  const std::vector<Case> cases{
+      {"plan " + job + " --shard ''", "--shard: expected I/N"},
+      {"plan " + job + " --shard ' 0/3'", "--shard: expected I/N"},
+      {"plan " + job + " --shard 0/3x", "--shard: expected I/N"},
+      {"--results " + d.path + " run " + job + " --run-id ''", "--run-id: '' names a folder"},
+      {"--results " + d.path + " run " + job + " --run-id \"$(printf 'a\\nb')\"", "--run-id: 'a\nb' names a folder"},
+      {"--results " + d.path + " render " + furnace + " --spp 1 --seed -1" + out, "--seed: Value -1 not in range"},
+      {"--results " + d.path + " render " + furnace + " --spp 1 --max-depth 65" + out, "--max-depth: must lie in [1, 64]"},
+      {"--results " + d.path + " render " + d.path + " --spp 1" + out, d.path + ": is a folder, not a file"},
+      {"energy --material 0221 --channel G --theta-i 0,,10", "--theta-i: expected angles"},
+      {"energy --material 0221 --channel G --theta-i ''", "--theta-i: expected angles"},
+      {"energy --material 0221 --channel G --seed -2", "--seed: Value -2 not in range"},
+      {"eval --material 0221 --channel G --geometry " + d.path, "--geometry: is a folder"},
+      {"--results " + d.path + " submit " + job + " --shards 2 --time 'two hours' --dry-run", "--time: expected a Slurm time limit"},
+  };
+  for (const Case& c : cases) {
+    const auto r = run_nefbm(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << "\nwant: " << c.says << "\ngot: " << r.err;
+  }
+  const auto memory = std::system(("NEFBM_MAX_MEMORY_GB=abc " + std::string(NEFBM_BIN) +
+                                   " tabulate --material 0221 --channel G --resolution 4x4x8 --no-cache >/dev/null 2>&1").c_str());
+  EXPECT_EQ(memory >> 8, 2);
+}
 
 TEST(Cli, RequestsOverTheResourceCapsAreRefusedUpFront) {
   // A 4096^3 table would need about 2.5 TiB: refused with its estimate, at once.

@@ -149,7 +149,7 @@ TEST(PathRulesCli, SpecPathsStayWithinTheSpecsRepository) {
   // A scene whose name cannot be a folder.
   const std::string dots = d.write("...yaml", Dir::kScene);
   expect_refused("validate " + d.write("dots.yaml", "job: dots\nscenes:\n  - scene: " + dots + "\n    spp: 1\n"),
-                 {"dots.yaml:3:12: scenes[0].scene: ", "'..' names a folder"});
+                 {"dots.yaml:3:12: scenes[0].scene: ", "('..'), names its output folder"});
 }
 
 }  // namespace nefbm

@@ -1,5 +1,7 @@
 // nefbm render through the real binary: outputs, determinism, refusals.
 
+#include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 
@@ -10,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "image/exr_file.h"
+#include "render_output.h"
 #include "support/run_command.h"
 #include "support/temp_files.h"
 
@@ -79,7 +82,59 @@ TEST(RenderCli, BadScenesAndOptionsAreExitTwo) {
                         "objects:\n  - {type: sphere, center: [0, 0, 0], radius: 1, material: \"4242\"}\n";
   const auto unknown = run_nefbm("--results " + d.path + " render " + bad + " --spp 1 --out " + d.path + "/x.exr");
   EXPECT_EQ(unknown.status, 2);
-  EXPECT_NE(unknown.err.find(":4:"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find(bad + ":4:60: objects[0].material: no material with id \"4242\""), std::string::npos)
+      << unknown.err;
+  // Where no file can be written: refused before the render, not at its last rename.
+  std::filesystem::create_directories(d.path + "/folder.exr");
+  const auto into_folder = run_nefbm("--results " + d.path + " render " + kFurnace + " --spp 1 --out " + d.path + "/folder.exr");
+  EXPECT_EQ(into_folder.status, 2);
+  EXPECT_NE(into_folder.err.find("--out: " + d.path + "/folder.exr is a folder"), std::string::npos) << into_folder.err;
+  std::ofstream(d.path + "/file") << "x";
+  const auto under_file = run_nefbm("--results " + d.path + " render " + kFurnace + " --spp 1 --out " + d.path + "/file/x.exr");
+  EXPECT_EQ(under_file.status, 2);
+  EXPECT_NE(under_file.err.find(d.path + "/file is not a folder"), std::string::npos) << under_file.err;
+  const auto results_file = run_nefbm("--results " + d.path + "/file render " + kFurnace + " --spp 1 --out " + d.path + "/file/x.exr");
+  EXPECT_EQ(results_file.status, 2);
+  EXPECT_NE(results_file.err.find("--results: " + d.path + "/file is not a folder"), std::string::npos) << results_file.err;
+  const auto table_into_folder =
+      run_nefbm("--results " + d.path + " tabulate --material 0221 --channel G --resolution 4x4x8 --out " + d.path + "/folder.exr");
+  EXPECT_EQ(table_into_folder.status, 2) << table_into_folder.err;
+}
+
+// An environment map is radiance: a NaN, negative or huge pixel is refused
+// naming the map and the pixel, before the render.
+TEST(RenderCli, AnEnvironmentMapOutsideItsRangeIsRefusedAtItsPixel) {
+  TempDir d;
+  for (const float bad : {std::numeric_limits<float>::quiet_NaN(), -1.0f, 1e20f}) {
+    std::vector<float> px(3 * 4 * 2, 0.5f);
+    px[3 * 5 + 1] = bad;  // pixel (1, 1), G
+    write_exr(d.path + "/sky.exr", 4, 2, {{"", 3, px}}, {});
+    std::ofstream(d.path + "/sky.yaml") << "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
+                                           "lights:\n  - {type: environment, radiance: [1, 1, 1], map: sky.exr}\n"
+                                           "objects:\n  - {type: sphere, center: [0, 0, 0], radius: 1, material: {lambert: [0.5, 0.5, 0.5]}}\n";
+    const auto r = run_nefbm("--results " + d.path + " render " + d.path + "/sky.yaml --spp 1 --out " + d.path + "/sky-out.exr");
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find(d.path + "/sky.exr: file: pixel (1, 1) channel G is "), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(d.path + "/sky-out.exr"));
+  }
+}
+
+// A film value beyond float range is written as +-FLT_MAX, never Inf, and
+// counted in the EXR's metadata.
+TEST(RenderOutput, ValuesBeyondFloatRangeAreSaturatedAndCounted) {
+  TempDir d;
+  Film film(2, 1);
+  film.at(0, 0).add({1e300, 1.0, 2.0});
+  film.at(0, 0).add({1e300, 1.0, 2.0});
+  film.at(1, 0).add({0.5, 0.5, 0.5});
+  EXPECT_EQ(values_beyond_float_range(film), 1u);  // the mean's R; variance 0
+  film.at(0, 0).add({-1e300, 1.0, 2.0});
+  EXPECT_EQ(values_beyond_float_range(film), 2u);  // and its variance
+  write_render_outputs(d.path + "/x.exr", d.path + "/x.png", film, {});
+  EXPECT_EQ(read_exr_attribute(d.path + "/x.exr", "nefbm.saturated_values"), "2");
+  const Image img = read_exr_rgb(d.path + "/x.exr");
+  EXPECT_EQ(img.rgb[0], std::numeric_limits<float>::max());
+  for (const float v : img.rgb) EXPECT_TRUE(std::isfinite(v));
 }
 
 TEST(RenderCli, LightAndCosineBuildNoAliasMaps) {

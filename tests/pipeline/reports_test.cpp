@@ -184,7 +184,7 @@ TEST(Reports, AutoResolutionTakesTheSmallestThatMeetsTheTarget) {
   const std::vector<std::string> lines = resolve_auto_resolutions(j, catalog, d.path + "/cache");
   ASSERT_EQ(lines.size(), 1u);
   ASSERT_TRUE(j.auto_resolutions.count("0221"));
-  const LoadedMaterial m = load_material_file(shared_catalog(catalog).find("0221", "id").path);
+  const LoadedMaterial m = load_material_file(shared_catalog(catalog).find("0221", {"test", 1, 1}, "id").path);
   const std::vector<Resolution> ladder{{10, 10, 20}, {20, 20, 40}, {40, 40, 80}, {80, 80, 160}};
   for (int c = 0; c < 3; ++c) {
     const Channel& ch = default_channels()[c];

@@ -28,7 +28,9 @@
 namespace nefbm::test {
 
 struct ChildSetup {
-  // RLIMIT_FSIZE in bytes, with SIGXFSZ ignored: a write past it fails with EFBIG.
+  // RLIMIT_FSIZE in bytes. SIGXFSZ keeps its default action (which kills the
+  // process), as under a shell's ulimit -f: nefbm must ignore it itself so that
+  // a write past the limit fails with EFBIG.
   std::optional<rlim_t> max_file_size;
   // Runs as this user and group, with no supplementary groups (the test runs as root).
   std::optional<uid_t> uid;
@@ -56,7 +58,7 @@ class Child {
       const int out = ::open(out_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
       const int err = ::open(err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
       if (in < 0 || out < 0 || err < 0 || ::dup2(in, 0) < 0 || ::dup2(out, 1) < 0 || ::dup2(err, 2) < 0) ::_exit(126);
-      if (setup.max_file_size && (::signal(SIGXFSZ, SIG_IGN) == SIG_ERR || ::setrlimit(RLIMIT_FSIZE, &limit) != 0))
+      if (setup.max_file_size && (::signal(SIGXFSZ, SIG_DFL) == SIG_ERR || ::setrlimit(RLIMIT_FSIZE, &limit) != 0))
         ::_exit(126);
       if (setup.gid && (::setgroups(0, nullptr) != 0 || ::setgid(*setup.gid) != 0)) ::_exit(126);
       if (setup.uid && ::setuid(*setup.uid) != 0) ::_exit(126);
