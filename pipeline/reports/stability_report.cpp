@@ -141,33 +141,36 @@ ReportSummary write_stability_report(const ReportContext& ctx, const std::string
   renders.title = "Renders";
   renders.text = "Non-finite samples are rejected by the film and counted; clamping happens only where a scene sets "
                  "clamp; a firefly pixel is one where a single sample carries more than half of the pixel's "
-                 "luminance.";
-  std::string csv = "render,samples,nonfinite_rejected,clamped,max_sample_luminance,firefly_pixels,pixels,worst_firefly\n";
+                 "luminance. A value beyond float range is written to the EXR as +-FLT_MAX and counted as saturated.";
+  std::string csv = "render,samples,nonfinite_rejected,saturated_values,clamped,max_sample_luminance,firefly_pixels,pixels,worst_firefly\n";
   uint64_t nonfinite = 0, clamped = 0, fireflies = 0;
   for (const RenderInput& r : ctx.renders) {
     const nlohmann::json j = read_json(r.stats_json);
-    const uint64_t nf = j["nonfinite_rejected"], cl = j["clamped"], ff = j["firefly_pixels"];
+    const uint64_t nf = j["nonfinite_rejected"], sat = j["saturated_values"], cl = j["clamped"], ff = j["firefly_pixels"];
     const int pixels = j["width"].get<int>() * j["height"].get<int>();
     std::string worst = "";
     if (!j["worst_fireflies"].empty()) {
       const auto& w = j["worst_fireflies"][0];
       worst = format("(%d %d) %.2f", w["x"].get<int>(), w["y"].get<int>(), w["share"].get<double>());
     }
-    csv += format("%s,%llu,%llu,%llu,%.6g,%llu,%d,%s\n", render_name(r).c_str(),
+    csv += format("%s,%llu,%llu,%llu,%llu,%.6g,%llu,%d,%s\n", render_name(r).c_str(),
                   static_cast<unsigned long long>(j["samples"].get<uint64_t>()), static_cast<unsigned long long>(nf),
-                  static_cast<unsigned long long>(cl), j["max_sample_luminance"].get<double>(),
+                  static_cast<unsigned long long>(sat), static_cast<unsigned long long>(cl), j["max_sample_luminance"].get<double>(),
                   static_cast<unsigned long long>(ff), pixels, worst.c_str());
     nonfinite += nf, clamped += cl, fireflies += ff;
     if (nf > 0)
       s.flags.push_back({"error", format("%s: %llu non-finite samples rejected", render_name(r).c_str(),
                                          static_cast<unsigned long long>(nf))});
+    if (sat > 0)
+      s.flags.push_back({"error", format("%s: %llu image values beyond float range, written as +-FLT_MAX",
+                                         render_name(r).c_str(), static_cast<unsigned long long>(sat))});
     if (r.scene->target_rel_error > 0.0) renders.figures.push_back(tile_spp_picture(r, dir, renders.figures.size(), s.flags));
     if (ff > static_cast<uint64_t>(pixels) / 100)
       s.flags.push_back({"warning", format("%s: %llu firefly pixels (%.1f%% of the image)", render_name(r).c_str(),
                                            static_cast<unsigned long long>(ff), 100.0 * ff / pixels)});
   }
   write_table(dir, "renders", csv);
-  renders.tables.push_back({"renders.csv", "Per render: samples, non-finite samples rejected, samples clamped, the "
+  renders.tables.push_back({"renders.csv", "Per render: samples, non-finite samples rejected, image values saturated at float range, samples clamped, the "
                                            "largest sample luminance (W/(sr m^2)), firefly pixels, and the worst "
                                            "(pixel x y, share of its luminance in one sample).", 40});
   s.sections.push_back(std::move(renders));

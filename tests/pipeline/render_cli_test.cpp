@@ -40,8 +40,9 @@ TEST(RenderCli, WritesLayersMetadataAndPreview) {
   TempDir d;
   const json j = json::parse(render(d, "a.exr", "--sampling mis"));
   for (const char* k : {"seconds", "samples", "extension_rays", "shadow_rays", "samples_per_s", "rays_per_s",
-                        "nonfinite_rejected"})
+                        "nonfinite_rejected", "saturated_values"})
     EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["saturated_values"].get<int>(), 0);
   EXPECT_EQ(j["samples"].get<long>(), 64L * 64 * 4);
   EXPECT_TRUE(std::filesystem::exists(d.path + "/a.png"));
   Imf::InputFile in((d.path + "/a.exr").c_str());
