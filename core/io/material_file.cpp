@@ -41,6 +41,18 @@ class Reader {
     return v;
   }
 
+  // The bounds of MaterialBounds, which spec section 6 does not state.
+  static double at_most(const YamlField& f, double v, double hi) {
+    if (!(v <= hi)) f.fail("must be <= " + fmt(hi) + " (the bound that keeps every BRDF value finite), got " + fmt(v));
+    return v;
+  }
+
+  static double within(const YamlField& f, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi))
+      f.fail("must lie in [" + fmt(lo) + ", " + fmt(hi) + "] (the range that keeps every BRDF value finite), got " + fmt(v));
+    return v;
+  }
+
   static std::string fmt(double v) {
     char buf[32];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -117,8 +129,9 @@ class Reader {
     if (forms[0] == "table") return read_table(form);
     form.expect_map();
     keep_unknown(form, kParametricKeys);
-    const double b = at_least(form.require("B"), 0.0, true);
-    const double s = at_least(form.require("s"), 0.0, true);
+    const YamlField b_field = form.require("B"), s_field = form.require("s");
+    const double b = at_most(b_field, at_least(b_field, 0.0, true), MaterialBounds::max_value);
+    const double s = within(s_field, at_least(s_field, 0.0, true), MaterialBounds::min_slope, MaterialBounds::max_slope);
     return forms[0] == "gaussian" ? FirstSurface::gaussian(b, s) : FirstSurface::cauchy(b, s);
   }
 
@@ -132,6 +145,7 @@ class Reader {
       if (!samples.empty() && !(angle > samples.back().first))
         e[0].fail("table angles out of order: " + fmt(angle) + " after " + fmt(samples.back().first));
       if (value < 0.0) e[1].fail("negative reflectance " + fmt(value));
+      at_most(e[1], value, MaterialBounds::max_value);
       samples.emplace_back(angle, value);
     }
     return FirstSurface::table(std::move(samples));
@@ -148,8 +162,9 @@ class Reader {
     p.index.n = at_least(ref.require("n"), 0.0, true);
     p.index.k = at_least(ref.require("k"), 0.0, false);
     p.first_surface = read_first_surface(ref);
-    p.rho_d = at_least(ref.require("rho_d"), 0.0, false);
-    p.rho_v = at_least(ref.require("rho_v"), 0.0, false);
+    const YamlField rho_d = ref.require("rho_d"), rho_v = ref.require("rho_v");
+    p.rho_d = at_most(rho_d, at_least(rho_d, 0.0, false), MaterialBounds::max_value);
+    p.rho_v = at_most(rho_v, at_least(rho_v, 0.0, false), MaterialBounds::max_value);
     p.tau_deg = at_least(ref.require("tau_deg"), 0.0, false);
     p.omega_deg = at_least(ref.require("omega_deg"), 0.0, false);
     return p;
@@ -182,7 +197,7 @@ LoadedMaterial read(const YamlField& root, const std::string& bytes) {
   try {
     return {Material(std::move(r.info), std::move(references), std::move(dhr), incidence),
             std::move(r.warnings)};
-  } catch (const ZeroReferenceDhr& e) {
+  } catch (const ReferenceDhrTooSmall& e) {
     refs[e.index].fail(e.what());
   }
 }

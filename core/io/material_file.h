@@ -1,7 +1,8 @@
 #pragma once
 // Material files (spec section 6), read with yaml-cpp. A file that breaks a
 // rule is refused with an InputError naming its path, field and line; nothing
-// is computed from it beyond what the rules themselves need (A_j > 0).
+// is computed from it beyond what the rules themselves need (A_j, see
+// MaterialBounds).
 
 #include <string>
 

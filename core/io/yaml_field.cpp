@@ -99,6 +99,10 @@ double YamlField::number() const {
   const auto [ptr, ec] = std::from_chars(first, last, v);
   if (ec != std::errc() || ptr != last || first == last) fail("expected a number, got '" + s + "'");
   if (!std::isfinite(v)) fail("must be a finite number, got '" + s + "'");
+  // A denormal keeps fewer than 53 bits and its reciprocal overflows: no input
+  // may bring one into the computation.
+  if (v != 0.0 && !std::isnormal(v))
+    fail("must not be a denormal number (nonzero, below 2.2250738585072014e-308 in magnitude), got '" + s + "'");
   return v;
 }
 

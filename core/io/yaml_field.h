@@ -40,7 +40,8 @@ class YamlField {
   size_t size() const;
   YamlField operator[](size_t i) const;
 
-  // Scalars. number() accepts only a plain (unquoted) finite decimal number.
+  // Scalars. number() accepts only a plain (unquoted) finite decimal number,
+  // 0 or normal (a denormal is refused).
   double number() const;
   std::string text() const;
   // True for an unquoted scalar (YAML's "?" tag).

@@ -21,18 +21,30 @@ class Fresnel {
   struct Polarized { double rs, rp; };
   Polarized polarized(double cos_theta, double sin2_theta) const;
 
-  // R(0) = ((n-1)^2 + k^2) / ((n+1)^2 + k^2).
+  // R(0) = ((n-1)^2 + k^2) / ((n+1)^2 + k^2); 0 within kMatchedIndex of n = 1, k = 0.
   double normal() const { return r0_; }
   ComplexIndex index() const { return index_; }
 
-  // R(beta) / R(0), the first-surface factor of eq. 10. For the index-matched
-  // case n = 1, k = 0 exactly, its limit (1 + cos^2 2b) / (2 cos^4 b).
+  // R(beta) / R(0), the first-surface factor of eq. 10. For an index within
+  // kMatchedIndex of n = 1, k = 0, its limit (1 + cos^2 2b) / (2 cos^4 b).
   double ratio(double cos_beta, double sin2_beta) const;
+
+  // |n - i k - 1| below which ratio() takes the index-matched limit. Its
+  // relative error there is of order |N^2 - 1| / cos^2 beta < 1e-68 for every
+  // cos beta >= 2.5e-16 (all angles below 90 deg), while the exact formulas
+  // would need R(beta) and R(0), of order |N - 1|^2 < 1e-200, to stay normal
+  // numbers: at n = 1 they underflow once k < 1.5e-154.
+  static constexpr double kMatchedIndex = 1e-100;
 
  private:
   ComplexIndex index_;
-  double eps_minus_1_;  // n^2 - k^2 - 1, computed without cancellation at n = 1
-  double four_n2k2_;
+  // Every quantity below is computed for the index multiplied by scale_, a
+  // power of two (so exactly) that brings max(n, k) into [1, 2) when it is 2
+  // or more, and 1 otherwise: n^2, k^2 and their products cannot overflow for
+  // any finite index, and the results are those of the unscaled formulas.
+  double scale_;
+  double eps_minus_1_;  // (n^2 - k^2 - 1) scale^2, computed without cancellation at n = 1
+  double four_n2k2_;    // 4 n^2 k^2 scale^4
   double r0_;
   double inv_r0_;
   bool index_matched_;

@@ -1,6 +1,7 @@
 #include "model/material.h"
 
 #include <algorithm>
+#include <charconv>
 #include <stdexcept>
 
 #include "model/albedo.h"
@@ -14,6 +15,22 @@ const std::vector<std::string>& nef_categories() {
   return c;
 }
 
+namespace {
+
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+ReferenceDhrTooSmall::ReferenceDhrTooSmall(size_t j, double a)
+    : std::invalid_argument("the model's DHR at this reference is " + shortest(a) + ", below " +
+                            shortest(MaterialBounds::min_reference_dhr) +
+                            ": too small for the DHR spectrum to scale it"),
+      index(j) {}
+
 Material::Material(MaterialInfo info, std::vector<Reference> references,
                    std::optional<PiecewiseLinear> dhr, double dhr_incidence_deg)
     : info_(std::move(info)),
@@ -26,7 +43,8 @@ Material::Material(MaterialInfo info, std::vector<Reference> references,
     reference_dhr_.push_back(directional_albedo(r, Degrees(dhr_incidence_deg_)).total());
   if (dhr_)
     for (size_t j = 0; j < reference_dhr_.size(); ++j)
-      if (!(reference_dhr_[j] > 0.0)) throw ZeroReferenceDhr(j);
+      if (!(reference_dhr_[j] >= MaterialBounds::min_reference_dhr))
+        throw ReferenceDhrTooSmall(j, reference_dhr_[j]);
 }
 
 ReferenceWeights Material::weights_at(double lambda) const {

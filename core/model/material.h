@@ -36,12 +36,21 @@ struct MaterialInfo {
   std::string content_hash = {};  // XXH3-128 of the file's bytes (hex), for cache keys
 };
 
+// Bounds the material reader adds to spec section 6 so that every geometry in
+// range (angles in degrees below 90, so cos theta >= 2.5e-16) gives a finite
+// BRDF, after eq. 11's division by A_j too; configs/materials/README.md derives
+// them. Table values of f0, rho_d and rho_v in 1/sr; B and s dimensionless.
+struct MaterialBounds {
+  static constexpr double max_value = 1e50;  // B, table f0 values, rho_d, rho_v
+  static constexpr double min_slope = 1e-25, max_slope = 1e25;  // s: s^2 and 1/s^2 <= 1e50
+  static constexpr double min_reference_dhr = 1e-100;  // A_j, when a DHR spectrum is given
+};
+
 // Thrown by Material's constructor when a DHR spectrum is given but the model's
-// own DHR A_j at some reference is 0: there is nothing to scale (spec section 3).
-struct ZeroReferenceDhr : std::invalid_argument {
-  explicit ZeroReferenceDhr(size_t j)
-      : std::invalid_argument("the model's DHR at this reference is 0, so the DHR spectrum cannot scale it"),
-        index(j) {}
+// own DHR A_j at some reference is below MaterialBounds::min_reference_dhr (0
+// included): dividing by it is not safe (spec section 3).
+struct ReferenceDhrTooSmall : std::invalid_argument {
+  ReferenceDhrTooSmall(size_t j, double a);
   size_t index;
 };
 

@@ -142,6 +142,63 @@ TEST(MaterialFile, ZeroModelDhrWithSpectrumIsRefusedAtItsReference) {
   }
 }
 
+// Beyond spec section 6 (MaterialBounds, configs/materials/README.md): no
+// denormal number, and magnitudes that keep every BRDF value finite.
+TEST(MaterialFile, DenormalsAndUnboundedMagnitudesAreRefusedAtTheField) {
+  const std::vector<Refusal> cases{
+      {"denormal B", replace(kValid, "B: 0.05", "B: 1e-310"), "reference[0].first_surface.cauchy.B", 13},
+      {"denormal k", replace(kValid, "k: 0.0", "k: 5e-324"), "reference[0].k", 11},
+      {"denormal table value", replace(kValid, "[90, 0.001]", "[90, 1e-320]"), "reference[1].first_surface.table[4][1]", 22},
+      {"denormal dhr", replace(kValid, "[0.40, 0.06]", "[0.40, 1e-309]"), "dhr[0][1]", 6},
+      {"denormal tau", replace(kValid, "tau_deg: 20\n    omega_deg: 40\n  -", "tau_deg: 1e-310\n    omega_deg: 40\n  -"), "reference[0].tau_deg", 16},
+      {"B huge", replace(kValid, "B: 0.05", "B: 1e300"), "reference[0].first_surface.cauchy.B", 13},
+      {"B above the bound", replace(kValid, "B: 0.05", "B: 1.000000000000001e50"), "reference[0].first_surface.cauchy.B", 13},
+      {"s tiny", replace(kValid, "s: 0.35", "s: 1e-300"), "reference[0].first_surface.cauchy.s", 13},
+      {"s below the bound", replace(kValid, "s: 0.35", "s: 9.9e-26"), "reference[0].first_surface.cauchy.s", 13},
+      {"s huge", replace(kValid, "s: 0.35", "s: 1e300"), "reference[0].first_surface.cauchy.s", 13},
+      {"table value huge", replace(kValid, "[5, 1.4]", "[5, 1e300]"), "reference[1].first_surface.table[1][1]", 22},
+      {"rho_d huge", replace(kValid, "rho_d: 0.08", "rho_d: 1e51"), "reference[0].rho_d", 14},
+      {"rho_v huge", replace(kValid, "rho_v: 0.01\n    tau_deg: 20\n    omega_deg: 40\n  -", "rho_v: 1e51\n    tau_deg: 20\n    omega_deg: 40\n  -"), "reference[0].rho_v", 15},
+  };
+  for (const Refusal& c : cases) {
+    try {
+      parse_material(c.text, "m.yaml");
+      ADD_FAILURE() << c.what << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), c.field) << c.what << ": " << e.what();
+      EXPECT_EQ(e.location().line, c.line) << c.what << ": " << e.what();
+    }
+  }
+}
+
+TEST(MaterialFile, MagnitudesAtTheBoundsLoad) {
+  std::string t = replace(kValid, "cauchy: {B: 0.05, s: 0.35}", "gaussian: {B: 1e50, s: 1e-25}");
+  t = replace(t, "[[0, 2.1]", "[[0, 1e50]");
+  t = replace(t, "rho_d: 0.08", "rho_d: 1e50");
+  t = replace(t, "rho_v: 0.01", "rho_v: 1e50");
+  t = replace(t, "k: 0.0", "k: 2.2250738585072014e-308");  // the smallest normal double
+  const LoadedMaterial m = parse_material(t, "m.yaml");
+  EXPECT_EQ(m.material.references()[0].params().first_surface.b(), 1e50);
+  EXPECT_EQ(m.material.references()[0].params().first_surface.s(), 1e-25);
+  const LoadedMaterial wide = parse_material(replace(kValid, "s: 0.35", "s: 1e25"), "m.yaml");
+  EXPECT_EQ(wide.material.references()[0].params().first_surface.s(), 1e25);
+}
+
+// A denormal B passed as > 0 and made a denormal A_j, and eq. 11 divided by
+// it (NaN); a normal but tiny B makes an A_j that is no safer to divide by.
+TEST(MaterialFile, ModelDhrTooSmallToDivideByIsRefusedAtItsReference) {
+  const std::string t = replace(replace(kValid, "B: 0.05", "B: 1e-200"),
+                                "rho_d: 0.08\n    rho_v: 0.01", "rho_d: 0\n    rho_v: 0");
+  try {
+    parse_material(t, "m.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "reference[0]");
+    EXPECT_EQ(e.location().line, 9);
+    EXPECT_NE(std::string(e.what()).find("below 1e-100"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MaterialFile, MisspeltKeysWarnButAreKept) {
   std::string t = replace(kValid, "    omega_deg: 40\n  -", "    omega_deg: 40\n    tau: 20\n  -");
   t = replace(t, "    rho_d: 0.1\n", "    rho_d: 0.1\n    rho_D: 0.1\n");

@@ -104,7 +104,53 @@ TEST(Material, TriangularChannelIntegratesExactly) {
 TEST(Material, ZeroModelDhrIsRefused) {
   std::vector<Reference> refs{Reference(test::params(FirstSurface::table({{0, 0.0}}), 1.5, 0, 0, 0))};
   const PiecewiseLinear dhr({{0.4, 0.5}}, PiecewiseLinear::Outside::hold);
-  EXPECT_THROW(test::material(std::move(refs), dhr), ZeroReferenceDhr);
+  EXPECT_THROW(test::material(std::move(refs), dhr), ReferenceDhrTooSmall);
+}
+
+// A_j of 2e-201 is a normal double, but dividing by it scales the reference
+// by 1.5e200 (a denormal B gave a denormal A_j, and NaN).
+TEST(Material, ModelDhrTooSmallToDivideByIsRefused) {
+  const double b = 1e-200;
+  std::vector<Reference> refs{Reference(test::params(FirstSurface::cauchy(b, 0.35), 1.5, 0, 0, 0))};
+  const PiecewiseLinear dhr({{0.4, 0.5}}, PiecewiseLinear::Outside::hold);
+  try {
+    test::material(std::move(refs), dhr);
+    ADD_FAILURE() << "accepted";
+  } catch (const ReferenceDhrTooSmall& e) {
+    EXPECT_EQ(e.index, 0u);
+    EXPECT_NE(std::string(e.what()).find("below 1e-100"), std::string::npos) << e.what();
+  }
+}
+
+// The worst case the bounds allow, after eq. 11's division by the smallest
+// A_j accepted: f0 = B / (4 pi s^2) = 8e98 at theta_N = 0 with B = 1e50,
+// s = 1e-25, seen at the grazing mirror direction (cos theta = 2.5e-16 at the
+// double below 90 deg), through the index-matched R(beta)/R(0) ~ 1/cos^4 beta,
+// and divided by A_j ~ pi 1e-100 (tau = Omega = 0 leave the first surface no
+// albedo). Eq. 10 gives 3.4e192 and eq. 11 1.1e292: finite.
+TEST(Material, BoundsKeepEquationElevenFiniteAtGrazing) {
+  const double mb = MaterialBounds::max_value;
+  std::vector<Reference> refs;
+  for (const FirstSurface& f : {FirstSurface::cauchy(mb, MaterialBounds::min_slope),
+                                FirstSurface::gaussian(mb, MaterialBounds::min_slope),
+                                FirstSurface::table({{0, mb}, {90, mb}})})
+    refs.emplace_back(test::params(f, 1.0, 0.0, MaterialBounds::min_reference_dhr, 0, 0, 0,
+                                   0.4 + 0.1 * static_cast<double>(refs.size())));
+  const PiecewiseLinear dhr({{0.4, 1.0}}, PiecewiseLinear::Outside::hold);
+  const Material m = test::material(std::move(refs), dhr);
+  for (double a : m.reference_dhr()) EXPECT_GE(a, MaterialBounds::min_reference_dhr);
+  const double top = std::nextafter(90.0, 0.0);
+  for (double lambda : {0.4, 0.45, 0.6}) {
+    const ReferenceWeights w = m.weights_at(lambda);
+    for (double t : {89.9999, 90.0 - 1e-9, top}) {
+      const SignedGeometry sg{Degrees(t), Degrees(t), Degrees(180.0)};
+      const double v = m.eval(w, BrdfGeometry::from_directions(sg.wi(), sg.wr())).total();
+      EXPECT_TRUE(std::isfinite(v)) << lambda << " " << t;
+      EXPECT_GT(v, 1e100) << lambda << " " << t;  // the case is as extreme as claimed
+    }
+  }
+  const SignedGeometry worst{Degrees(top), Degrees(top), Degrees(180.0)};
+  EXPECT_GT(m.eval(m.weights_at(0.4), BrdfGeometry::from_directions(worst.wi(), worst.wr())).total(), 1e292);
 }
 
 }  // namespace nefbm

@@ -80,6 +80,34 @@ TEST(Reference, LimitCasesStayFiniteEverywhere) {
         for (double phi : phis) ASSERT_TRUE(finite(eval_at(r, ti, tr, phi))) << name << " " << ti << " " << tr << " " << phi;
 }
 
+// Every parameter at the ends of what the reader accepts (MaterialBounds; n
+// and k unbounded; tau at the smallest normal double), at the most grazing
+// geometries: theta up to the double below 90 deg, where cos = 2.5e-16.
+TEST(Reference, ExtremeParametersStayFiniteAtExtremeGeometries) {
+  using test::reference;
+  const double mb = MaterialBounds::max_value, lo = MaterialBounds::min_slope, hi = MaterialBounds::max_slope;
+  const std::vector<FirstSurface> forms{FirstSurface::cauchy(mb, lo), FirstSurface::cauchy(mb, hi),
+                                        FirstSurface::gaussian(mb, lo), FirstSurface::gaussian(mb, hi),
+                                        FirstSurface::cauchy(1e-300, 0.35),
+                                        FirstSurface::table({{0, 1e-300}, {1, mb}, {90, 0}}),
+                                        FirstSurface::table({{0, mb}, {90, mb}})};
+  const ComplexIndex indices[] = {{1.0, 0.0}, {1.0 + 0x1p-52, 0.0}, {1.0, 1e-200}, {1.0, 1e-99},
+                                  {1e300, 0.0}, {1e-300, 1e300}, {1.7e308, 1.7e308}};
+  const double top = std::nextafter(90.0, 0.0);
+  const double angles[] = {0.0, 30.0, 89.0, 89.9999, 90.0 - 1e-9, top, -top};
+  const double phis[] = {0.0, 1e-9, 90.0, 179.9999, 180.0};
+  for (size_t f = 0; f < forms.size(); ++f)
+    for (const ComplexIndex m : indices)
+      for (double tau : {0.0, 2.2250738585072014e-308, 20.0}) {
+        const Reference r = reference(forms[f], m.n, m.k, mb, mb, tau, tau == 0.0 ? 0.0 : 40.0);
+        for (double ti : angles)
+          for (double tr : angles)
+            for (double phi : phis)
+              ASSERT_TRUE(finite(eval_at(r, ti, tr, phi)))
+                  << "form " << f << " n " << m.n << " k " << m.k << " tau " << tau << " at " << ti << " " << tr << " " << phi;
+      }
+}
+
 TEST(Reference, HorizonGivesZero) {
   const Reference r = test::reference(FirstSurface::cauchy(0.1, 0.3));
   EXPECT_EQ(eval_at(r, 90, 30, 180).total(), 0.0);
