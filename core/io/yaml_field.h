@@ -40,7 +40,8 @@ class YamlField {
   size_t size() const;
   YamlField operator[](size_t i) const;
 
-  // Scalars. number() accepts only a plain (unquoted) finite decimal number.
+  // Scalars. number() accepts only a plain (unquoted) finite decimal number,
+  // 0 or normal (a denormal is refused).
   double number() const;
   // An integer written as one (640, not 640.0 or 6.4e2) in [lo, hi].
   int integer(int lo, int hi) const;
