@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 #include <yaml-cpp/yaml.h>
 
@@ -139,14 +140,47 @@ std::string YamlField::dump() const {
   return s;
 }
 
+namespace {
+
+// The line (1-based) where a second YAML document starts, 0 if none. Document
+// markers ("---" and "...", alone or followed by a space, at column 1) can
+// stand nowhere inside a document's content, so lines suffice. Not
+// YAML::LoadAll: yaml-cpp 0.7's loops forever on some malformed input.
+int second_document_line(const std::string& text) {
+  bool content = false, ended = false;
+  int line = 0;
+  for (size_t start = 0; start < text.size(); ++line) {
+    const size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view l(text.data() + start, end - start);
+    start = end + 1;
+    const auto marker = [&](std::string_view m) {
+      return l.substr(0, 3) == m && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    };
+    if (marker("---")) {
+      if (content || ended) return line + 1;
+      content = l.find_first_not_of(" \t\r", 3) != std::string_view::npos && l[l.find_first_not_of(" \t\r", 3)] != '#';
+      continue;
+    }
+    if (marker("...")) {
+      ended = content || ended;
+      continue;
+    }
+    const size_t first = l.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos || l[first] == '#' || (first == 0 && l[0] == '%')) continue;
+    if (ended) return line + 1;
+    content = true;
+  }
+  return 0;
+}
+
+}  // namespace
+
 YamlField parse_yaml(const std::string& text, const std::string& file) {
   auto name = std::make_shared<const std::string>(file);
   try {
-    // One document a file: a second one would be silently ignored.
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      throw InputError(at(file, docs[1].Mark()), "", "a second YAML document ('---'); a file holds one");
-    return YamlField(docs.empty() ? YAML::Node() : docs[0], name, "");
+    if (const int line = second_document_line(text))
+      throw InputError({file, line, 1}, "", "a second YAML document; a file holds one");
+    return YamlField(YAML::Load(text), name, "");
   } catch (const YAML::Exception& e) {
     throw InputError(at(file, e.mark), "", "YAML syntax error: " + e.msg);
   }

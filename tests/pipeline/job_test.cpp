@@ -88,7 +88,7 @@ TEST(Job, EveryKindOfMistakeIsRefusedWithItsPlace) {
       {"unquoted id to render", head + "    spp: 1\n    for_each_material: [0221]\n", ":5:25: scenes[0].for_each_material[0]: a catalog id must be a quoted string"},
       {"two entries for one material", "job: x\nmaterials:\n  - id: \"0221\"\n    resolution: 8x8x8\n  - id: \"0221\"\n    resolution: 10x10x20\nscenes: []\nreports: [energy]\n", ":5:5: materials[1]: a second entry for id \"0221\", also at line 3"},
       {"file name that is no scene name", "job: x\nscenes:\n  - scene: " + d.write("my.scene.yaml", test::read_bytes(d.path + "/lambert.yaml")) + "\n    spp: 1\n", ":3:12: scenes[0].scene: the scene's name, its file name less .yaml ('my.scene')"},
-      {"a second document", head + "    spp: 1\n---\njob: y\n", "bad.yaml:6:1: a second YAML document"},
+      {"a second document", head + "    spp: 1\n---\njob: y\n", "bad.yaml:5:1: a second YAML document"},
       {"unquoted id", "job: x\nmaterials:\n  - id: 0221\n    resolution: 8x8x8\nscenes: []\nreports: [energy]\n", "quoted string"},
       {"bad resolution", "job: x\nmaterials:\n  - id: \"0221\"\n    resolution: 8x8\nscenes: []\nreports: [energy]\n", ":4:17: materials[0].resolution"},
       {"unknown sampling", head + "    spp: 1\n    sampling: mys\n", "did you mean 'mis'"},
