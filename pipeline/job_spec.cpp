@@ -31,6 +31,12 @@ void refuse_unknown_keys(const YamlField& map, const std::vector<std::string>& k
   }
 }
 
+// A name that names an output folder (a job's, a scene's): letters, digits, '-' and '_'.
+bool is_folder_name(const std::string& n) {
+  return !n.empty() &&
+         n.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") == std::string::npos;
+}
+
 Resolution resolution(const YamlField& f) {
   const std::string t = f.text();
   if (auto r = parse_resolution(t, 1024)) return *r;
@@ -92,17 +98,12 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
     file.fail("no such scene file: " + p.string() + (ec ? " (" + ec.message() + ")" : ""));
   if (!std::filesystem::is_regular_file(p, ec)) file.fail("not a regular file: " + p.string());
   s.file = p.string();
-  // The scene's name names its output folder: letters, digits, '-' and '_'.
-  const auto is_name = [](const std::string& n) {
-    return !n.empty() && n.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") ==
-                             std::string::npos;
-  };
   if (const auto n = f.find("name")) {
     s.name = n->text();
-    if (!is_name(s.name)) n->fail("must be a name of letters, digits, '-' and '_' (it names the scene's output folder)");
+    if (!is_folder_name(s.name)) n->fail("must be a name of letters, digits, '-' and '_' (it names the scene's output folder)");
   } else {
     s.name = p.stem().string();
-    if (!is_name(s.name))
+    if (!is_folder_name(s.name))
       file.fail("the scene's name, its file name less .yaml ('" + s.name +
                 "'), names its output folder and must be letters, digits, '-' and '_'; give name: ...");
   }
@@ -136,7 +137,7 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
       if (auto like = resembles(v->text(), {"mis", "brdf", "light", "cosine"})) hint = "; did you mean '" + *like + "'?";
       v->fail("one of mis, brdf, light, cosine, got '" + v->text() + "'" + hint);
     }
-  if (const auto v = f.find("max_depth")) s.max_depth = v->integer(1, 64);
+  if (const auto v = f.find("max_depth")) s.max_depth = v->integer(1, kMaxPathDepth);
   if (const auto v = f.find("tile")) s.tile = v->integer(1, 4096);
   if (const auto v = f.find("clamp")) {
     s.clamp_luminance = v->number();
@@ -269,9 +270,9 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
   j.file = path;
   const YamlField name = root.require("job");
   j.job = name.text();
-  if (j.job.empty() || j.job.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") != std::string::npos)
+  if (!is_folder_name(j.job))
     name.fail("must be a name of letters, digits, '-' and '_' (it names the output folder)");
-  if (const auto s = root.find("seed")) j.seed = static_cast<uint64_t>(s->integer(0, 2147483647));
+  if (const auto s = root.find("seed")) j.seed = static_cast<uint64_t>(s->integer(0, static_cast<int>(kMaxSeed)));
   if (const auto m = root.find("materials")) {
     m->expect_sequence(true);
     for (size_t i = 0; i < m->size(); ++i) {

@@ -16,58 +16,55 @@ namespace {
 
 constexpr double kFloatMax = std::numeric_limits<float>::max();
 
-// v as a float, +-FLT_MAX where it lies beyond float range.
+// v as a float, +-FLT_MAX where it lies beyond float range (NaN, which the
+// film never holds, stays NaN).
 float saturated(double v) { return static_cast<float>(std::clamp(v, -kFloatMax, kFloatMax)); }
 
-// Every value of pixel p that goes into the EXR, in layer order.
-template <class Visit>
-void for_each_value(const PixelStats& p, Visit visit) {
-  const Rgb var = p.variance();
-  for (int c = 0; c < 3; ++c) visit(p.mean[c]), visit(var[c]), visit(p.albedo[c]);
-  visit(p.normal.x), visit(p.normal.y), visit(p.normal.z), visit(p.depth), visit(static_cast<double>(p.count));
-}
+// saturated(), counting the values it saturates.
+struct Saturating {
+  size_t count = 0;
+  float operator()(double v) {
+    count += std::fabs(v) > kFloatMax;
+    return saturated(v);
+  }
+};
 
 }  // namespace
 
-size_t values_beyond_float_range(const Film& film) {
-  size_t n = 0;
-  for (int y = 0; y < film.height(); ++y)
-    for (int x = 0; x < film.width(); ++x) for_each_value(film.at(x, y), [&](double v) { n += std::fabs(v) > kFloatMax; });
-  return n;
-}
-
-void write_render_outputs(const std::string& exr_path, const std::string& png_path, const Film& film,
-                          std::vector<std::pair<std::string, std::string>> metadata) {
+size_t write_render_outputs(const std::string& exr_path, const std::string& png_path, const Film& film,
+                            std::vector<std::pair<std::string, std::string>> metadata) {
   const int w = film.width(), h = film.height();
   const size_t n = static_cast<size_t>(w) * h;
   ExrLayer beauty{"", 3, std::vector<float>(3 * n)}, variance{"variance", 3, std::vector<float>(3 * n)},
       albedo{"albedo", 3, std::vector<float>(3 * n)}, normal{"normal", 3, std::vector<float>(3 * n)},
       depth{"depth", 1, std::vector<float>(n)}, count{"count", 1, std::vector<float>(n)};
   Image preview(w, h);
+  Saturating to_float;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const PixelStats& p = film.at(x, y);
       const size_t i = static_cast<size_t>(y) * w + x;
       const Rgb var = p.variance();
       for (int c = 0; c < 3; ++c) {
-        beauty.data[3 * i + c] = saturated(p.mean[c]);
-        variance.data[3 * i + c] = saturated(var[c]);
-        albedo.data[3 * i + c] = saturated(p.albedo[c]);
+        beauty.data[3 * i + c] = to_float(p.mean[c]);
+        variance.data[3 * i + c] = to_float(var[c]);
+        albedo.data[3 * i + c] = to_float(p.albedo[c]);
         preview.rgb[3 * i + c] = saturated(p.mean[c]);
       }
-      normal.data[3 * i] = saturated(p.normal.x);
-      normal.data[3 * i + 1] = saturated(p.normal.y);
-      normal.data[3 * i + 2] = saturated(p.normal.z);
-      depth.data[i] = saturated(p.depth);
-      count.data[i] = saturated(static_cast<double>(p.count));
+      normal.data[3 * i] = to_float(p.normal.x);
+      normal.data[3 * i + 1] = to_float(p.normal.y);
+      normal.data[3 * i + 2] = to_float(p.normal.z);
+      depth.data[i] = to_float(p.depth);
+      count.data[i] = to_float(static_cast<double>(p.count));
     }
-  metadata.emplace_back("nefbm.saturated_values", std::to_string(values_beyond_float_range(film)));
+  metadata.emplace_back("nefbm.saturated_values", std::to_string(to_float.count));
   write_exr(exr_path, w, h, {beauty, variance, albedo, normal, depth, count}, metadata);
   write_png_preview(png_path, preview);
+  return to_float.count;
 }
 
 void write_render_stats(const std::string& json_path, const Film& film, const RenderCounters& total,
-                        const std::vector<std::pair<std::string, std::string>>& metadata) {
+                        size_t saturated_values, const std::vector<std::pair<std::string, std::string>>& metadata) {
   struct Worst {
     int x, y;
     double share;  // of the pixel's luminance carried by its largest sample
@@ -86,7 +83,7 @@ void write_render_stats(const std::string& json_path, const Film& film, const Re
   j["samples"] = total.samples;
   j["rays"] = total.rays();
   j["nonfinite_rejected"] = total.nonfinite;
-  j["saturated_values"] = values_beyond_float_range(film);
+  j["saturated_values"] = saturated_values;
   j["clamped"] = total.clamped;
   j["max_sample_luminance"] = total.max_luminance;
   j["firefly_pixels"] = fireflies.size();

@@ -14,18 +14,17 @@ namespace nefbm {
 
 // The EXR's values are floats: a film value beyond float range (a valid but
 // extreme scene: emission near the input bounds, an albedo above 1 over many
-// bounces) is written as +-FLT_MAX, not Inf, and counted here; the EXR's
-// nefbm.saturated_values and render.json's saturated_values say how many.
-size_t values_beyond_float_range(const Film& film);
-
-void write_render_outputs(const std::string& exr_path, const std::string& png_path, const Film& film,
-                          std::vector<std::pair<std::string, std::string>> metadata);
+// bounces) is written as +-FLT_MAX, not Inf. Returns how many were, which the
+// EXR's nefbm.saturated_values also records.
+size_t write_render_outputs(const std::string& exr_path, const std::string& png_path, const Film& film,
+                            std::vector<std::pair<std::string, std::string>> metadata);
 
 // render.json beside the image, for the stability and energy reports: the
-// counters (samples, rays, non-finite samples rejected, samples clamped, the
+// counters (samples, rays, non-finite samples rejected, image values saturated
+// (write_render_outputs' count), samples clamped, the
 // largest sample), firefly pixels (PixelStats::firefly) with the worst few,
 // and the energy balance per bounce. Atomic.
 void write_render_stats(const std::string& json_path, const Film& film, const RenderCounters& total,
-                        const std::vector<std::pair<std::string, std::string>>& metadata);
+                        size_t saturated_values, const std::vector<std::pair<std::string, std::string>>& metadata);
 
 }  // namespace nefbm

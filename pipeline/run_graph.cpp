@@ -291,14 +291,15 @@ class Runner {
       write_file_atomically(std::filesystem::path(out).replace_filename("tiles.json").string(), tiles.dump(1) + "\n");
     }
     const std::string spp = sj.target_rel_error > 0.0 ? "adaptive, at most " + std::to_string(sj.max_spp) : std::to_string(s.spp);
-    write_render_stats(std::filesystem::path(out).replace_filename("render.json").string(), film, total,
+    const size_t saturated =
+        write_render_outputs(out, preview, film,
+                             {{"nefbm.job", job_.job}, {"nefbm.scene", sj.file}, {"nefbm.spp", spp},
+                              {"nefbm.seed", std::to_string(s.seed)}, {"nefbm.sampling", strategy_name(s.strategy)},
+                              {"nefbm.max_depth", std::to_string(s.max_depth)},
+                              {"nefbm.samples", std::to_string(total.samples)},
+                              {"nefbm.nonfinite_rejected", std::to_string(total.nonfinite)}});
+    write_render_stats(std::filesystem::path(out).replace_filename("render.json").string(), film, total, saturated,
                        {{"scene", sj.name}, {"point", a.point}, {"spp", spp}, {"sampling", strategy_name(s.strategy)}});
-    write_render_outputs(out, preview, film,
-                         {{"nefbm.job", job_.job}, {"nefbm.scene", sj.file}, {"nefbm.spp", spp},
-                          {"nefbm.seed", std::to_string(s.seed)}, {"nefbm.sampling", strategy_name(s.strategy)},
-                          {"nefbm.max_depth", std::to_string(s.max_depth)},
-                          {"nefbm.samples", std::to_string(total.samples)},
-                          {"nefbm.nonfinite_rejected", std::to_string(total.nonfinite)}});
     rec.outputs = {out, preview, std::filesystem::path(out).replace_filename("render.json").string()};
     rec.status = ArtifactStatus::done;
   }

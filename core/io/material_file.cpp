@@ -1,11 +1,11 @@
 #include "io/material_file.h"
 
 #include <algorithm>
-#include <charconv>
 
 #include "io/path_rules.h"
 #include "io/yaml_field.h"
 #include "util/hash.h"
+#include "util/number_text.h"
 
 namespace nefbm {
 
@@ -54,11 +54,7 @@ class Reader {
     return v;
   }
 
-  static std::string fmt(double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-  }
+  static std::string fmt(double v) { return shortest_text(v); }
 
   std::string required_text(const YamlField& root, const std::string& key) {
     const YamlField f = root.require(key);

@@ -158,7 +158,8 @@ int second_document_line(const std::string& text) {
     };
     if (marker("---")) {
       if (content || ended) return line + 1;
-      content = l.find_first_not_of(" \t\r", 3) != std::string_view::npos && l[l.find_first_not_of(" \t\r", 3)] != '#';
+      const size_t rest = l.find_first_not_of(" \t\r", 3);  // "--- value" starts the document's content
+      content = rest != std::string_view::npos && l[rest] != '#';
       continue;
     }
     if (marker("...")) {

@@ -39,7 +39,7 @@ class Fresnel {
  private:
   ComplexIndex index_;
   // Every quantity below is computed for the index multiplied by scale_, a
-  // power of two (so exactly) that brings max(n, k) into [1, 2) when it is 2
+  // power of two (so exactly) that brings max(n, k) into [2, 4) when it is 4
   // or more, and 1 otherwise: n^2, k^2 and their products cannot overflow for
   // any finite index, and the results are those of the unscaled formulas.
   double scale_;

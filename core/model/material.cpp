@@ -1,10 +1,10 @@
 #include "model/material.h"
 
 #include <algorithm>
-#include <charconv>
 #include <stdexcept>
 
 #include "model/albedo.h"
+#include "util/number_text.h"
 
 namespace nefbm {
 
@@ -15,19 +15,9 @@ const std::vector<std::string>& nef_categories() {
   return c;
 }
 
-namespace {
-
-std::string shortest(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-}  // namespace
-
 ReferenceDhrTooSmall::ReferenceDhrTooSmall(size_t j, double a)
-    : std::invalid_argument("the model's DHR at this reference is " + shortest(a) + ", below " +
-                            shortest(MaterialBounds::min_reference_dhr) +
+    : std::invalid_argument("the model's DHR at this reference is " + shortest_text(a) + ", below " +
+                            shortest_text(MaterialBounds::min_reference_dhr) +
                             ": too small for the DHR spectrum to scale it"),
       index(j) {}
 

@@ -7,6 +7,7 @@
 #include <tiny_obj_loader.h>
 
 #include "util/angle.h"
+#include "util/number_text.h"
 
 namespace nefbm {
 
@@ -83,8 +84,8 @@ void load_obj(std::vector<Vec3>& v, std::vector<uint32_t>& idx, std::vector<Vec3
     if (!(std::fabs(q.x) <= kMaxSceneCoordinate && std::fabs(q.y) <= kMaxSceneCoordinate &&
           std::fabs(q.z) <= kMaxSceneCoordinate))
       throw InputError({m.file, 0, 0}, "file",
-                       "vertex " + std::to_string(i / 3 + 1) + " lies beyond +-1e12 scene units once transformed "
-                       "(rays are traced in single precision)");
+                       "vertex " + std::to_string(i / 3 + 1) + " lies beyond +-" + shortest_text(kMaxSceneCoordinate) +
+                           " scene units once transformed (rays are traced in single precision)");
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const auto& shape : reader.GetShapes())

@@ -25,6 +25,11 @@ const char* strategy_name(Strategy s);
 bool parse_strategy(const std::string& text, Strategy& out);
 inline bool needs_alias_maps(Strategy s) { return s == Strategy::mis || s == Strategy::brdf; }
 
+// What job specs and the CLI accept for RenderSettings' max_depth and seed
+// (and every other seed they take).
+constexpr int kMaxPathDepth = 64;
+constexpr uint64_t kMaxSeed = 2147483647;
+
 struct RenderSettings {
   Strategy strategy = Strategy::mis;
   int spp = 16;

@@ -1,14 +1,13 @@
 #include "render/scene_file.h"
 
 #include <algorithm>
-#include <charconv>
 #include <filesystem>
-#include <limits>
 #include <system_error>
 
 #include "io/material_file.h"
 #include "io/path_rules.h"
 #include "io/yaml_field.h"
+#include "util/number_text.h"
 
 namespace nefbm {
 
@@ -25,11 +24,7 @@ const std::vector<std::string> kMaterialKeys{"file", "lambert"};
 const std::vector<std::string> kTextureKeys{"file", "scale"};
 const std::vector<std::string> kTransformKeys{"translate", "rotate_deg", "scale"};
 
-std::string fmt(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string fmt(double v) { return shortest_text(v); }
 
 std::string join(const std::vector<std::string>& names) {
   std::string s;

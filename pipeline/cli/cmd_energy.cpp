@@ -11,6 +11,7 @@
 #include "catalog.h"
 #include "commands.h"
 #include "sampling/albedo_estimate.h"
+#include "render/integrator.h"
 #include "table_cache.h"
 #include "util/error.h"
 
@@ -123,7 +124,7 @@ void add_energy_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glo
   cmd->add_option("--table", o->table, "MxNxR: add the tabulated BRDF's albedo (quadrature and sampled)");
   cmd->add_option("--samples", o->samples, "Monte Carlo samples per angle for albedo_sampled")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the Monte Carlo estimate, 0 to 2147483647")
-      ->check(CLI::Range(uint64_t{0}, uint64_t{2147483647}))
+      ->check(CLI::Range(uint64_t{0}, kMaxSeed))
       ->capture_default_str();
   cmd->callback([o, global] { run(*o, *global); });
 }

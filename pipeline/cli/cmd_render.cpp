@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "io/path_rules.h"
+#include "render/integrator.h"
 #include "render/scene_file.h"
 #include "render_output.h"
 #include "resource_caps.h"
@@ -40,7 +41,9 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
     throw InputError({"<command line>", 0, 0}, "--sampling", "one of mis, brdf, light, cosine; got '" + o.sampling + "'");
   ao.alias_maps = needs_alias_maps(strategy);
   if (o.spp < 1) throw InputError({"<command line>", 0, 0}, "--spp", "must be at least 1");
-  if (o.max_depth < 1 || o.max_depth > 64) throw InputError({"<command line>", 0, 0}, "--max-depth", "must lie in [1, 64], as in a job spec");
+  if (o.max_depth < 1 || o.max_depth > kMaxPathDepth)
+    throw InputError({"<command line>", 0, 0}, "--max-depth",
+                     "must lie in [1, " + std::to_string(kMaxPathDepth) + "], as in a job spec");
   if (o.tile < 1) throw InputError({"<command line>", 0, 0}, "--tile", "must be at least 1");
   if (o.threads < 0) throw InputError({"<command line>", 0, 0}, "--threads", "must be 0 (all cores) or more");
   if (std::filesystem::path(o.out).extension() != ".exr")
@@ -79,13 +82,12 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   const double seconds = std::chrono::duration<double>(t_done - t0).count();
   std::string materials;
   for (const std::string& m : a.material_names) materials += (materials.empty() ? "" : "; ") + m;
-  write_render_outputs(o.out, std::filesystem::path(o.out).replace_extension(".png").string(), film,
-                       {{"nefbm.scene", a.spec.file}, {"nefbm.materials", materials}, {"nefbm.spp", std::to_string(o.spp)},
-                        {"nefbm.seed", std::to_string(o.seed)}, {"nefbm.sampling", o.sampling},
-                        {"nefbm.max_depth", std::to_string(o.max_depth)}, {"nefbm.table", o.table},
-                        {"nefbm.seconds", std::to_string(seconds)}});
-
-  const size_t saturated = values_beyond_float_range(film);
+  const size_t saturated = write_render_outputs(
+      o.out, std::filesystem::path(o.out).replace_extension(".png").string(), film,
+      {{"nefbm.scene", a.spec.file}, {"nefbm.materials", materials}, {"nefbm.spp", std::to_string(o.spp)},
+       {"nefbm.seed", std::to_string(o.seed)}, {"nefbm.sampling", o.sampling},
+       {"nefbm.max_depth", std::to_string(o.max_depth)}, {"nefbm.table", o.table},
+       {"nefbm.seconds", std::to_string(seconds)}});
   if (saturated > 0)
     std::cerr << "nefbm: warning: " << saturated << " image values lie beyond float range and are written as +-FLT_MAX\n";
   nlohmann::ordered_json j = {{"seconds", seconds},
@@ -122,7 +124,7 @@ void add_render_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glo
   cmd->add_option("--max-depth", o->max_depth, "Path length (1: camera ray and direct light)")->capture_default_str();
   cmd->add_option("--table", o->table, "Table resolution per channel, MxNxR")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Random seed, 0 to 2147483647 as in a job spec")
-      ->check(CLI::Range(uint64_t{0}, uint64_t{2147483647}))
+      ->check(CLI::Range(uint64_t{0}, kMaxSeed))
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--tile", o->tile, "Tile size in pixels")->capture_default_str();

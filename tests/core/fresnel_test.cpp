@@ -113,16 +113,15 @@ TEST(Fresnel, StrongAbsorberStaysFiniteAndBounded) {
   }
 }
 
-}  // namespace nefbm
-
-namespace nefbm {
-
 // n^2 overflowed for n > 1.3e154 and n^4 for n > 1.2e77 (R = 0 or NaN); the
 // index is now scaled by a power of two first. Against long double, over the
 // whole range the reader accepts, grazing included.
 TEST(Fresnel, RatioMatchesLongDoubleForHugeAndTinyIndices) {
-  if (std::numeric_limits<long double>::digits < 64 || std::numeric_limits<long double>::max_exponent10 < 1300)
-    GTEST_SKIP() << "long double is not finer and wider than double here";
+  // The reference needs a long double finer and wider than double, as on
+  // x86-64 (80-bit) and AArch64 (128-bit) Debian: without one this test fails
+  // rather than pass unchecked.
+  ASSERT_TRUE(std::numeric_limits<long double>::digits >= 64 && std::numeric_limits<long double>::max_exponent10 >= 1300)
+      << "long double is not finer and wider than double here";
   const double ns[] = {1e-300, 1e-3, 0.2, 1.5, 10.0, 1e4, 1e8, 1e20, 1e77, 1e100, 1e155, 1e300, 1.7e308};
   const double ks[] = {0.0, 1e-300, 1e-3, 1.0, 100.0, 1e8, 1e100, 1e160, 1e300, 1.7e308};
   const double betas[] = {0.0, 10.0, 30.0, 60.0, 80.0, 89.0, 89.9999, 90.0 - 1e-9, std::nextafter(90.0, 0.0)};

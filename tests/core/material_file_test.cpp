@@ -51,6 +51,21 @@ struct Refusal {
   int line;           // expected line
 };
 
+// Each case refused at its field and line of m.yaml, the message naming both.
+void expect_refused(const std::vector<Refusal>& cases) {
+  for (const Refusal& c : cases) {
+    try {
+      parse_material(c.text, "m.yaml");
+      ADD_FAILURE() << c.what << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), c.field) << c.what << ": " << e.what();
+      EXPECT_EQ(e.location().line, c.line) << c.what << ": " << e.what();
+      EXPECT_EQ(e.location().file, "m.yaml") << c.what;
+      EXPECT_NE(std::string(e.what()).find("m.yaml:"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 
 TEST(MaterialFile, ValidFileLoads) {
@@ -117,17 +132,7 @@ TEST(MaterialFile, EveryRuleIsRefusedWithFieldAndLine) {
       {"yaml syntax", replace(kValid, "cauchy: {B: 0.05, s: 0.35}", "cauchy: {B: 0.05, s: 0.35"), "", 14},
       {"dhr pair", replace(kValid, "[0.40, 0.06]", "[0.40, 0.06, 1]"), "dhr[0]", 6},
   };
-  for (const Refusal& c : cases) {
-    try {
-      parse_material(c.text, "m.yaml");
-      ADD_FAILURE() << c.what << ": accepted";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.field(), c.field) << c.what << ": " << e.what();
-      EXPECT_EQ(e.location().line, c.line) << c.what << ": " << e.what();
-      EXPECT_EQ(e.location().file, "m.yaml") << c.what;
-      EXPECT_NE(std::string(e.what()).find("m.yaml:"), std::string::npos) << e.what();
-    }
-  }
+  expect_refused(cases);
 }
 
 TEST(MaterialFile, ZeroModelDhrWithSpectrumIsRefusedAtItsReference) {
@@ -160,15 +165,7 @@ TEST(MaterialFile, DenormalsAndUnboundedMagnitudesAreRefusedAtTheField) {
       {"rho_d huge", replace(kValid, "rho_d: 0.08", "rho_d: 1e51"), "reference[0].rho_d", 14},
       {"rho_v huge", replace(kValid, "rho_v: 0.01\n    tau_deg: 20\n    omega_deg: 40\n  -", "rho_v: 1e51\n    tau_deg: 20\n    omega_deg: 40\n  -"), "reference[0].rho_v", 15},
   };
-  for (const Refusal& c : cases) {
-    try {
-      parse_material(c.text, "m.yaml");
-      ADD_FAILURE() << c.what << ": accepted";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.field(), c.field) << c.what << ": " << e.what();
-      EXPECT_EQ(e.location().line, c.line) << c.what << ": " << e.what();
-    }
-  }
+  expect_refused(cases);
 }
 
 TEST(MaterialFile, MagnitudesAtTheBoundsLoad) {

@@ -128,10 +128,10 @@ TEST(RenderOutput, ValuesBeyondFloatRangeAreSaturatedAndCounted) {
   film.at(0, 0).add({1e300, 1.0, 2.0});
   film.at(0, 0).add({1e300, 1.0, 2.0});
   film.at(1, 0).add({0.5, 0.5, 0.5});
-  EXPECT_EQ(values_beyond_float_range(film), 1u);  // the mean's R; variance 0
+  EXPECT_EQ(write_render_outputs(d.path + "/x.exr", d.path + "/x.png", film, {}), 1u);  // the mean's R; variance 0
+  EXPECT_EQ(read_exr_attribute(d.path + "/x.exr", "nefbm.saturated_values"), "1");
   film.at(0, 0).add({-1e300, 1.0, 2.0});
-  EXPECT_EQ(values_beyond_float_range(film), 2u);  // and its variance
-  write_render_outputs(d.path + "/x.exr", d.path + "/x.png", film, {});
+  EXPECT_EQ(write_render_outputs(d.path + "/x.exr", d.path + "/x.png", film, {}), 2u);  // and its variance
   EXPECT_EQ(read_exr_attribute(d.path + "/x.exr", "nefbm.saturated_values"), "2");
   const Image img = read_exr_rgb(d.path + "/x.exr");
   EXPECT_EQ(img.rgb[0], std::numeric_limits<float>::max());
