@@ -1,6 +1,6 @@
 #pragma once
 // The checks made before any work (nefbm validate, nefbm submit): the spec
-// and every scene and material it names, a plan (which reads every material
+// and every scene, material, image and mesh it names, a plan (which reads every material
 // file in full), and the resource caps against its estimate. Any failure is
 // an InputError at its file, line and column.
 
@@ -17,6 +17,11 @@ struct CheckedJob {
   Plan plan;  // unsharded; a budgeted scene at 1 spp, an auto resolution at 40x40x80
   ResourceEstimate estimate;
 };
+
+// Every texture, environment map and OBJ mesh the job's scenes name, read
+// and checked once each (scene_assembly.h): a bad one is an InputError before
+// any work, not a failed branch after the tables are built.
+void check_job_files(const JobSpec& job);
 
 // threads: as the run will use them (0: all cores), for the estimate.
 CheckedJob check_job(const std::string& path, const std::string& catalog_dir, int threads);

@@ -6,6 +6,7 @@
 
 #include "catalog.h"
 #include "io/yaml_field.h"
+#include "render/scene_file.h"
 #include "table_cache.h"
 
 namespace nefbm {
@@ -151,6 +152,10 @@ class Builder {
     bvh.alias = alias;
     Hasher h;
     h.add(std::string_view("bvh")).add(std::string_view(read_text_file(sj.file))).add(static_cast<uint64_t>(alias));
+    // The bytes of its meshes, textures and environment map too: a scene
+    // rendered from a changed file (or two equal scene files whose relative
+    // paths name different files) never reuses the other's tiles.
+    for (const std::string& f : scene_input_files(sj.spec)) h.add(std::string_view(read_text_file(f)));
     for (const ObjectSpec& o : sj.spec.objects) {
       if (o.material.lambert) continue;
       const MaterialInfoLite& m = material_by_file(material_file(o.material));
@@ -188,7 +193,9 @@ class Builder {
     merge.kind = ArtifactKind::merge;
     merge.label = "merge " + where;
     Hasher mh;
-    mh.add(std::string_view("merge"));
+    // Where it writes, too: two scenes of equal content share their tiles,
+    // never their image.
+    mh.add(std::string_view("merge")).add(std::string_view(where));
     const std::vector<TileRect> tiles = make_tiles(sj.spec.image.width, sj.spec.image.height, sj.tile);
     const std::vector<std::vector<TileRect>> groups = group_tiles(tiles, spp);
     for (size_t t = 0; t < groups.size(); ++t, ++tile_counter) {

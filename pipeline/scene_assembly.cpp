@@ -7,6 +7,7 @@
 #include "catalog.h"
 #include "image/exr_file.h"
 #include "image/png_file.h"
+#include "render/obj_mesh.h"
 
 namespace nefbm {
 
@@ -34,6 +35,19 @@ std::shared_ptr<const Image> read_texture(const std::string& path) {
   return std::make_shared<const Image>(read_png(path, true));
 }
 
+std::shared_ptr<const Image> read_environment_map(const std::string& path) {
+  return checked(read_exr_rgb(path), path, kMaxEmission, "an environment map (radiance, W/(sr m^2))");
+}
+
+// A mesh's check depends on its transform too (the placed vertices' bounds).
+std::string mesh_key(const MeshObject& m) {
+  const Transform& t = m.transform;
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "|%a %a %a|%a %a %a|%a %a %a", t.translate.x, t.translate.y, t.translate.z, t.scale.x,
+                t.scale.y, t.scale.z, t.rotate_deg.x, t.rotate_deg.y, t.rotate_deg.z);
+  return m.file + buf;
+}
+
 std::string format_rgb(const Rgb& c) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "lambert [%g, %g, %g]", c[0], c[1], c[2]);
@@ -41,6 +55,17 @@ std::string format_rgb(const Rgb& c) {
 }
 
 }  // namespace
+
+void check_scene_files(const SceneSpec& spec, std::set<std::string>& checked_files) {
+  const auto first_time = [&](const std::string& key) { return checked_files.insert(key).second; };
+  for (const ObjectSpec& obj : spec.objects) {
+    if (obj.texture && first_time(obj.texture->file)) read_texture(obj.texture->file);
+    if (const auto* m = std::get_if<MeshObject>(&obj.shape); m && first_time(mesh_key(*m))) load_obj_mesh(*m);
+  }
+  for (const LightSpec& l : spec.lights)
+    if (const auto* e = std::get_if<EnvironmentLight>(&l); e && !e->map.empty() && first_time(e->map))
+      read_environment_map(e->map);
+}
 
 AssembledScene assemble_scene(const SceneSpec& spec, const AssemblyOptions& o) {
   AssembledScene out;
@@ -91,7 +116,7 @@ AssembledScene assemble_scene(const SceneSpec& spec, const AssemblyOptions& o) {
   std::shared_ptr<const Image> env_map;
   for (const LightSpec& l : out.spec.lights)
     if (const auto* e = std::get_if<EnvironmentLight>(&l); e && !e->map.empty())
-      env_map = checked(read_exr_rgb(e->map), e->map, kMaxEmission, "an environment map (radiance, W/(sr m^2))");
+      env_map = read_environment_map(e->map);
   out.scene = std::make_unique<RenderScene>(out.spec, std::move(materials), std::move(textures), env_map);
   return out;
 }

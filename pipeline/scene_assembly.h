@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "render/embree_scene.h"
@@ -31,6 +32,13 @@ struct AssembledScene {
   double table_seconds = 0.0;               // building tables and alias maps
   int tables_built = 0, tables_cached = 0;
 };
+
+// Reads every file the scene names besides its YAML (textures, the
+// environment map, OBJ meshes) and checks it as assemble_scene will: an
+// InputError at the file for a bad one, so that a job refuses it before any
+// work. A file (a mesh: with its transform) already in checked_files is
+// skipped; each one read is added.
+void check_scene_files(const SceneSpec& spec, std::set<std::string>& checked_files);
 
 // spec: as load_scene_file read it (a job may have replaced its materials).
 AssembledScene assemble_scene(const SceneSpec& spec, const AssemblyOptions& o);

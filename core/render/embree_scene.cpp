@@ -4,10 +4,8 @@
 #include <mutex>
 #include <stdexcept>
 
-#include <tiny_obj_loader.h>
-
+#include "render/obj_mesh.h"
 #include "util/angle.h"
-#include "util/number_text.h"
 
 namespace nefbm {
 
@@ -22,15 +20,6 @@ void record_error(void* user, RTCError code, const char* message) {
   auto* rec = static_cast<EmbreeErrors*>(user);
   std::lock_guard<std::mutex> lock(rec->mutex);
   if (rec->first.empty()) rec->first = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (message ? message : "");
-}
-
-Vec3 rotate(const Vec3& p, const Vec3& deg) {
-  Vec3 q = p;
-  const SinCos x = sincos_deg(deg.x), y = sincos_deg(deg.y), z = sincos_deg(deg.z);
-  q = {q.x, x.cos * q.y - x.sin * q.z, x.sin * q.y + x.cos * q.z};
-  q = {y.cos * q.x + y.sin * q.z, q.y, -y.sin * q.x + y.cos * q.z};
-  q = {z.cos * q.x - z.sin * q.y, z.sin * q.x + z.cos * q.y, q.z};
-  return q;
 }
 
 void add_quad(std::vector<Vec3>& v, std::vector<uint32_t>& idx, const Vec3& c, const Vec3& eu, const Vec3& ev) {
@@ -62,49 +51,6 @@ void add_lathe(std::vector<Vec3>& v, std::vector<uint32_t>& idx, const LatheObje
       const uint32_t a = i * n + j, b = i * n + (j + 1) % n, c = (i + 1) * n + (j + 1) % n, d = (i + 1) * n + j;
       idx.insert(idx.end(), {a, b, c, a, c, d});
     }
-}
-
-// The OBJ's triangles, and its per-corner normals (vn) where its faces give
-// them: normals[i] for corner idx[i], NaN where the face has none. Normals
-// move with the mesh by the transform's inverse transpose (1/scale, then the
-// rotation).
-void load_obj(std::vector<Vec3>& v, std::vector<uint32_t>& idx, std::vector<Vec3>& normals, const MeshObject& m) {
-  tinyobj::ObjReader reader;
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  if (!reader.ParseFromFile(m.file, config))
-    throw InputError({m.file, 0, 0}, "file", "cannot read the OBJ mesh: " + reader.Error());
-  const auto& attrib = reader.GetAttrib();
-  const Vec3& scale = m.transform.scale;
-  for (size_t i = 0; i + 2 < attrib.vertices.size(); i += 3) {
-    Vec3 p{attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]};
-    p = {p.x * scale.x, p.y * scale.y, p.z * scale.z};
-    v.push_back(rotate(p, m.transform.rotate_deg) + m.transform.translate);
-    const Vec3& q = v.back();
-    if (!(std::fabs(q.x) <= kMaxSceneCoordinate && std::fabs(q.y) <= kMaxSceneCoordinate &&
-          std::fabs(q.z) <= kMaxSceneCoordinate))
-      throw InputError({m.file, 0, 0}, "file",
-                       "vertex " + std::to_string(i / 3 + 1) + " lies beyond +-" + shortest_text(kMaxSceneCoordinate) +
-                           " scene units once transformed (rays are traced in single precision)");
-  }
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (const auto& shape : reader.GetShapes())
-    for (const auto& ix : shape.mesh.indices) {
-      if (ix.vertex_index < 0 || static_cast<size_t>(ix.vertex_index) >= v.size())
-        throw InputError({m.file, 0, 0}, "file", "OBJ face refers to a missing vertex");
-      idx.push_back(static_cast<uint32_t>(ix.vertex_index));
-      Vec3 n{nan, nan, nan};
-      if (ix.normal_index >= 0) {
-        if (3 * static_cast<size_t>(ix.normal_index) + 2 >= attrib.normals.size())
-          throw InputError({m.file, 0, 0}, "file", "OBJ face refers to a missing normal");
-        const float* a = &attrib.normals[3 * static_cast<size_t>(ix.normal_index)];
-        const Vec3 moved = rotate({a[0] / scale.x, a[1] / scale.y, a[2] / scale.z}, m.transform.rotate_deg);
-        const double l = length(moved);
-        if (l > 0.0 && std::isfinite(l)) n = (1.0 / l) * moved;  // a zero vn counts as none
-      }
-      normals.push_back(n);
-    }
-  if (idx.empty()) throw InputError({m.file, 0, 0}, "file", "OBJ mesh has no faces");
 }
 
 // Shading normals at every corner: `given[i]` where it is a number (an OBJ's
@@ -170,7 +116,8 @@ RenderScene::RenderScene(const SceneSpec& spec, std::vector<std::shared_ptr<cons
       extent = std::max(extent, length(s->center) + s->radius);
       continue;
     } else if (const auto* m = std::get_if<MeshObject>(&o.shape)) {
-      load_obj(v, idx, given_normals, *m);
+      ObjMesh mesh = load_obj_mesh(*m);
+      v = std::move(mesh.vertices), idx = std::move(mesh.indices), given_normals = std::move(mesh.normals);
       smooth = true;
     } else if (const auto* l = std::get_if<LatheObject>(&o.shape)) {
       add_lathe(v, idx, *l);

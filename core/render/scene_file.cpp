@@ -335,4 +335,15 @@ SceneSpec parse_scene(const std::string& yaml_text, const std::string& path) {
 
 SceneSpec load_scene_file(const std::string& path) { return parse_scene(read_text_file(path), path); }
 
+std::vector<std::string> scene_input_files(const SceneSpec& spec) {
+  std::vector<std::string> files;
+  for (const ObjectSpec& o : spec.objects) {
+    if (const auto* m = std::get_if<MeshObject>(&o.shape)) files.push_back(m->file);
+    if (o.texture) files.push_back(o.texture->file);
+  }
+  for (const LightSpec& l : spec.lights)
+    if (const auto* e = std::get_if<EnvironmentLight>(&l); e && !e->map.empty()) files.push_back(e->map);
+  return files;
+}
+
 }  // namespace nefbm

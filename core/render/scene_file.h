@@ -7,6 +7,7 @@
 // working directory when the scene's path is).
 
 #include <string>
+#include <vector>
 
 #include "render/scene.h"
 
@@ -17,5 +18,10 @@ SceneSpec load_scene_file(const std::string& path);
 // path: where the text came from, for messages, SceneSpec::file and ::name, and
 // for resolving the relative paths inside it.
 SceneSpec parse_scene(const std::string& yaml_text, const std::string& path);
+
+// The files a scene reads besides its YAML and its materials (OBJ meshes,
+// textures, the environment map), resolved, in the order the spec names
+// them: what a rendering depends on beyond the scene's own bytes.
+std::vector<std::string> scene_input_files(const SceneSpec& spec);
 
 }  // namespace nefbm

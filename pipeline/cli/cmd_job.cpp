@@ -129,6 +129,7 @@ int run(const JobOptions& o, const GlobalOptions& g) {
   if (ro.run_id == "latest") throw InputError({"<command line>", 0, 0}, "--run-id", "'latest' names the link to the last run");
   ro.progress_bar = ::isatty(2);
   JobSpec j = load_job_spec(o.job, g.catalog_dir);
+  check_job_files(j);
   // Everything the run writes is in its folder and the cache (io/path_rules.h).
   require_folder_path(g.results_dir, {"<command line>", 0, 0}, "--results");
   contained_path(g.results_dir, run_dir(ro, j), {"<command line>", 0, 0}, "--results");

@@ -1,5 +1,5 @@
 // Jobs through the real binary: validation, planning, runs, resume after a
-// kill, failure isolation, shards and merge.
+// kill, shards and merge; and failure isolation in the graph, in-process.
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -16,6 +16,9 @@
 #include <nlohmann/json.hpp>
 
 #include "image/exr_file.h"
+#include "job_spec.h"
+#include "plan.h"
+#include "run_graph.h"
 #include "support/run_command.h"
 #include "support/temp_files.h"
 
@@ -216,25 +219,94 @@ TEST(Job, ResumesAfterKillNineWithTheSameImage) {
   }
 }
 
+// The graph itself, in-process and without the run's up-front checks: a
+// scene whose geometry cannot be built (here a mesh that is no OBJ) fails
+// its own branch; its tiles and image are skipped and the other scenes are
+// written.
 TEST(Job, AFailingSceneFailsOnlyItsBranch) {
   JobDir d;
   d.write("garbage.obj", "this is not an OBJ file\n");
   d.write("bad-mesh.yaml", "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
                            "objects: [{type: mesh, file: garbage.obj, material: {lambert: [0.5, 0.5, 0.5]}}]\n");
-  const std::string job = small_job(d, "  - scene: bad-mesh.yaml\n    spp: 1\n");
+  const std::string catalog = kRoot + "/configs/materials";
+  const JobSpec job = load_job_spec(small_job(d, "  - scene: bad-mesh.yaml\n    spp: 1\n"), catalog);
+  const Plan plan = make_plan(job, {catalog, 0, 1});
+  RunOptions o;
+  o.results_root = d.path + "/results";
+  o.run_id = "f";
+  o.catalog_dir = catalog;
+  const RunReport r = run_plan(job, plan, o);
+  EXPECT_FALSE(r.ok());
+  std::map<std::string, const ArtifactRecord*> by_label;
+  for (const Artifact& a : plan.nodes) by_label[a.label] = &r.records[a.id];
+  ASSERT_EQ(by_label.count("bvh bad-mesh"), 1u);
+  EXPECT_EQ(by_label["bvh bad-mesh"]->status, ArtifactStatus::failed);
+  EXPECT_NE(by_label["bvh bad-mesh"]->error.find("garbage.obj: file: OBJ mesh has no faces"), std::string::npos)
+      << by_label["bvh bad-mesh"]->error;
+  EXPECT_EQ(by_label["tile bad-mesh #0"]->status, ArtifactStatus::skipped);
+  EXPECT_EQ(by_label["merge bad-mesh"]->status, ArtifactStatus::skipped);
+  EXPECT_EQ(by_label["merge furnace"]->status, ArtifactStatus::done);
+  EXPECT_EQ(by_label["merge lambert"]->status, ArtifactStatus::done);
+  EXPECT_TRUE(std::filesystem::exists(o.results_root + "/small/f/furnace/image.exr"));
+  EXPECT_TRUE(std::filesystem::exists(o.results_root + "/small/f/lambert/image.exr"));
+  EXPECT_FALSE(std::filesystem::exists(o.results_root + "/small/f/bad-mesh/image.exr"));
+}
+
+// The files a scene names (meshes, textures, its environment map) are read
+// and checked before any work: a bad one exits 2 at validate and at run, and
+// the run writes nothing.
+TEST(Job, ABadMeshOrImageIsRefusedBeforeAnyWork) {
+  JobDir d;
+  d.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+  std::vector<float> px(3 * 4 * 2, 0.5f);
+  px[3 * 5 + 1] = -1.0f;  // pixel (1, 1), G
+  write_exr(d.path + "/sky.exr", 4, 2, {{"", 3, px}}, {});
+  const std::string head = "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n";
+  d.write("mesh.yaml", head + "objects: [{type: mesh, file: bad.obj, material: {lambert: [0.5, 0.5, 0.5]}}]\n");
+  d.write("sky.yaml", head + "lights: [{type: environment, radiance: [1, 1, 1], map: sky.exr}]\n"
+                             "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: {lambert: [0.5, 0.5, 0.5]}}]\n");
   const std::string root = d.path + "/results";
-  const auto r = run_nefbm("--results " + root + " run " + job + " --run-id f");
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("FAILED bvh bad-mesh"), std::string::npos) << r.err;
-  EXPECT_TRUE(std::filesystem::exists(root + "/small/f/furnace/image.exr"));
-  EXPECT_TRUE(std::filesystem::exists(root + "/small/f/lambert/image.exr"));
-  EXPECT_FALSE(std::filesystem::exists(root + "/small/f/bad-mesh/image.exr"));
-  std::map<std::string, std::string> status;
-  const json m = manifest(root + "/small/f");
-  for (const json& a : m["artifacts"]) status[a["label"].get<std::string>()] = a["status"].get<std::string>();
-  EXPECT_EQ(status["bvh bad-mesh"], "failed");
-  EXPECT_EQ(status["merge bad-mesh"], "skipped");
-  EXPECT_EQ(status["merge furnace"], "done");
+  for (const auto& [scene, expect] : {std::pair<std::string, std::string>{"mesh", "/bad.obj: file: a face refers to vertex 7, but the file has 3"},
+                                      {"sky", "/sky.exr: file: pixel (1, 1) channel G is -1"}}) {
+    const std::string job = small_job(d, "  - scene: " + scene + ".yaml\n    spp: 1\n");
+    for (const std::string& command : {"validate " + job, "--results " + root + " run " + job + " --run-id x"}) {
+      const auto r = run_nefbm(command);
+      EXPECT_EQ(r.status, 2) << command;
+      EXPECT_NE(r.err.find(d.path + expect), std::string::npos) << command << ": " << r.err;
+    }
+    EXPECT_FALSE(std::filesystem::exists(root + "/small")) << scene;
+  }
+}
+
+// Tiles are keyed by the bytes of every file the scene reads: a changed
+// environment map renders again (never the old map's cached tiles), and two
+// scenes of equal content share their tiles but each gets its own image.
+TEST(Job, TilesFollowTheFilesASceneNamesAndEqualScenesEachGetTheirImage) {
+  JobDir d;
+  const auto sky = [&](float v) { write_exr(d.path + "/sky.exr", 4, 2, {{"", 3, std::vector<float>(3 * 4 * 2, v)}}, {}); };
+  const std::string text = "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
+                           "lights: [{type: environment, radiance: [1, 1, 1], map: sky.exr}]\n"
+                           "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: {lambert: [0.5, 0.5, 0.5]}}]\n";
+  d.write("one.yaml", text);
+  d.write("two.yaml", text);
+  const std::string job = d.write("env.yaml", "job: env\nscenes:\n  - scene: one.yaml\n    spp: 2\n  - scene: two.yaml\n    spp: 2\n");
+  const std::string root = d.path + "/results";
+  sky(1.0f);
+  const json plan = plan_of(job);
+  EXPECT_EQ(count_kinds(plan).at("tile"), 1);   // the same work...
+  EXPECT_EQ(count_kinds(plan).at("merge"), 2);  // ...and an image for each scene
+  ASSERT_EQ(run_nefbm("--results " + root + " run " + job + " --run-id a").status, 0);
+  const std::vector<float> bright = read_exr_rgb(root + "/env/a/one/image.exr").rgb;
+  EXPECT_EQ(read_exr_rgb(root + "/env/a/two/image.exr").rgb, bright);
+  sky(0.25f);
+  ASSERT_EQ(run_nefbm("--results " + root + " run " + job + " --run-id b").status, 0);
+  for (const json& a : manifest(root + "/env/b")["artifacts"])
+    if (a["kind"] == "tile") {
+      EXPECT_EQ(a["status"], "done") << a["label"];
+    }
+  const std::vector<float> dim = read_exr_rgb(root + "/env/b/one/image.exr").rgb;
+  ASSERT_EQ(dim.size(), bright.size());
+  for (size_t i = 0; i < dim.size(); ++i) EXPECT_NEAR(dim[i], 0.25f * bright[i], 1e-6f * bright[i]) << i;
 }
 
 TEST(Job, ShardsMergeToTheUnshardedImage) {

@@ -2,6 +2,7 @@
 // without failures, so a failed night leaves it on the last good pictures.
 
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -25,7 +26,6 @@ TEST(LatestLink, PointsAtTheLastRunWithoutFailures) {
   test::SpecDir d("latest_link");
   const std::string good = std::string(kCamera) +
                            "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: {lambert: [0.5, 0.5, 0.5]}}]\n";
-  d.write("garbage.obj", "this is not an OBJ file\n");
   const std::string job = d.write("job.yaml", "job: nightly\nscenes:\n  - scene: scene.yaml\n    spp: 1\n");
   const std::string results = d.path + "/results", latest = results + "/nightly/latest";
   const auto night = [&](const std::string& run_id) {
@@ -34,14 +34,14 @@ TEST(LatestLink, PointsAtTheLastRunWithoutFailures) {
   d.write("scene.yaml", good);
   ASSERT_EQ(night("monday"), 0);
   EXPECT_EQ(fs::read_symlink(latest), "monday");
-  // Tuesday's mesh is broken: its image fails, the run exits 1, latest stays on Monday.
-  d.write("scene.yaml", std::string(kCamera) +
-                            "objects: [{type: mesh, file: garbage.obj, material: {lambert: [0.5, 0.5, 0.5]}}]\n");
+  // On Tuesday the image cannot be written (a file stands where its folder
+  // goes): the run exits 1, latest stays on Monday.
+  fs::create_directories(results + "/nightly/tuesday");
+  std::ofstream(results + "/nightly/tuesday/scene") << "not a folder";
   EXPECT_EQ(night("tuesday"), 1);
   EXPECT_TRUE(fs::exists(results + "/nightly/tuesday/manifest.json"));
   EXPECT_EQ(fs::read_symlink(latest), "monday");
-  // Fixed on Wednesday.
-  d.write("scene.yaml", good);
+  // Wednesday's run has its folder.
   ASSERT_EQ(night("wednesday"), 0);
   EXPECT_EQ(fs::read_symlink(latest), "wednesday");
   // A shard never moves it: the merge does, when it has no failures.

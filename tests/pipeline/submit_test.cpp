@@ -178,9 +178,6 @@ TEST(Submit, ABadJobIsRefusedBeforeAnythingIsWritten) {
 
 TEST(Submit, StatusShowsEachShardsTilesManifestAndTheMerge) {
   SubmitDir d;
-  d.write("garbage.obj", "this is not an OBJ file\n");
-  d.write("bad-mesh.yaml", "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
-                           "objects: [{type: mesh, file: garbage.obj, material: {lambert: [0.5, 0.5, 0.5]}}]\n");
   const std::string job = small_job(d);
   const std::string results = d.path + "/res", run = results + "/small/s";
   EXPECT_EQ(run_nefbm("status " + d.path).status, 2);  // not a run folder
@@ -228,17 +225,22 @@ TEST(Submit, StatusShowsEachShardsTilesManifestAndTheMerge) {
   for (const json& sh : s["shards"]) EXPECT_EQ(sh["tiles_done"], sh["tiles_planned"]);
   EXPECT_EQ(s["merged"]["ok"], true);
 
-  // Without a submit record, N comes from the shard manifests; a failed shard says what failed.
-  const std::string failing = small_job(d, "  - scene: bad-mesh.yaml\n    spp: 1\n");
-  ASSERT_EQ(run_nefbm("--results " + results + " run " + failing + " --run-id f --shard 0/2").status, 1);
-  s = status_of(results + "/small/f");
+  // Without a submit record, N comes from the shard manifests; a failed shard
+  // says what failed (here its tiles' cache folder cannot be made: a file
+  // stands in its place).
+  const std::string blocked = d.path + "/blocked";
+  std::filesystem::create_directories(blocked + "/cache");
+  std::ofstream(blocked + "/cache/tile") << "not a folder";
+  ASSERT_EQ(run_nefbm("--results " + blocked + " run " + job + " --run-id f --shard 0/2").status, 1);
+  s = status_of(blocked + "/small/f");
   EXPECT_EQ(s["shard_count"], 2);
   EXPECT_EQ(s["shard_count_from"], "shard manifests");
   EXPECT_EQ(s["shards"][0]["manifest"]["ok"], false);
   EXPECT_GE(s["shards"][0]["manifest"]["failed"].get<int>(), 1);
-  EXPECT_TRUE(contains(s["shards"][0]["manifest"]["failed_artifacts"][0].get<std::string>(), "bvh bad-mesh"))
+  EXPECT_TRUE(contains(s["shards"][0]["manifest"]["failed_artifacts"][0].get<std::string>(),
+                       ": cannot create the folder of " + blocked + "/cache/tile/"))
       << s["shards"][0]["manifest"];
-  EXPECT_TRUE(contains(run_nefbm("status " + results + "/small/f").out, "failed bvh bad-mesh"));
+  EXPECT_TRUE(contains(run_nefbm("status " + blocked + "/small/f").out, "failed tile ")) << run_nefbm("status " + blocked + "/small/f").out;
 }
 
 TEST(Submit, AKilledShardResumesFromItsCheckpoints) {
