@@ -98,14 +98,14 @@ BrdfTerms Material::eval(const ReferenceWeights& w, const BrdfGeometry& g) const
   if (!g.valid) return t;
   for (size_t j = 0; j < references_.size(); ++j)
     if (w.c[j] != 0.0) t.add_scaled(references_[j].eval(g), w.c[j]);
-  return t;
+  return t.flush_denormals();
 }
 
 BrdfTerms Material::albedo(const ReferenceWeights& w, Degrees theta_i) const {
   BrdfTerms t;
   for (size_t j = 0; j < references_.size(); ++j)
     if (w.c[j] != 0.0) t.add_scaled(directional_albedo(references_[j], theta_i), w.c[j]);
-  return t;
+  return t.flush_denormals();
 }
 
 }  // namespace nefbm

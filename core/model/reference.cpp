@@ -16,7 +16,7 @@ BrdfTerms Reference::eval(const BrdfGeometry& g) const {
   if (f0c2 > 0.0) t.first_surface = fresnel_so(g) * f0c2 / (g.cos_i * g.cos_r);
   t.diffuse = p_.rho_d;
   t.volumetric = 2.0 * p_.rho_v / (g.cos_i + g.cos_r);
-  return t;
+  return t.flush_denormals();
 }
 
 }  // namespace nefbm

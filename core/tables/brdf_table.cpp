@@ -1,21 +1,15 @@
 #include "tables/brdf_table.h"
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <stdexcept>
 
 #include <tbb/parallel_for.h>
 
+#include "numeric/denormal.h"
 #include "numeric/small_angle.h"
 
 namespace nefbm {
-
-namespace {
-
-double flush_denormal(double v) { return std::fabs(v) < DBL_MIN ? 0.0 : v; }
-
-}  // namespace
 
 BrdfTable::BrdfTable(Resolution res, std::vector<double> values)
     : res_(res), values_(std::move(values)), rho_d_(res.m, 0.0) {

@@ -153,4 +153,28 @@ TEST(Material, BoundsKeepEquationElevenFiniteAtGrazing) {
   EXPECT_GT(m.eval(m.weights_at(0.4), BrdfGeometry::from_directions(worst.wi(), worst.wr())).total(), 1e292);
 }
 
+// A narrow Gaussian lobe's far tail, exp(-x) for x up to 745, lies below the
+// smallest normal double: every term eq. 11 gives (and each reference's eq.
+// 10) is 0 or normal, never a denormal, across the tail's whole range. The
+// sweep reaches the tail: its largest value below 1e-300 is nonzero.
+TEST(Material, AGaussianTailGivesNoDenormal) {
+  std::vector<Reference> refs{Reference(test::params(FirstSurface::gaussian(0.5, 0.1), 1.5, 0.0, 0.0, 0.0, 10, 30, 0.55))};
+  const Material m = test::material(std::move(refs), std::nullopt);
+  const ReferenceWeights w = m.weights_at(0.55);
+  const auto normal_or_zero = [](double v) { return v == 0.0 || std::fpclassify(v) == FP_NORMAL; };
+  double deepest = 0.0;
+  // wi and wr at one azimuth, both at t: theta_N = t, and x = tan^2 t / s^2
+  // runs from 700 to 745 between 69.3 and 69.9 degrees.
+  for (double t = 69.0; t < 70.0; t += 1e-5) {
+    const SignedGeometry sg{Degrees(t), Degrees(t), Degrees(0.0)};
+    const BrdfGeometry g = BrdfGeometry::from_directions(sg.wi(), sg.wr());
+    for (const BrdfTerms& terms : {m.eval(w, g), m.references()[0].eval(g)})
+      for (double v : {terms.first_surface, terms.diffuse, terms.volumetric, terms.total()}) {
+        ASSERT_TRUE(normal_or_zero(v)) << t << ": " << v;
+        if (v > 0.0 && v < 1e-300) deepest = std::max(deepest, v);
+      }
+  }
+  EXPECT_GT(deepest, 0.0);
+}
+
 }  // namespace nefbm
