@@ -299,11 +299,21 @@ class Builder {
     if (spec.kind == "catalog")
       for (const auto& [sp, id] : merges_)
         if (!job_.scenes[sp.first].material_override.empty() && sp.second == 0) r.deps.push_back(id);
-    if (spec.kind == "convergence")
+    if (spec.kind == "convergence") {
+      // It renders with the job's seed and each scene's depth, under the
+      // scene's name, against a reference of the scene's reference_spp.
+      h.add(job_.seed);
       for (int s : convergence_scenes(spec)) {
-        r.deps.push_back(geometry(s, 0, true));
-        tables_of(material_files_of(job_.scenes[s]), false, plan_.points[0]);  // a furnace's analytic answer
+        const SceneJob& sj = job_.scenes[s];
+        const int bvh = geometry(s, 0, true);
+        r.deps.push_back(bvh);
+        r.report_scenes.emplace_back(s, bvh);
+        h.add(std::string_view(sj.name)).add(static_cast<uint64_t>(sj.max_depth));
+        h.add(static_cast<uint64_t>(sj.reference_spp ? *sj.reference_spp : 0));
+        h.add(plan_.nodes[bvh].key.lo).add(plan_.nodes[bvh].key.hi);
+        tables_of(material_files_of(sj), false, plan_.points[0]);  // a furnace's analytic answer
       }
+    }
     std::sort(r.deps.begin(), r.deps.end());
     r.deps.erase(std::unique(r.deps.begin(), r.deps.end()), r.deps.end());
     for (int d : r.deps) h.add(plan_.nodes[d].key.lo).add(plan_.nodes[d].key.hi);

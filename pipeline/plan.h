@@ -8,6 +8,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "job_spec.h"
@@ -43,6 +44,10 @@ struct Artifact {
   int channel_index = -1;
   // A report: the table (or alias map) ids of each material it reads, R, G, B.
   std::vector<std::array<int, 3>> table_sets;
+  // A report that renders scenes itself (convergence): each scene's index in
+  // the job and its geometry artifact, one entry a scene even where two
+  // scenes share one geometry.
+  std::vector<std::pair<int, int>> report_scenes;
 };
 
 struct Plan {

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 
 #include <nlohmann/json.hpp>
 #include <tbb/flow_graph.h>
@@ -21,6 +22,7 @@
 #include "reports/report_context.h"
 #include "scene_assembly.h"
 #include "tile_store.h"
+#include "util/hash.h"
 
 namespace nefbm {
 
@@ -46,6 +48,21 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// MaterialTables::name: the id, made distinct by the file's bytes' hash where
+// two material files of one report share it.
+void name_materials(std::vector<MaterialTables>& materials) {
+  std::map<std::string, std::set<std::string>> files_of;
+  for (const MaterialTables& mt : materials) files_of[mt.material->id()].insert(mt.file);
+  for (MaterialTables& mt : materials) {
+    mt.name = mt.material->id();
+    if (files_of[mt.name].size() > 1) {
+      Hasher h;
+      h.add(std::string_view(read_text_file(mt.file)));
+      mt.name += "-" + h.digest().hex().substr(0, 8);
+    }
+  }
 }
 
 // Progress on stderr: a bar on a terminal, otherwise a line for each artifact
@@ -321,8 +338,8 @@ class Runner {
                                std::filesystem::path(img).replace_filename("preview.png").string(),
                                std::filesystem::path(img).replace_filename("render.json").string()});
       }
-      if (t.kind == ArtifactKind::bvh) ctx.scenes.push_back({&job_.scenes[t.scene_index], scene_of(t.id), t.key});
     }
+    for (const auto& [scene, bvh] : a.report_scenes) ctx.scenes.push_back({&job_.scenes[scene], scene_of(bvh), plan_.nodes[bvh].key});
     for (const std::array<int, 3>& set : a.table_sets) {
       MaterialTables mt;
       for (int c = 0; c < 3; ++c) {
@@ -334,6 +351,7 @@ class Runner {
       }
       ctx.materials.push_back(std::move(mt));
     }
+    name_materials(ctx.materials);
     // No create_directories first: its error would be no WriteError, so a full
     // disk would not stop the run; the report's first write creates the folder.
     const std::string cache = report_cache(a);

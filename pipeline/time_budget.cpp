@@ -16,7 +16,9 @@
 #include <tbb/parallel_for.h>
 
 #include "io/atomic_file.h"
+#include "io/yaml_field.h"
 #include "plan.h"
+#include "render/scene_file.h"
 #include "scene_assembly.h"
 #include "util/error.h"
 #include "util/hash.h"
@@ -45,21 +47,42 @@ double seconds_per_spp(const SceneJob& sj, const BudgetOptions& o, const JobSpec
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// A stored choice reads "<spp> <checksum of its digits>\n", so that a damaged
-// file (a byte flipped, cut short) is never taken for a choice.
-std::string choice_text(int spp) {
-  const std::string digits = std::to_string(spp);
-  return digits + " " + hash_bytes(digits.data(), digits.size()).hex() + "\n";
+// What a choice was made for: the job and scene files' bytes and those of
+// the scene's meshes and images. A choice stored for other bytes (a budget
+// edited, then the same run id run again) is not this run's.
+Hash128 choice_key(const JobSpec& job, const SceneJob& sj) {
+  Hasher h;
+  h.add(std::string_view("budget")).add(std::string_view(sj.name));
+  h.add(std::string_view(read_text_file(job.file))).add(std::string_view(read_text_file(sj.file)));
+  for (const std::string& f : scene_input_files(sj.spec)) h.add(std::string_view(read_text_file(f)));
+  return h.digest();
 }
 
-// The stored spp; 0 when there is none, -1 when the file is damaged.
-int read_choice(const std::string& path) {
+// A stored choice reads "<spp> <key> <checksum of both>\n", so that a damaged
+// file (a byte flipped, cut short) is never taken for a choice.
+std::string choice_text(int spp, const Hash128& key) {
+  const std::string body = std::to_string(spp) + " " + key.hex();
+  return body + " " + hash_bytes(body.data(), body.size()).hex() + "\n";
+}
+
+enum class Stored { none, damaged, other_inputs, chosen };
+struct Choice {
+  Stored state = Stored::none;
+  int spp = 0;
+};
+
+Choice read_choice(const std::string& path, const Hash128& key) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return 0;
+  if (!in) return {};
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   int spp = 0;
-  std::from_chars(text.data(), text.data() + text.size(), spp);
-  return spp > 0 && text == choice_text(spp) ? spp : -1;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), spp);
+  const size_t digits = static_cast<size_t>(end - text.data());
+  if (ec != std::errc() || spp <= 0 || text.size() < digits + 2 + 32) return {Stored::damaged, 0};
+  const std::string stored_key = text.substr(digits + 1, 32);
+  const std::string body = text.substr(0, digits + 1 + 32);
+  if (text != body + " " + hash_bytes(body.data(), body.size()).hex() + "\n") return {Stored::damaged, 0};
+  return {stored_key == key.hex() ? Stored::chosen : Stored::other_inputs, spp};
 }
 
 }  // namespace
@@ -72,22 +95,29 @@ void resolve_time_budgets(JobSpec& job, const BudgetOptions& o) {
       continue;
     }
     const std::string path = o.run_dir + "/budget/" + sj.name + ".spp";
-    const int stored = read_choice(path);
-    if (stored > 0) {
-      sj.spp = stored;
+    const Hash128 key = choice_key(job, sj);
+    const Choice stored = read_choice(path, key);
+    if (stored.state == Stored::chosen) {
+      sj.spp = stored.spp;
       continue;
     }
     if (!o.calibrate) {
-      // A merge: a choice lost to damage cannot be made again, the shards rendered with it.
-      if (stored < 0)
+      // A merge: a choice lost or made for other inputs cannot be made
+      // again, the shards rendered with it.
+      if (stored.state == Stored::damaged)
         throw InputError({path, 0, 0}, "budget",
                          "damaged (bad checksum): the spp this run chose is lost; remove it and run every shard again");
+      if (stored.state == Stored::other_inputs)
+        throw InputError({path, 0, 0}, "budget",
+                         "chosen for other contents of the job, scene or its files; run every shard again under a new --run-id");
       sj.spp = 1;
       continue;
     }
-    if (stored < 0) {
-      // Chosen again: tiles rendered with the lost choice are reused only if it comes out the same.
-      std::cerr << "nefbm: " << path << " is damaged (bad checksum): choosing the spp again\n";
+    if (stored.state != Stored::none) {
+      // Chosen again: tiles rendered with the old choice are reused only if it comes out the same.
+      std::cerr << "nefbm: " << path
+                << (stored.state == Stored::damaged ? " is damaged (bad checksum)" : " was chosen for other inputs")
+                << ": choosing the spp again\n";
       std::error_code ec;
       std::filesystem::remove(path, ec);
     }
@@ -99,7 +129,7 @@ void resolve_time_budgets(JobSpec& job, const BudgetOptions& o) {
     const std::string tmp = temporary_name(path);
     const std::string what = "cannot store the spp chosen for " + sj.name + " in " + path + ": ";
     try {
-      write_file_atomically(tmp, choice_text(spp));
+      write_file_atomically(tmp, choice_text(spp, key));
     } catch (const WriteError& e) {
       throw WriteError(what + e.what());
     }
@@ -108,8 +138,9 @@ void resolve_time_budgets(JobSpec& job, const BudgetOptions& o) {
       throw WriteError(what + std::strerror(err));
     }
     std::filesystem::remove(tmp);
-    sj.spp = read_choice(path);
-    if (sj.spp <= 0) throw std::runtime_error("the spp stored in " + path + " does not read back");
+    const Choice kept = read_choice(path, key);
+    if (kept.state != Stored::chosen) throw std::runtime_error("the spp stored in " + path + " does not read back");
+    sj.spp = kept.spp;
   }
 }
 

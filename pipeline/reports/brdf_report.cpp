@@ -11,9 +11,9 @@ ReportSummary write_brdf_report(const ReportContext& ctx, const std::string& dir
   for (const MaterialTables& mt : ctx.materials) {
     const Material& m = *mt.material;
     ReportSection sec;
-    sec.title = m.id() + " " + m.info().name;
+    sec.title = mt.name + " " + m.info().name;
     for (int c = 0; c < 3; ++c)
-      for (const BrdfFigure& f : write_brdf_views(dir, m, m.id(), default_channels()[c], mt.channels[c].table.get()))
+      for (const BrdfFigure& f : write_brdf_views(dir, m, mt.name, default_channels()[c], mt.channels[c].table.get()))
         sec.figures.push_back({f.file, f.caption});
     s.sections.push_back(std::move(sec));
   }

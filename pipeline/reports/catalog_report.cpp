@@ -25,8 +25,14 @@ ReportSummary write_catalog_report(const ReportContext& ctx, const std::string& 
   write_contact_sheet(dir + "/contact_sheet.png", dir + "/contact_sheet.exr", cells, layout);
   ReportSection sec;
   sec.title = "Contact sheet";
-  sec.text = format("%zu materials, each rendered on the scene %s.", cells.size(),
-                    ctx.renders.empty() ? "" : ctx.renders.front().scene->spec.name.c_str());
+  // The job's name for the scene (a for_each_material render is named
+  // <scene>-<id>), which the report's key covers through its renders.
+  std::string scene;
+  if (!ctx.renders.empty()) {
+    const SceneJob& first = *ctx.renders.front().scene;
+    scene = first.name.substr(0, first.name.size() - first.material_override.size() - 1);
+  }
+  sec.text = format("%zu materials, each rendered on the scene %s.", cells.size(), scene.c_str());
   sec.figures.push_back({"contact_sheet.png", "Every material of the catalog job, labelled with its id and name "
                                               "(tone-mapped sRGB preview)."});
   sec.data.push_back({"contact_sheet.exr", "The same sheet as linear radiance, W/(sr m^2), labels burned in."});

@@ -8,6 +8,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "catalog.h"
 #include "io/atomic_file.h"
 #include "render/camera.h"
 #include "render/integrator.h"
@@ -85,10 +86,13 @@ const EnvironmentLight* furnace_light(const SceneSpec& spec) {
   return env && env->map.empty() ? env : nullptr;
 }
 
+// By the material file (a catalog id resolved as the plan resolved it): two
+// files may give one id.
 const MaterialTables* tables_for(const ReportContext& ctx, const MaterialRef& ref) {
+  const std::string file =
+      ref.catalog_id.empty() ? ref.file : shared_catalog(ctx.catalog_dir).find(ref.catalog_id, ref.where, ref.field).path;
   for (const MaterialTables& mt : ctx.materials)
-    if ((!ref.catalog_id.empty() && mt.material->id() == ref.catalog_id) || (!ref.file.empty() && mt.file == ref.file))
-      return &mt;
+    if (mt.file == file) return &mt;
   return nullptr;
 }
 

@@ -71,9 +71,10 @@ const Row& at(const ChannelEnergy& e, double theta) {
 
 std::string angle_or_never(double t) { return t < 0 ? "never" : format("%g deg", t); }
 
-void plot_material(const std::string& path, const Material& m, const std::vector<ChannelEnergy>& channels) {
+void plot_material(const std::string& path, const std::string& name, const Material& m,
+                   const std::vector<ChannelEnergy>& channels) {
   Plot p;
-  p.title = m.id() + " " + m.info().name + ": directional albedo";
+  p.title = name + " " + m.info().name + ": directional albedo";
   p.x = {"theta_i (deg)", Scale::linear, std::make_pair(0.0, 90.0), 10.0};
   p.y = {"albedo (dimensionless)", Scale::log10, std::nullopt, 0.0};
   const int colours[3] = {1, 2, 0};  // R vermillion, G bluish green, B blue
@@ -138,35 +139,35 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
                         {"diffuse", r.diffuse}, {"volumetric", r.volumetric}, {"albedo_table", r.table},
                         {"albedo_sampled", r.sampled}, {"albedo_sampled_stderr", r.sampled_se},
                         {"above_1", a1}, {"above_dhr", ad}});
-        csv += format("%s,%s,%s,%g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.3g,%d,%d\n", m.id().c_str(), e.channel.c_str(),
+        csv += format("%s,%s,%s,%g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.3g,%d,%d\n", mt.name.c_str(), e.channel.c_str(),
                       e.resolution.c_str(), r.theta, r.total, r.first_surface, r.diffuse, r.volumetric, r.table,
                       r.sampled, r.sampled_se, a1, ad);
       }
       const Row &a0 = at(e, 0), &a85 = at(e, 85), &a90 = at(e, 89.9);
       const double growth = a90.total / a85.total, vs_paper = a90.total / e.paper_grazing;
-      j.push_back({{"material", m.id()}, {"name", m.info().name}, {"channel", e.channel}, {"resolution", e.resolution},
+      j.push_back({{"material", mt.name}, {"name", m.info().name}, {"channel", e.channel}, {"resolution", e.resolution},
                    {"dhr", e.dhr}, {"paper_grazing", e.paper_grazing}, {"growth_85_to_89.9", growth},
                    {"first_above_1_deg", e.first_above_1}, {"first_above_dhr_deg", e.first_above_dhr},
                    {"first_surface_above_1_deg", e.first_surface_above_1}, {"rows", rows}});
-      overview += format("%s,\"%s\",%s,%.6g,%.6g,%.6g,%.4g,%.6g,%.4g,%g,%g,%.4g\n", m.id().c_str(),
+      overview += format("%s,\"%s\",%s,%.6g,%.6g,%.6g,%.4g,%.6g,%.4g,%g,%g,%.4g\n", mt.name.c_str(),
                          m.info().name.c_str(), e.channel.c_str(), a0.total, a85.total, a90.total, growth,
                          e.paper_grazing, vs_paper, e.first_above_1, e.first_above_dhr, e.dhr);
       above_1 += e.first_above_1 >= 0;
       above_dhr += e.first_above_dhr >= 0;
       if (e.first_above_1 >= 0 && e.first_above_1 < 85)
         s.flags.push_back({"warning", format("%s %s %s: albedo exceeds 1 from theta_i = %g deg (%.3g at 89.9 deg)",
-                                             m.id().c_str(), m.info().name.c_str(), e.channel.c_str(), e.first_above_1,
+                                             mt.name.c_str(), m.info().name.c_str(), e.channel.c_str(), e.first_above_1,
                                              a90.total)});
       // A table that loses or gains energy against the model where it matters.
       if (std::abs(at(e, 60).table / at(e, 60).total - 1.0) > 0.05)
         s.flags.push_back({"warning", format("%s %s: the %s table's albedo at 60 deg is %.1f%% off the model's",
-                                             m.id().c_str(), e.channel.c_str(), e.resolution.c_str(),
+                                             mt.name.c_str(), e.channel.c_str(), e.resolution.c_str(),
                                              100.0 * (at(e, 60).table / at(e, 60).total - 1.0))});
     }
-    const std::string svg = "albedo_" + m.id() + ".svg";
-    plot_material(dir + "/" + svg, m, channels);
+    const std::string svg = "albedo_" + mt.name + ".svg";
+    plot_material(dir + "/" + svg, mt.name, m, channels);
     ReportSection sec;
-    sec.title = m.id() + " " + m.info().name;
+    sec.title = mt.name + " " + m.info().name;
     const ChannelEnergy& g = channels[1];
     sec.text = format("G: albedo %.4g at 0 deg, %.4g at 85 deg, %.4g at 89.9 deg (x%.3g from 85 deg); the paper's "
                       "grazing value is %.4g. Albedo above 1 from %s, above the DHR (%.3g) from %s; the first-surface "

@@ -20,6 +20,10 @@ namespace nefbm {
 struct MaterialTables {
   const Material* material = nullptr;
   std::string file;
+  // What the report calls it, in its text and file names: the material's id,
+  // or <id>-<8 hex digits of the file's bytes' hash> where another material
+  // file of the report has the same id.
+  std::string name;
   std::array<TableArtifact, 3> channels;  // R, G, B
 };
 

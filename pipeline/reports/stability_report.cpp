@@ -185,13 +185,13 @@ ReportSummary write_stability_report(const ReportContext& ctx, const std::string
   for (const MaterialTables& mt : ctx.materials)
     for (int c = 0; c < 3; ++c) {
       const Stiffness st = stiffness(mt.channels[c]);
-      mcsv += format("%s,%s,%s,%.6g,%.4f,%.4f,%d,%d\n", mt.material->id().c_str(), default_channels()[c].name.c_str(),
+      mcsv += format("%s,%s,%s,%.6g,%.4f,%.4f,%d,%d\n", mt.name.c_str(), default_channels()[c].name.c_str(),
                      mt.channels[c].table->resolution().str().c_str(), st.peak_to_mean, st.min_entropy,
                      st.mean_entropy, st.empty_rows, st.rows);
       if (st.empty_rows > 0) {
         ++fallback_tables;
         s.flags.push_back({"info", format("%s %s: %d of %d alias rows empty (no specular sampling there)",
-                                          mt.material->id().c_str(), default_channels()[c].name.c_str(), st.empty_rows,
+                                          mt.name.c_str(), default_channels()[c].name.c_str(), st.empty_rows,
                                           st.rows)});
       }
     }

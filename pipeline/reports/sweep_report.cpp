@@ -53,7 +53,7 @@ ReportSummary write_sweep_report(const ReportContext& ctx, const std::string& di
   s.title = "Resolution sweep";
   // Materials by id, each with its swept tables in resolution order.
   std::map<std::string, std::vector<const MaterialTables*>> by_material;
-  for (const MaterialTables& mt : ctx.materials) by_material[mt.material->id()].push_back(&mt);
+  for (const MaterialTables& mt : ctx.materials) by_material[mt.name].push_back(&mt);
   std::string csv = "material,channel,resolution,cells,build_s,bytes,l2_rel,max_rel,albedo_err_0,albedo_err_60,"
                     "albedo_err_85,albedo_err_max\n";
   nlohmann::ordered_json rec = nlohmann::ordered_json::object();

@@ -359,6 +359,17 @@ TEST(Job, TimeBudgetChoosesSppOncePerRun) {
   // Resuming the run keeps its choice.
   ASSERT_EQ(run_nefbm("--results " + root + " run " + job + " --run-id r").status, 0);
   EXPECT_EQ(read_exr_attribute(exr, "nefbm.spp"), std::to_string(spp));
+  // A choice made before the job was edited is not this run's: the run
+  // chooses again, and a merge, which cannot, refuses it.
+  const std::string stale = test::read_bytes(root + "/b/r/budget/lambert.spp");
+  d.write("budget.yaml", "job: b\nscenes:\n  - scene: lambert.yaml\n    time_budget_s: 0.02\n    tile: 4\n");
+  const auto merged = run_nefbm("merge " + root + "/b/r");
+  EXPECT_EQ(merged.status, 2);
+  EXPECT_NE(merged.err.find("lambert.spp: budget: chosen for other contents of the job"), std::string::npos) << merged.err;
+  const auto again = run_nefbm("--results " + root + " run " + job + " --run-id r");
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("lambert.spp was chosen for other inputs: choosing the spp again"), std::string::npos) << again.err;
+  EXPECT_NE(test::read_bytes(root + "/b/r/budget/lambert.spp"), stale);
 }
 
 TEST(Job, TwoScenesWithOneOutputFolderAreRefused) {

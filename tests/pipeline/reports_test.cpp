@@ -3,6 +3,7 @@
 // resolution: auto and error-targeted tiles do what they promise.
 
 #include <filesystem>
+#include <set>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -32,6 +33,20 @@ struct Dir : test::SpecDir {
 };
 
 const std::string kFurnace = "  - scene: " + kRoot + "/configs/scenes/furnace.yaml\n";
+
+// An 8 x 8 scene of one sphere under a uniform sky, of the given material.
+std::string one_sphere(const std::string& material) {
+  return "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
+         "lights: [{type: environment, radiance: [1, 1, 1]}]\n"
+         "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: " + material + "}]\n";
+}
+
+// Runs job `text` (job: `name`) from d as run id a; its run folder.
+std::string run_job(const Dir& d, const std::string& name, const std::string& text) {
+  const auto r = run_nefbm("--results " + d.path + "/out run " + d.write("job.yaml", "job: " + name + "\n" + text) + " --run-id a");
+  EXPECT_EQ(r.status, 0) << r.err;
+  return d.path + "/out/" + name + "/a";
+}
 
 std::vector<std::vector<std::string>> read_csv(const std::string& path) {
   std::ifstream in(path);
@@ -145,6 +160,80 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
     if (a["kind"] == "report") {
       EXPECT_EQ(a["status"], "cached") << a["label"];
     }
+}
+
+// A convergence report renders with the job's seed and each scene's depth,
+// under the scene's name, against a reference of the scene's reference_spp:
+// its key changes with each of them, so an edited job never reuses it.
+TEST(Reports, TheConvergenceKeyCoversWhatTheReportRendersWith) {
+  const Dir d;
+  d.write("box.yaml", one_sphere("{lambert: [0.5, 0.5, 0.5]}"));
+  const auto key = [&](const std::string& seed, const std::string& scene) {
+    const std::string job = d.write("job.yaml", "job: k\nseed: " + seed + "\nscenes:\n  - scene: box.yaml\n    spp: 1\n" + scene +
+                                                    "reports:\n  - {kind: convergence, max_spp: 4}\n");
+    const auto r = run_nefbm("plan " + job + " --json");
+    EXPECT_EQ(r.status, 0) << r.err;
+    const json plan = json::parse(r.out);
+    for (const json& n : plan["nodes"])
+      if (n["kind"] == "report") return n["key"].get<std::string>();
+    return std::string();
+  };
+  const std::string base = key("1", "");
+  ASSERT_FALSE(base.empty());
+  EXPECT_EQ(key("1", "    sampling: cosine\n"), base);  // the report picks its own strategies
+  for (const auto& [seed, scene] : std::vector<std::pair<std::string, std::string>>{
+           {"2", ""}, {"1", "    max_depth: 1\n"}, {"1", "    reference: {spp: 64}\n"}, {"1", "    name: renamed\n"}})
+    EXPECT_NE(key(seed, scene), base) << seed << " " << scene;
+}
+
+// Two scenes of one geometry (one file, two depths) are two sections of a
+// convergence report, each measured at its own depth.
+TEST(Reports, ConvergenceMeasuresEveryListedSceneEvenWhenTwoShareAGeometry) {
+  const Dir d;
+  d.write("box.yaml", one_sphere("{lambert: [0.5, 0.5, 0.5]}"));
+  const std::string run = run_job(d, "two", "scenes:\n  - {scene: box.yaml, name: shallow, spp: 1, max_depth: 1}\n"
+                                            "  - {scene: box.yaml, name: deep, spp: 1, max_depth: 4}\n"
+                                            "reports:\n  - {kind: convergence, max_spp: 4, strategies: [mis], scenes: [shallow, deep]}\n");
+  std::set<std::string> scenes;
+  for (const auto& row : read_csv(run + "/reports/convergence/convergence.csv"))
+    if (row[0] != "scene") scenes.insert(row[0]);
+  EXPECT_EQ(scenes, (std::set<std::string>{"shallow", "deep"}));
+}
+
+// Two material files with one id (a catalog material and a local variant)
+// are two materials in every report: neither's figures overwrite the
+// other's, and the variant is told apart by a hash of its bytes.
+TEST(Reports, TwoMaterialFilesWithOneIdAreTwoMaterials) {
+  const Dir d;
+  // Another file of the same id: its bytes differ by a comment.
+  const std::string variant = test::read_bytes(kRoot + "/configs/materials/0221-red-dirt.yaml") + "\n# a local variant\n";
+  d.write("v0221.yaml", variant);
+  d.write("pair.yaml", "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
+                       "lights: [{type: environment, radiance: [1, 1, 1]}]\n"
+                       "objects:\n  - {type: sphere, center: [-1, 0, 0], radius: 0.5, material: \"0221\"}\n"
+                       "  - {type: sphere, center: [1, 0, 0], radius: 0.5, material: {file: v0221.yaml}}\n");
+  const std::string run = run_job(d, "ids", "scenes:\n  - {scene: pair.yaml, spp: 1}\nreports: [energy, brdf]\n");
+  const json energy = json::parse(std::ifstream(run + "/reports/energy/energy.json"));
+  std::set<std::string> names;
+  for (const json& ch : energy) names.insert(ch["material"].get<std::string>());
+  ASSERT_EQ(names.size(), 2u);
+  for (const std::string& n : names) {
+    EXPECT_EQ(n.rfind("0221-", 0), 0u) << n;  // both told apart: neither is the bare id
+    EXPECT_EQ(n.size(), 4u + 1u + 8u) << n;
+    EXPECT_TRUE(std::filesystem::exists(run + "/reports/energy/albedo_" + n + ".svg")) << n;
+  }
+}
+
+// The contact sheet names the scene as the job does (its name:), which is
+// in the report's key, not by its file's name.
+TEST(Reports, TheContactSheetNamesTheSceneAsTheJobDoes) {
+  const Dir d;
+  d.write("studio.yaml", one_sphere("\"0221\""));
+  const std::string run = run_job(d, "sheet", "materials:\n  - {all: true, resolution: 8x8x16}\n"
+                                              "scenes:\n  - {scene: studio.yaml, name: standard, spp: 1, for_each_material: [\"0221\", \"0901\"]}\n"
+                                              "reports: [catalog]\n");
+  const std::string summary = test::slurp(run + "/reports/catalog/summary.json");
+  EXPECT_NE(summary.find("2 materials, each rendered on the scene standard."), std::string::npos) << summary;
 }
 
 TEST(Reports, ErrorTargetedTilesStopAtTheTargetOrTheCap) {
