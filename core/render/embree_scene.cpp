@@ -95,10 +95,10 @@ RenderScene::RenderScene(const SceneSpec& spec, std::vector<std::shared_ptr<cons
     : spec_(spec), materials_(std::move(object_materials)), errors_(std::make_unique<EmbreeErrors>()) {
   // No "threads=" setting: with oneTBB Embree would turn it into a process-wide
   // global_control and throttle the tiles' own parallelism too.
-  device_ = rtcNewDevice(nullptr);
+  device_.reset(rtcNewDevice(nullptr));
   if (!device_) throw std::runtime_error("cannot create an Embree device: error " + std::to_string(rtcGetDeviceError(nullptr)));
-  rtcSetDeviceErrorFunction(device_, record_error, errors_.get());
-  scene_ = rtcNewScene(device_);
+  rtcSetDeviceErrorFunction(device_.get(), record_error, errors_.get());
+  scene_.reset(rtcNewScene(device_.get()));
   double extent = 1.0;
   for (size_t i = 0; i < spec.objects.size(); ++i) {
     const ObjectSpec& o = spec.objects[i];
@@ -146,16 +146,13 @@ RenderScene::RenderScene(const SceneSpec& spec, std::vector<std::shared_ptr<cons
       attach_sphere(s->center, s->radius, std::move(info));
     }
   }
-  rtcCommitScene(scene_);
+  rtcCommitScene(scene_.get());
   check("committing the scene");
   // Embree intersects in single precision: offsets scale with the scene.
   epsilon_ = 1e-5 * extent;
 }
 
-RenderScene::~RenderScene() {
-  if (scene_) rtcReleaseScene(scene_);
-  if (device_) rtcReleaseDevice(device_);
-}
+RenderScene::~RenderScene() = default;
 
 void RenderScene::check(const char* step) const {
   std::lock_guard<std::mutex> lock(errors_->mutex);
@@ -163,7 +160,9 @@ void RenderScene::check(const char* step) const {
 }
 
 unsigned RenderScene::attach_triangles(const std::vector<Vec3>& v, const std::vector<uint32_t>& idx, GeometryInfo info) {
-  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Released on every path, a failed check included (the scene keeps its own reference).
+  const std::unique_ptr<RTCGeometryTy, void (*)(RTCGeometry)> owned(rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_TRIANGLE), rtcReleaseGeometry);
+  RTCGeometry g = owned.get();
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), v.size()));
   auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), idx.size() / 3));
   check("allocating triangle buffers");
@@ -185,8 +184,7 @@ unsigned RenderScene::attach_triangles(const std::vector<Vec3>& v, const std::ve
   }
   if (!info.corner_normals.empty() && shading_is_flat(info)) info.corner_normals.clear();  // every hit would interpolate its own face normal
   rtcCommitGeometry(g);
-  const unsigned id = rtcAttachGeometry(scene_, g);
-  rtcReleaseGeometry(g);
+  const unsigned id = rtcAttachGeometry(scene_.get(), g);
   check("attaching triangles");
   triangles_ += idx.size() / 3;
   if (geometry_.size() <= id) geometry_.resize(id + 1);
@@ -195,7 +193,9 @@ unsigned RenderScene::attach_triangles(const std::vector<Vec3>& v, const std::ve
 }
 
 unsigned RenderScene::attach_sphere(const Vec3& c, double r, GeometryInfo info) {
-  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+  // Released on every path, a failed check included (the scene keeps its own reference).
+  const std::unique_ptr<RTCGeometryTy, void (*)(RTCGeometry)> owned(rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_SPHERE_POINT), rtcReleaseGeometry);
+  RTCGeometry g = owned.get();
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
   check("allocating a sphere");
   vb[0] = static_cast<float>(c.x);
@@ -203,8 +203,7 @@ unsigned RenderScene::attach_sphere(const Vec3& c, double r, GeometryInfo info) 
   vb[2] = static_cast<float>(c.z);
   vb[3] = static_cast<float>(r);
   rtcCommitGeometry(g);
-  const unsigned id = rtcAttachGeometry(scene_, g);
-  rtcReleaseGeometry(g);
+  const unsigned id = rtcAttachGeometry(scene_.get(), g);
   check("attaching a sphere");
   info.sphere = true;
   info.center = c;
@@ -230,7 +229,7 @@ SurfaceHit RenderScene::intersect(const Vec3& o, const Vec3& d, double tfar) con
   rh.ray.time = 0.0f;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene_, &ctx, &rh);
+  rtcIntersect1(scene_.get(), &ctx, &rh);
   SurfaceHit h;
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
   h.hit = true;
@@ -285,7 +284,7 @@ bool RenderScene::occluded(const Vec3& o, const Vec3& d, double tfar) const {
   r.mask = 0xffffffffu;
   r.flags = 0;
   r.time = 0.0f;
-  rtcOccluded1(scene_, &ctx, &r);
+  rtcOccluded1(scene_.get(), &ctx, &r);
   return r.tfar < 0.0f;
 }
 

@@ -59,7 +59,7 @@ class RenderScene {
   const SurfaceMaterial& material(int i) const { return *materials_[i]; }
   size_t triangles() const { return triangles_; }
   // The Embree scene itself, for benchmarks that compare against bare Embree calls.
-  RTCScene embree_handle() const { return scene_; }
+  RTCScene embree_handle() const { return scene_.get(); }
   // A length below which two points count as one (self-intersection offsets).
   double epsilon() const { return epsilon_; }
 
@@ -72,8 +72,10 @@ class RenderScene {
   std::vector<std::shared_ptr<const SurfaceMaterial>> materials_;
   std::vector<Light> lights_;
   std::vector<GeometryInfo> geometry_;  // by Embree geometry id
-  RTCDevice device_ = nullptr;
-  RTCScene scene_ = nullptr;
+  // Released by their owner, also when the constructor throws (a bad mesh):
+  // the scene first, then the device (members are destroyed in reverse).
+  std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)> device_{nullptr, rtcReleaseDevice};
+  std::unique_ptr<RTCSceneTy, void (*)(RTCScene)> scene_{nullptr, rtcReleaseScene};
   size_t triangles_ = 0;
   double epsilon_ = 1e-4;
   std::unique_ptr<struct EmbreeErrors> errors_;

@@ -300,7 +300,8 @@ TEST(Job, TilesFollowTheFilesASceneNamesAndEqualScenesEachGetTheirImage) {
   EXPECT_EQ(read_exr_rgb(root + "/env/a/two/image.exr").rgb, bright);
   sky(0.25f);
   ASSERT_EQ(run_nefbm("--results " + root + " run " + job + " --run-id b").status, 0);
-  for (const json& a : manifest(root + "/env/b")["artifacts"])
+  const json rerun = manifest(root + "/env/b");
+  for (const json& a : rerun["artifacts"])
     if (a["kind"] == "tile") {
       EXPECT_EQ(a["status"], "done") << a["label"];
     }
