@@ -110,7 +110,10 @@ ReportSummary write_sweep_report(const ReportContext& ctx, const std::string& di
   ReportSection renders;
   renders.title = "Renders at equal spp";
   renders.text = "relMSE of each render against the one at the finest swept resolution and the highest spp of the "
-                 "same scene (so it holds both the table's error and the noise of both renders).";
+                 "same scene. Every render uses the job's seed, so a render at n spp draws the same first n random "
+                 "streams a pixel as that reference (common random numbers): most of their noise cancels, and the "
+                 "relMSE shows the table's error plus roughly the noise of the reference's extra samples, not the "
+                 "error against an independent render (the convergence report measures that).";
   for (const auto& [scene, list] : by_scene) {
     const RenderInput* ref = list.front();
     for (const RenderInput* r : list) {
