@@ -129,8 +129,8 @@ struct UniformPick {
 };
 
 template <class Pick, bool kValued>
-DirectionSample sample_one(const TableSampler& sampler, const TableSampler::Receiver& rc, Rng& rng, const Pick& pick) {
-  const std::array<double, 4> u{rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()};
+DirectionSample sample_given(const TableSampler& sampler, const TableSampler::Receiver& rc, const std::array<double, 4>& u,
+                             const Pick& pick) {
   constexpr bool kAlias = std::is_same_v<Pick, AliasPick>;
   if constexpr (kValued && kAlias) return sampler.sample(rc, u);
   if constexpr (kValued && !kAlias) return sampler.sample_with(rc, u, pick);
@@ -138,6 +138,11 @@ DirectionSample sample_one(const TableSampler& sampler, const TableSampler::Rece
   if constexpr (kAlias) d = sampler.sample_direction(rc, u);
   else d = sampler.sample_direction_with(rc, u, pick);
   return {d.wi, 0.0, d.pdf, d.valid};
+}
+
+template <class Pick, bool kValued>
+DirectionSample sample_one(const TableSampler& sampler, const TableSampler::Receiver& rc, Rng& rng, const Pick& pick) {
+  return sample_given<Pick, kValued>(sampler, rc, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()}, pick);
 }
 
 // wr at 1024 random directions: receiver preparation included, rows mostly
@@ -237,6 +242,25 @@ BENCHMARK(BM_SampleOneReceiver<CdfPick, false>)->Name("BM_SampleOneReceiverCdf")
 BENCHMARK(BM_SampleOneReceiver<UniformPick, false>)->Name("BM_SampleOneReceiverUniformCell");
 BENCHMARK(BM_SampleOneReceiver<AliasPick, true>)->Name("BM_SampleOneReceiverAliasValued");
 BENCHMARK(BM_SampleOneReceiver<CdfPick, true>)->Name("BM_SampleOneReceiverCdfValued");
+
+// The sampler alone: one receiver, in cache, on uniform numbers drawn before
+// the timed loop (4096 sets, 128 KiB), as a renderer's own sampler hands
+// them over; the figures above include drawing them.
+template <class Pick>
+void BM_SampleGivenUniforms(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const TableSampler::Receiver rc = f.sampler.receiver(direction(Degrees(37.0), Degrees(20.0)));
+  const Pick pick{f.cdf.data()};
+  Rng rng(1);
+  std::vector<std::array<double, 4>> u(4096);
+  for (auto& x : u) x = {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()};
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(sample_given<Pick, false>(f.sampler, rc, u[i++ & 4095], pick));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SampleGivenUniforms<AliasPick>)->Name("BM_SampleGivenUniformsAlias");
+BENCHMARK(BM_SampleGivenUniforms<CdfPick>)->Name("BM_SampleGivenUniformsCdf");
+BENCHMARK(BM_SampleGivenUniforms<UniformPick>)->Name("BM_SampleGivenUniformsUniformCell");
 
 // Drawing the four uniform numbers a sampled direction takes (SplitMix64, as
 // every sample benchmark above does): their share of those figures.
