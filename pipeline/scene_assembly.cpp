@@ -45,7 +45,7 @@ std::string mesh_key(const MeshObject& m) {
   char buf[320];
   std::snprintf(buf, sizeof buf, "|%a %a %a|%a %a %a|%a %a %a", t.translate.x, t.translate.y, t.translate.z, t.scale.x,
                 t.scale.y, t.scale.z, t.rotate_deg.x, t.rotate_deg.y, t.rotate_deg.z);
-  return m.file + buf;
+  return "mesh " + m.file + buf;
 }
 
 std::string format_rgb(const Rgb& c) {
@@ -57,13 +57,15 @@ std::string format_rgb(const Rgb& c) {
 }  // namespace
 
 void check_scene_files(const SceneSpec& spec, std::set<std::string>& checked_files) {
+  // Keyed by role and file: one EXR may be a texture (any finite value) and
+  // an environment map (at most kMaxEmission), each checked as such.
   const auto first_time = [&](const std::string& key) { return checked_files.insert(key).second; };
   for (const ObjectSpec& obj : spec.objects) {
-    if (obj.texture && first_time(obj.texture->file)) read_texture(obj.texture->file);
+    if (obj.texture && first_time("texture " + obj.texture->file)) read_texture(obj.texture->file);
     if (const auto* m = std::get_if<MeshObject>(&obj.shape); m && first_time(mesh_key(*m))) load_obj_mesh(*m);
   }
   for (const LightSpec& l : spec.lights)
-    if (const auto* e = std::get_if<EnvironmentLight>(&l); e && !e->map.empty() && first_time(e->map))
+    if (const auto* e = std::get_if<EnvironmentLight>(&l); e && !e->map.empty() && first_time("environment " + e->map))
       read_environment_map(e->map);
 }
 
