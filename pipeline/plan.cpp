@@ -5,7 +5,6 @@
 #include <map>
 
 #include "catalog.h"
-#include "io/yaml_field.h"
 #include "render/scene_file.h"
 #include "table_cache.h"
 
@@ -151,11 +150,11 @@ class Builder {
     bvh.point_index = p;
     bvh.alias = alias;
     Hasher h;
-    h.add(std::string_view("bvh")).add(std::string_view(read_text_file(sj.file))).add(static_cast<uint64_t>(alias));
-    // The bytes of its meshes, textures and environment map too: a scene
-    // rendered from a changed file (or two equal scene files whose relative
-    // paths name different files) never reuses the other's tiles.
-    for (const std::string& f : scene_input_files(sj.spec)) h.add(std::string_view(read_text_file(f)));
+    // The bytes of the scene file and of its meshes, textures and environment
+    // map: a scene rendered from a changed file (or two equal scene files whose
+    // relative paths name different files) never reuses the other's tiles.
+    const Hash128 content = content_of(sj.spec);
+    h.add(std::string_view("bvh")).add(content.lo).add(content.hi).add(static_cast<uint64_t>(alias));
     for (const ObjectSpec& o : sj.spec.objects) {
       if (o.material.lambert) continue;
       const MaterialInfoLite& m = material_by_file(material_file(o.material));
@@ -170,6 +169,14 @@ class Builder {
     bvh.key = h.digest();
     bvh.label = "bvh " + sj.name + (pt.name.empty() ? "" : "/" + pt.name) + (alias ? "" : " (no alias maps)");
     return add(bvh);
+  }
+
+  // scene_content_hash, read once a scene file however many scenes, sweep
+  // points and reports share it.
+  const Hash128& content_of(const SceneSpec& spec) {
+    auto it = scene_content_.find(spec.file);
+    if (it == scene_content_.end()) it = scene_content_.emplace(spec.file, scene_content_hash(spec)).first;
+    return it->second;
   }
 
   std::string material_file(const MaterialRef& ref) {
@@ -310,7 +317,6 @@ class Builder {
         r.report_scenes.emplace_back(s, bvh);
         h.add(std::string_view(sj.name)).add(static_cast<uint64_t>(sj.max_depth));
         h.add(static_cast<uint64_t>(sj.reference_spp ? *sj.reference_spp : 0));
-        h.add(plan_.nodes[bvh].key.lo).add(plan_.nodes[bvh].key.hi);
         tables_of(material_files_of(sj), false, plan_.points[0]);  // a furnace's analytic answer
       }
     }
@@ -348,6 +354,7 @@ class Builder {
   Plan plan_;
   std::map<std::string, int> by_key_;
   std::map<std::string, MaterialInfoLite> materials_;
+  std::map<std::string, Hash128> scene_content_;  // by scene file
   std::map<std::pair<int, int>, int> merges_;  // (scene, point) -> merge id
 };
 

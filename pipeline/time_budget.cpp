@@ -52,9 +52,9 @@ double seconds_per_spp(const SceneJob& sj, const BudgetOptions& o, const JobSpec
 // edited, then the same run id run again) is not this run's.
 Hash128 choice_key(const JobSpec& job, const SceneJob& sj) {
   Hasher h;
-  h.add(std::string_view("budget")).add(std::string_view(sj.name));
-  h.add(std::string_view(read_text_file(job.file))).add(std::string_view(read_text_file(sj.file)));
-  for (const std::string& f : scene_input_files(sj.spec)) h.add(std::string_view(read_text_file(f)));
+  const Hash128 scene = scene_content_hash(sj.spec);
+  h.add(std::string_view("budget")).add(std::string_view(sj.name)).add(std::string_view(read_text_file(job.file)));
+  h.add(scene.lo).add(scene.hi);
   return h.digest();
 }
 

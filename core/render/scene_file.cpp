@@ -346,4 +346,11 @@ std::vector<std::string> scene_input_files(const SceneSpec& spec) {
   return files;
 }
 
+Hash128 scene_content_hash(const SceneSpec& spec) {
+  Hasher h;
+  h.add(std::string_view(read_text_file(spec.file)));
+  for (const std::string& f : scene_input_files(spec)) h.add(std::string_view(read_text_file(f)));
+  return h.digest();
+}
+
 }  // namespace nefbm

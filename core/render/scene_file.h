@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/scene.h"
+#include "util/hash.h"
 
 namespace nefbm {
 
@@ -23,5 +24,10 @@ SceneSpec parse_scene(const std::string& yaml_text, const std::string& path);
 // textures, the environment map), resolved, in the order the spec names
 // them: what a rendering depends on beyond the scene's own bytes.
 std::vector<std::string> scene_input_files(const SceneSpec& spec);
+
+// A hash of the bytes of the scene file (spec.file) and of every file
+// scene_input_files() names: what a rendering depends on besides its
+// materials and settings.
+Hash128 scene_content_hash(const SceneSpec& spec);
 
 }  // namespace nefbm
