@@ -31,9 +31,12 @@ void refuse_unknown_keys(const YamlField& map, const std::vector<std::string>& k
   }
 }
 
-// A name that names an output folder (a job's, a scene's): letters, digits, '-' and '_'.
+// A name that names an output folder (a job's, a scene's): letters, digits,
+// '-' and '_', at most kMaxNameBytes of them.
+const std::string kFolderNameRule =
+    "a name of letters, digits, '-' and '_', at most " + std::to_string(kMaxNameBytes) + " of them";
 bool is_folder_name(const std::string& n) {
-  return !n.empty() &&
+  return !n.empty() && n.size() <= kMaxNameBytes &&
          n.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") == std::string::npos;
 }
 
@@ -100,12 +103,12 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
   s.file = p.string();
   if (const auto n = f.find("name")) {
     s.name = n->text();
-    if (!is_folder_name(s.name)) n->fail("must be a name of letters, digits, '-' and '_' (it names the scene's output folder)");
+    if (!is_folder_name(s.name)) n->fail("must be " + kFolderNameRule + " (it names the scene's output folder)");
   } else {
     s.name = p.stem().string();
     if (!is_folder_name(s.name))
       file.fail("the scene's name, its file name less .yaml ('" + s.name +
-                "'), names its output folder and must be letters, digits, '-' and '_'; give name: ...");
+                "'), names its output folder and must be " + kFolderNameRule + "; give name: ...");
   }
   s.spec = load_scene_file(s.file);
   for (const ObjectSpec& o : s.spec.objects)
@@ -208,7 +211,10 @@ ReportSpec report(const YamlField& f) {
   refuse_unknown_keys(f, report_keys(r.kind));
   if (const auto v = f.find("scenes")) {
     v->expect_sequence(true);
-    for (size_t i = 0; i < v->size(); ++i) r.scenes.push_back((*v)[i].text());
+    for (size_t i = 0; i < v->size(); ++i) {
+      r.scenes.push_back((*v)[i].text());
+      r.scenes_at.emplace_back((*v)[i].location(), (*v)[i].path());
+    }
   }
   if (const auto v = f.find("strategies")) {
     v->expect_sequence(true);
@@ -248,13 +254,14 @@ void check_reports(const JobSpec& j) {
     if (r.kind == "catalog" && std::none_of(j.scenes.begin(), j.scenes.end(), [](const SceneJob& s) { return !s.material_override.empty(); }))
       fail("needs a scene with for_each_material (the contact sheet shows its renders)");
     if ((r.kind == "stability" || r.kind == "convergence") && j.scenes.empty()) fail("needs at least one scene");
-    for (const std::string& name : r.scenes) {
-      std::vector<std::string> names;
-      for (const SceneJob& s : j.scenes) names.push_back(s.name);
+    std::vector<std::string> names;
+    for (const SceneJob& s : j.scenes) names.push_back(s.name);
+    for (size_t i = 0; i < r.scenes.size(); ++i) {
+      const std::string& name = r.scenes[i];
       if (std::find(names.begin(), names.end(), name) != names.end()) continue;
       std::string hint;
       if (auto like = resembles(name, names)) hint = "; did you mean '" + *like + "'?";
-      fail("no scene '" + name + "' in this job" + hint);
+      throw InputError(r.scenes_at[i].first, r.scenes_at[i].second, "no scene '" + name + "' in this job" + hint);
     }
   }
 }
@@ -271,7 +278,7 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
   const YamlField name = root.require("job");
   j.job = name.text();
   if (!is_folder_name(j.job))
-    name.fail("must be a name of letters, digits, '-' and '_' (it names the output folder)");
+    name.fail("must be " + kFolderNameRule + " (it names the output folder)");
   if (const auto s = root.find("seed")) j.seed = static_cast<uint64_t>(s->integer(0, static_cast<int>(kMaxSeed)));
   if (const auto m = root.find("materials")) {
     m->expect_sequence(true);

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/integrator.h"
@@ -62,6 +63,7 @@ struct ReportSpec {
   // 1, 2, 4, ..., max_spp, and the reference's spp (0: the scene's
   // reference.spp, else 16 x max_spp).
   std::vector<std::string> scenes;
+  std::vector<std::pair<FileLocation, std::string>> scenes_at;  // where each is written, and its field
   std::vector<Strategy> strategies{Strategy::mis, Strategy::brdf, Strategy::light, Strategy::cosine};
   int max_spp = 64;
   int reference_spp = 0;

@@ -83,7 +83,17 @@ void require_folder_ancestor(const fs::path& p, const FileLocation& where, const
 fs::path output_file_path(const fs::path& root, const fs::path& candidate, const FileLocation& where,
                           const std::string& field) {
   contained_path(root, candidate, where, field);
+  // A path that can only name a folder ("dir/", "dir/.", the results root or
+  // its cache folder, which the command itself creates) is refused before any
+  // work, not found out at the final rename.
+  const fs::path name = candidate.filename();
+  if (name.empty() || name == "." || name == "..")
+    throw InputError(where, field, candidate.string() + " names a folder; give a file name");
   const fs::path c = resolved_path(candidate, where, field);
+  const fs::path r = resolved_path(root, where, field);
+  if (c == r || c == r / "cache")
+    throw InputError(where, field, candidate.string() + " is the results " + (c == r ? "root" : "cache folder") +
+                                       " (--results); give a file name");
   std::error_code ec;
   if (fs::exists(c, ec) && !fs::is_regular_file(c, ec))
     throw InputError(where, field, c.string() + (fs::is_directory(c, ec) ? " is a folder" : " is not a regular file") +
@@ -140,6 +150,11 @@ void require_plain_name(const std::string& name, const FileLocation& where, cons
     throw InputError(where, field,
                      (what.empty() ? "" : what + " ") + "'" + name +
                          "' names a folder and must be a plain name (not empty, no '/' or control character, not '.' or '..')");
+  if (name.size() > kMaxNameBytes)
+    throw InputError(where, field,
+                     (what.empty() ? "" : what + " ") + "'" + name.substr(0, 16) + "...' names a folder and has " +
+                         std::to_string(name.size()) + " characters; at most " + std::to_string(kMaxNameBytes) +
+                         " are allowed");
 }
 
 }  // namespace nefbm

@@ -56,7 +56,13 @@ std::filesystem::path spec_repository(const std::filesystem::path& spec_folder);
 std::filesystem::path spec_input_path(const std::filesystem::path& spec_folder, const std::string& written,
                                       const FileLocation& where, const std::string& field);
 
-// A name that becomes one folder: not empty, no '/', not "." or "..". `what`
+// The longest name that becomes one folder (a job, run, scene or catalog id),
+// in bytes: a scene-material folder joins two, and a file system takes 255 a
+// path component.
+inline constexpr size_t kMaxNameBytes = 64;
+
+// A name that becomes one folder: not empty, no '/', not "." or "..", at most
+// kMaxNameBytes long. `what`
 // says where the name comes from when it is not the field's value itself.
 void require_plain_name(const std::string& name, const FileLocation& where, const std::string& field,
                         const std::string& what = "");

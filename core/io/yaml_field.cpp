@@ -19,12 +19,48 @@ FileLocation at(const std::string& file, const YAML::Mark& m) {
   if (m.is_null()) return {file, 0, 0};
   return {file, m.line + 1, m.column + 1};
 }
+
+// Where an implicit null (a key or '-' with no value) stands in `text`:
+// yaml-cpp marks it at the next token, often on a later line or past the end.
+// Its place is the last character before that token outside blanks and
+// comments, the ':' or '-' the value should have followed. nullopt for a null
+// written out (~, null), which the mark places rightly.
+std::optional<FileLocation> empty_value_at(const std::string& file, const std::string& text, const YAML::Mark& m) {
+  if (m.is_null() || m.pos < 0 || static_cast<size_t>(m.pos) > text.size()) return std::nullopt;
+  const std::string_view rest(text.data() + m.pos, text.size() - m.pos);
+  for (const std::string_view written : {"~", "null", "Null", "NULL"})
+    if (rest.substr(0, written.size()) == written &&
+        (rest.size() == written.size() || std::string_view(" \t\r\n,]}#").find(rest[written.size()]) != std::string_view::npos))
+      return std::nullopt;
+  size_t end = static_cast<size_t>(m.pos);  // one past the part of the line examined
+  for (;;) {
+    const size_t begin = end == 0 ? 0 : text.rfind('\n', end - 1) + 1;  // npos + 1 == 0
+    std::string_view line(text.data() + begin, end - begin);
+    for (size_t hash = line.find('#'); hash != std::string_view::npos; hash = line.find('#', hash + 1))
+      if (hash == 0 || line[hash - 1] == ' ' || line[hash - 1] == '\t') {
+        line = line.substr(0, hash);
+        break;
+      }
+    const size_t last = line.find_last_not_of(" \t\r\n");
+    if (last != std::string_view::npos) {
+      const int line_no = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(begin), '\n')) + 1;
+      return FileLocation{file, line_no, static_cast<int>(last) + 1};
+    }
+    if (begin == 0) return std::nullopt;
+    end = begin - 1;  // the previous line, less its newline
+  }
+}
+
 }  // namespace
 
-YamlField::YamlField(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+YamlField::YamlField(YAML::Node node, std::shared_ptr<const YamlSource> source, std::string path)
+    : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)) {}
 
-FileLocation YamlField::location() const { return at(*file_, node_.Mark()); }
+FileLocation YamlField::location() const {
+  if (node_.IsNull())
+    if (auto empty = empty_value_at(source_->file, source_->text, node_.Mark())) return *empty;
+  return at(source_->file, node_.Mark());
+}
 
 void YamlField::fail(const std::string& message) const { throw InputError(location(), path_, message); }
 
@@ -46,10 +82,10 @@ std::vector<std::string> YamlField::keys() const {
   std::vector<std::string> keys;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     if (!it->first.IsScalar())
-      throw InputError(at(*file_, it->first.Mark()), path_, "a key must be a plain name");
+      throw InputError(at(source_->file, it->first.Mark()), path_, "a key must be a plain name");
     const std::string k = it->first.Scalar();
     if (std::find(keys.begin(), keys.end(), k) != keys.end())
-      throw InputError(at(*file_, it->first.Mark()), path_.empty() ? k : path_ + "." + k,
+      throw InputError(at(source_->file, it->first.Mark()), path_.empty() ? k : path_ + "." + k,
                        "duplicate key");
     keys.push_back(k);
   }
@@ -60,7 +96,7 @@ std::optional<YamlField> YamlField::find(const std::string& key) const {
   expect_map();
   for (auto it = node_.begin(); it != node_.end(); ++it)
     if (it->first.IsScalar() && it->first.Scalar() == key)
-      return YamlField(it->second, file_, path_.empty() ? key : path_ + "." + key);
+      return YamlField(it->second, source_, path_.empty() ? key : path_ + "." + key);
   return std::nullopt;
 }
 
@@ -74,14 +110,14 @@ YamlField YamlField::require(const std::string& key) const {
 
 FileLocation YamlField::key_location(const std::string& key) const {
   for (auto it = node_.begin(); it != node_.end(); ++it)
-    if (it->first.IsScalar() && it->first.Scalar() == key) return at(*file_, it->first.Mark());
+    if (it->first.IsScalar() && it->first.Scalar() == key) return at(source_->file, it->first.Mark());
   return location();
 }
 
 size_t YamlField::size() const { return node_.size(); }
 
 YamlField YamlField::operator[](size_t i) const {
-  return YamlField(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  return YamlField(node_[i], source_, path_ + "[" + std::to_string(i) + "]");
 }
 
 bool YamlField::plain() const { return node_.Tag() == "?"; }
@@ -177,11 +213,11 @@ int second_document_line(const std::string& text) {
 }  // namespace
 
 YamlField parse_yaml(const std::string& text, const std::string& file) {
-  auto name = std::make_shared<const std::string>(file);
+  auto source = std::make_shared<const YamlSource>(YamlSource{file, text});
   try {
     if (const int line = second_document_line(text))
       throw InputError({file, line, 1}, "", "a second YAML document; a file holds one");
-    return YamlField(YAML::Load(text), name, "");
+    return YamlField(YAML::Load(text), source, "");
   } catch (const YAML::Exception& e) {
     throw InputError(at(file, e.mark), "", "YAML syntax error: " + e.msg);
   }

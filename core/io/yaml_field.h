@@ -15,12 +15,20 @@
 
 namespace nefbm {
 
+// The file a node came from: its name, and its text (to place a value left
+// empty, which yaml-cpp marks at the token after it).
+struct YamlSource {
+  std::string file, text;
+};
+
 class YamlField {
  public:
-  YamlField(YAML::Node node, std::shared_ptr<const std::string> file, std::string path);
+  YamlField(YAML::Node node, std::shared_ptr<const YamlSource> source, std::string path);
 
   const std::string& path() const { return path_; }
-  const std::string& file() const { return *file_; }
+  const std::string& file() const { return source_->file; }
+  // Where the node stands; for a value left empty (`key:` with nothing after
+  // it), the ':' or '-' it should follow.
   FileLocation location() const;
   [[noreturn]] void fail(const std::string& message) const;
 
@@ -60,7 +68,7 @@ class YamlField {
 
  private:
   YAML::Node node_;
-  std::shared_ptr<const std::string> file_;
+  std::shared_ptr<const YamlSource> source_;
   std::string path_;
 };
 

@@ -16,10 +16,30 @@ std::string FileLocation::str() const {
 }
 
 namespace {
+// A control character (a NUL, an escape sequence) in a name or value quoted
+// from the input would cut the message short or drive the terminal: each is
+// shown as \xNN instead.
+std::string printable(const std::string& text) {
+  static const char* const hex = "0123456789abcdef";
+  std::string s;
+  s.reserve(text.size());
+  for (const char c : text) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b >= 0x20 && b != 0x7f) {
+      s.push_back(c);
+      continue;
+    }
+    s += "\\x";
+    s.push_back(hex[b >> 4]);
+    s.push_back(hex[b & 15]);
+  }
+  return s;
+}
+
 std::string compose(const FileLocation& loc, const std::string& field, const std::string& message) {
   std::string s = loc.str() + ": ";
   if (!field.empty()) s += field + ": ";
-  return s + message;
+  return printable(s + message);
 }
 }  // namespace
 

@@ -164,6 +164,23 @@ TEST(PathRules, FolderNamesArePlain) {
   for (const char* ok : {"a", "run-1", "20240101-000000", "..a", "a.."}) EXPECT_NO_THROW(require_plain_name(ok, kWhere, "--run-id"));
   for (const char* bad : {"", ".", "..", "a/b", "/", "../x"})
     expect_refused([&] { require_plain_name(bad, kWhere, "--run-id"); }, "--run-id", "must be a plain name");
+  // A name longer than a folder name may be is refused up front, not when
+  // the run creates its folder.
+  EXPECT_NO_THROW(require_plain_name(std::string(kMaxNameBytes, 'r'), kWhere, "--run-id"));
+  expect_refused([&] { require_plain_name(std::string(kMaxNameBytes + 1, 'r'), kWhere, "--run-id"); }, "--run-id",
+                 "has 65 characters; at most 64");
+}
+
+// An output that can only name a folder is refused before any work: a
+// trailing '/', '.', the results root itself or its cache folder (which the
+// command creates before it writes the file).
+TEST(PathRules, AnOutputFileMustNameAFile) {
+  Tree t;
+  EXPECT_NO_THROW(output_file_path(t.root, t.root / "job/t.table", kWhere, "--out"));
+  for (const fs::path& folder : {t.root / "new/", t.root / "new/.", t.root / "job/..", t.root / ""})
+    expect_refused([&] { output_file_path(t.root, folder, kWhere, "--out"); }, "--out", "names a folder; give a file name");
+  for (const fs::path& ours : {t.root, t.root / "cache", t.root / "x/../cache"})
+    expect_refused([&] { output_file_path(t.root, ours, kWhere, "--out"); }, "--out", "is the results ");
 }
 
 }  // namespace nefbm

@@ -48,4 +48,38 @@ TEST(YamlField, MalformedTextWithAnUndefinedAliasIsReadOnceAndRefused) {
   EXPECT_THROW(parse_material(text, "t.yaml"), InputError);
 }
 
+// A value left empty is placed at the ':' or '-' it should follow, not at
+// the next token (which yaml-cpp marks: a later line, or past the end).
+TEST(YamlField, AnEmptyValueIsPlacedWhereItIsMissing) {
+  const auto at = [](const std::string& text, const std::string& key) {
+    const YamlField root = parse_yaml(text, "t.yaml");
+    try {
+      root.require(key);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("has no value"), std::string::npos) << e.what();
+      return e.location().str();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(at("camera:\nimage: 1\n", "camera"), "t.yaml:1:7");
+  EXPECT_EQ(at("a: 1\nsweep:\n", "sweep"), "t.yaml:2:6");
+  EXPECT_EQ(at("a: 1\nsweep:", "sweep"), "t.yaml:2:6");
+  EXPECT_EQ(at("lights:   # none yet\n\n  # still none\nobjects: []\n", "lights"), "t.yaml:1:7");
+  EXPECT_EQ(at("{a: 1, b: }\n", "b"), "t.yaml:1:9");
+  // Written out, a null stands where it is written.
+  EXPECT_EQ(at("a: 1\nb: ~\n", "b"), "t.yaml:2:4");
+  EXPECT_EQ(at("a: 1\nb: null\n", "b"), "t.yaml:2:4");
+  // A bare '-' item: at its '-'.
+  const YamlField seq = parse_yaml("s:\n  - 1\n  -\n  - 3\n", "t.yaml").require("s");
+  EXPECT_EQ(seq[1].location().str(), "t.yaml:3:3");
+}
+
+// A control character quoted from the input (a NUL in a key, an escape
+// sequence) is shown as \xNN: it neither cuts the message short nor reaches
+// the terminal.
+TEST(YamlField, ControlCharactersInMessagesAreEscaped) {
+  const InputError e({"t.yaml", 2, 1}, std::string("a\0b", 3), "unknown key \x1b[2J");
+  EXPECT_STREQ(e.what(), "t.yaml:2:1: a\\x00b: unknown key \\x1b[2J");
+}
+
 }  // namespace nefbm

@@ -74,7 +74,8 @@ TEST(Catalog, AnIdThatIsNotAPlainNameIsRefusedAtItsLine) {
     text.replace(at, std::string("id: \"0221\"").size(), "id: \"" + (id == "tab\there" ? std::string("tab\\there") : id) + "\"");
     const std::string file = d.path + "/catalog/x.yaml";
     test::write_bytes(file, text);
-    const std::string where = file + ":" + std::to_string(line) + ":5: id: the catalog id (output folders are named <scene>-<id>) '" + id + "' names a folder";
+    const std::string where = file + ":" + std::to_string(line) + ":5: id: the catalog id (output folders are named <scene>-<id>) '" +
+                              (id == "tab\there" ? std::string("tab\\x09here") : id) + "' names a folder";  // shown escaped
     const auto listed = test::run_nefbm("--catalog " + d.path + "/catalog materials");
     EXPECT_EQ(listed.status, 2) << id;
     EXPECT_NE(listed.err.find(where), std::string::npos) << id << ": " << listed.err;

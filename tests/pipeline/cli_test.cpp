@@ -189,7 +189,7 @@ TEST(Cli, MalformedOptionsAreRefusedNamingTheOption) {
       {"plan " + job + " --shard ' 0/3'", "--shard: expected I/N"},
       {"plan " + job + " --shard 0/3x", "--shard: expected I/N"},
       {"--results " + d.path + " run " + job + " --run-id ''", "--run-id: '' names a folder"},
-      {"--results " + d.path + " run " + job + " --run-id \"$(printf 'a\\nb')\"", "--run-id: 'a\nb' names a folder"},
+      {"--results " + d.path + " run " + job + " --run-id \"$(printf 'a\\nb')\"", "--run-id: 'a\\x0ab' names a folder"},  // the newline shown escaped
       {"--results " + d.path + " render " + furnace + " --spp 1 --seed -1" + out, "--seed: Value -1 not in range"},
       {"--results " + d.path + " render " + furnace + " --spp 1 --max-depth 65" + out, "--max-depth: must lie in [1, 64]"},
       {"--results " + d.path + " render " + d.path + " --spp 1" + out, d.path + ": is a folder, not a file"},

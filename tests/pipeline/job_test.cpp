@@ -97,6 +97,11 @@ TEST(Job, EveryKindOfMistakeIsRefusedWithItsPlace) {
       {"unknown sampling", head + "    spp: 1\n    sampling: mys\n", "did you mean 'mis'"},
       {"unknown report", head + "    spp: 1\nreports: [enrgy]\n", "did you mean 'energy'"},
       {"bad job name", "job: a/b\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n", ":1:6: job: must be a name"},
+      {"job name too long for a folder", "job: " + std::string(65, 'j') + "\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n",
+       ":1:6: job: must be a name of letters, digits, '-' and '_', at most 64 of them"},
+      {"empty value", head + "    spp:\n", ":4:8: scenes[0].spp: has no value"},
+      {"report of an unknown scene", head + "    spp: 1\nreports:\n  - {kind: convergence, scenes: [lambert, nope]}\n",
+       ":6:43: reports[0].scenes[1]: no scene 'nope' in this job"},
       {"unknown root key", "job: x\nsceens: []\n", "did you mean 'scenes'"},
       {"zero budget", head + "    time_budget_s: 0\n", "scenes[0].time_budget_s: must lie in (0, 604800]"},
       {"scene file error", "job: x\nscenes:\n  - scene: " + d.write("broken.yaml", "camera: {position: [0, 0, 0], look_at: [0, 0, 0]}\n") + "\n    spp: 1\n", "broken.yaml:1:"},
@@ -266,7 +271,7 @@ TEST(Job, ABadMeshOrImageIsRefusedBeforeAnyWork) {
   d.write("sky.yaml", head + "lights: [{type: environment, radiance: [1, 1, 1], map: sky.exr}]\n"
                              "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: {lambert: [0.5, 0.5, 0.5]}}]\n");
   const std::string root = d.path + "/results";
-  for (const auto& [scene, expect] : {std::pair<std::string, std::string>{"mesh", "/bad.obj: file: a face refers to vertex 7, but the file has 3"},
+  for (const auto& [scene, expect] : {std::pair<std::string, std::string>{"mesh", "/bad.obj:4:7: f: vertex 7 does not exist: the file has 3 vertices"},
                                       {"sky", "/sky.exr: file: pixel (1, 1) channel G is -1"}}) {
     const std::string job = small_job(d, "  - scene: " + scene + ".yaml\n    spp: 1\n");
     for (const std::string& command : {"validate " + job, "--results " + root + " run " + job + " --run-id x"}) {
