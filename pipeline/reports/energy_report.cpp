@@ -42,6 +42,8 @@ struct ChannelEnergy {
   double first_above_1 = -1.0, first_above_dhr = -1.0, first_surface_above_1 = -1.0;
 };
 
+bool is_above_dhr(const ChannelEnergy& e, const Row& r) { return e.dhr >= 0 && r.total > e.dhr * (1.0 + 1e-6); }
+
 ChannelEnergy channel_energy(const Material& m, int c, const TableArtifact& t) {
   const Channel& ch = default_channels()[c];
   const ReferenceWeights w = m.weights_for(ch);
@@ -59,7 +61,7 @@ ChannelEnergy channel_energy(const Material& m, int c, const TableArtifact& t) {
     e.rows.push_back({th, a.total(), a.first_surface, a.diffuse, a.volumetric, table_albedo(*t.table, th), mc.mean,
                       mc.stderr_});
     if (e.first_above_1 < 0 && a.total() > 1.0) e.first_above_1 = th;
-    if (e.first_above_dhr < 0 && e.dhr >= 0 && a.total() > e.dhr * (1.0 + 1e-6)) e.first_above_dhr = th;
+    if (e.first_above_dhr < 0 && is_above_dhr(e, e.rows.back())) e.first_above_dhr = th;
     if (e.first_surface_above_1 < 0 && a.first_surface > 1.0) e.first_surface_above_1 = th;
   }
   return e;
@@ -69,7 +71,35 @@ const Row& at(const ChannelEnergy& e, double theta) {
   return *std::find_if(e.rows.begin(), e.rows.end(), [&](const Row& r) { return r.theta == theta; });
 }
 
-std::string angle_or_never(double t) { return t < 0 ? "never" : format("%g deg", t); }
+// The angles of kAngles where `holds` is true, as runs: "never", "at 0 deg",
+// "from 60 to 75 deg", "from 85 deg" (a run that reaches the last angle), joined
+// by "and". A first angle alone would misdescribe a property that comes and
+// goes (above the DHR at 0 deg, below it from 10 to 80, above again from 85).
+template <class Pred>
+std::string angles_where(const std::vector<Row>& rows, Pred holds) {
+  std::string text;
+  for (size_t i = 0; i < rows.size();) {
+    if (!holds(rows[i])) {
+      ++i;
+      continue;
+    }
+    size_t end = i;
+    while (end + 1 < rows.size() && holds(rows[end + 1])) ++end;
+    text += text.empty() ? "" : " and ";
+    if (end + 1 == rows.size() && end > i) text += format("from %g deg", rows[i].theta);
+    else if (end == i) text += format("at %g deg", rows[i].theta);
+    else text += format("from %g to %g deg", rows[i].theta, rows[end].theta);
+    i = end + 1;
+  }
+  return text.empty() ? "never" : text;
+}
+
+// Where a table's albedo is off the model's by more than this, up to 85 deg
+// (beyond it the model's own albedo diverges), the report warns.
+constexpr double kTableTolerance = 0.05;
+constexpr double kTableCheckedToDeg = 85.0;
+double table_error(const Row& r) { return r.table / r.total - 1.0; }
+bool table_off(const Row& r) { return r.theta <= kTableCheckedToDeg && std::abs(table_error(r)) > kTableTolerance; }
 
 void plot_material(const std::string& path, const std::string& name, const Material& m,
                    const std::vector<ChannelEnergy>& channels) {
@@ -134,7 +164,7 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
     for (const ChannelEnergy& e : channels) {
       nlohmann::ordered_json rows = nlohmann::ordered_json::array();
       for (const Row& r : e.rows) {
-        const bool a1 = r.total > 1.0, ad = e.dhr >= 0 && r.total > e.dhr * (1.0 + 1e-6);
+        const bool a1 = r.total > 1.0, ad = is_above_dhr(e, r);
         rows.push_back({{"theta_i", r.theta}, {"albedo", r.total}, {"first_surface", r.first_surface},
                         {"diffuse", r.diffuse}, {"volumetric", r.volumetric}, {"albedo_table", r.table},
                         {"albedo_sampled", r.sampled}, {"albedo_sampled_stderr", r.sampled_se},
@@ -155,14 +185,22 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
       above_1 += e.first_above_1 >= 0;
       above_dhr += e.first_above_dhr >= 0;
       if (e.first_above_1 >= 0 && e.first_above_1 < 85)
-        s.flags.push_back({"warning", format("%s %s %s: albedo exceeds 1 from theta_i = %g deg (%.3g at 89.9 deg)",
-                                             mt.name.c_str(), m.info().name.c_str(), e.channel.c_str(), e.first_above_1,
+        s.flags.push_back({"warning", format("%s %s %s: albedo exceeds 1 %s (%.3g at 89.9 deg)", mt.name.c_str(),
+                                             m.info().name.c_str(), e.channel.c_str(),
+                                             angles_where(e.rows, [](const Row& r) { return r.total > 1.0; }).c_str(),
                                              a90.total)});
-      // A table that loses or gains energy against the model where it matters.
-      if (std::abs(at(e, 60).table / at(e, 60).total - 1.0) > 0.05)
-        s.flags.push_back({"warning", format("%s %s: the %s table's albedo at 60 deg is %.1f%% off the model's",
-                                             mt.name.c_str(), e.channel.c_str(), e.resolution.c_str(),
-                                             100.0 * (at(e, 60).table / at(e, 60).total - 1.0))});
+      // A table that loses or gains energy against the model at any angle up to 85 deg.
+      const auto worst = std::max_element(e.rows.begin(), e.rows.end(), [](const Row& a, const Row& b) {
+        return (a.theta <= kTableCheckedToDeg ? std::abs(table_error(a)) : 0.0) <
+               (b.theta <= kTableCheckedToDeg ? std::abs(table_error(b)) : 0.0);
+      });
+      if (table_off(*worst))
+        s.flags.push_back({"warning", format("%s %s %s: the %s table's albedo is more than %g%% off the model's %s "
+                                             "(%+.1f%% at %g deg)",
+                                             mt.name.c_str(), m.info().name.c_str(), e.channel.c_str(),
+                                             e.resolution.c_str(), 100.0 * kTableTolerance,
+                                             angles_where(e.rows, table_off).c_str(), 100.0 * table_error(*worst),
+                                             worst->theta)});
     }
     const std::string svg = "albedo_" + mt.name + ".svg";
     plot_material(dir + "/" + svg, mt.name, m, channels);
@@ -170,11 +208,12 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
     sec.title = mt.name + " " + m.info().name;
     const ChannelEnergy& g = channels[1];
     sec.text = format("G: albedo %.4g at 0 deg, %.4g at 85 deg, %.4g at 89.9 deg (x%.3g from 85 deg); the paper's "
-                      "grazing value is %.4g. Albedo above 1 from %s, above the DHR (%.3g) from %s; the first-surface "
-                      "term alone exceeds the paper's limit of 1 from %s.",
+                      "grazing value is %.4g. Albedo above 1 %s, above the DHR (%.3g) %s; the first-surface "
+                      "term alone exceeds the paper's limit of 1 %s.",
                       at(g, 0).total, at(g, 85).total, at(g, 89.9).total, at(g, 89.9).total / at(g, 85).total,
-                      g.paper_grazing, angle_or_never(g.first_above_1).c_str(), g.dhr,
-                      angle_or_never(g.first_above_dhr).c_str(), angle_or_never(g.first_surface_above_1).c_str());
+                      g.paper_grazing, angles_where(g.rows, [](const Row& r) { return r.total > 1.0; }).c_str(), g.dhr,
+                      angles_where(g.rows, [&](const Row& r) { return is_above_dhr(g, r); }).c_str(),
+                      angles_where(g.rows, [](const Row& r) { return r.first_surface > 1.0; }).c_str());
     sec.figures.push_back({svg, "Directional albedo (dimensionless, log scale) against theta_i (deg): the model per "
                                 "channel (lines), the table (points), the alias sampler for G with one standard "
                                 "error, and the G first-surface and volumetric terms; albedo 1, the paper's grazing "

@@ -103,7 +103,7 @@ TEST(Reports, BadReportOptionsAreRefusedWithTheirLine) {
 TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
   const Dir d;
   const std::string job = d.write(
-      "job.yaml", "job: r\nmaterials:\n  - id: \"0901\"\n    resolution: 20x20x40\nscenes:\n" + kFurnace +
+      "job.yaml", "job: r\nmaterials:\n  - id: \"0901\"\n    resolution: {R: 20x20x40, G: 20x20x40, B: 32x32x64}\nscenes:\n" + kFurnace +
                       "    spp: 8\n    max_depth: 2\n    for_each_material: [\"0901\"]\n"
                       "reports:\n  - energy\n  - stability\n"
                       "  - {kind: convergence, max_spp: 32, strategies: [mis, cosine], scenes: [furnace-0901]}\n");
@@ -129,6 +129,24 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
                   5 * row["albedo_sampled_stderr"].get<double>() + 1e-3)
           << ch["channel"] << " " << row["theta_i"];
     }
+  // A channel is warned of exactly when its table is more than 5% off the
+  // model at some angle up to 85 deg, wherever that is (at 32x32x64 this
+  // paint's narrow lobe is lost from 70 deg, not at 60 deg).
+  const json summary = json::parse(std::ifstream(run + "/reports/energy/summary.json"));
+  int warned = 0;
+  for (const json& ch : energy) {
+    double worst = 0.0;
+    for (const json& row : ch["rows"])
+      if (row["theta_i"].get<double>() <= 85)
+        worst = std::max(worst, std::abs(row["albedo_table"].get<double>() / row["albedo"].get<double>() - 1.0));
+    const std::string says = ch["channel"].get<std::string>() + ": the " + ch["resolution"].get<std::string>() +
+                             " table's albedo is more than 5% off";
+    bool flagged = false;
+    for (const json& f : summary["flags"]) flagged |= f["text"].get<std::string>().find(says) != std::string::npos;
+    EXPECT_EQ(flagged, worst > 0.05) << ch["channel"] << " worst " << worst;
+    warned += flagged;
+  }
+  EXPECT_EQ(warned, 3) << "these coarse tables of a narrow lobe are each off somewhere";
   // Against the furnace's analytic answer, relMSE falls as 1/spp.
   for (const auto& row : read_csv(run + "/reports/convergence/fits.csv")) {
     if (row[0] == "scene") continue;
