@@ -262,7 +262,8 @@ class Builder {
 
   // What each report kind reads:
   //   energy, brdf: the tables of the job's materials (else of its scenes');
-  //   stability:    every render, and the tables and alias maps of the scenes' materials;
+  //   stability:    every render, and the tables and alias maps of the scenes' materials at
+  //                 every resolution they render with;
   //   convergence:  the geometry, with alias maps, of its scenes;
   //   sweep:        the tables at every swept resolution, and every render;
   //   catalog:      the renders of the for_each_material scenes.
@@ -296,7 +297,7 @@ class Builder {
     }
     if (spec.kind == "brdf") tables_of(materials, false, none);
     if (spec.kind == "stability") {
-      tables_of(scene_material_files(), true, none);
+      for (const SweepPoint& pt : plan_.points) tables_of(scene_material_files(), true, pt);  // every resolution rendered
       for (const auto& [sp, id] : merges_) r.deps.push_back(id);
     }
     if (spec.kind == "sweep") {

@@ -96,9 +96,11 @@ ReportFile tile_spp_picture(const RenderInput& r, const std::string& dir, size_t
 ReportSection energy_balance_section(const ReportContext& ctx, const std::string& dir, std::vector<ReportFlag>& flags) {
   ReportSection sec;
   sec.title = "Energy balance of the renders";
-  sec.text = "At each bounce of every path: the throughput luminance arriving at the surfaces, and what their sampled "
-             "continuations send on (arriving x f cos / pdf, before Russian roulette). Their ratio is the mean "
-             "directional albedo the paths met at that bounce; above 1, the materials gained energy there.";
+  sec.text = "At each bounce of every path: the luminance of the path throughput arriving at the surfaces, and what "
+             "their sampled continuations send on (arriving x f cos / pdf, before Russian roulette). Throughput is "
+             "dimensionless (each path reaches its first surface with 1), so at bounce 1 the arriving sum is the count "
+             "of vertices. Their ratio is the mean directional albedo the paths met at that bounce; above 1, the "
+             "materials gained energy there.";
   std::string csv = "render,bounce,vertices,arriving,sent,ratio\n";
   Plot p;
   p.title = "Energy sent on / arriving, per bounce";
@@ -123,8 +125,9 @@ ReportSection energy_balance_section(const ReportContext& ctx, const std::string
   }
   write_table(dir, "energy_balance", csv);
   sec.tables.push_back({"energy_balance.csv", "Per render and bounce (the last bounce, marked +, counts every later "
-                                              "one): path vertices, luminance arriving and sent on (W/(sr m^2) "
-                                              "summed over samples), and their ratio.", 24});
+                                              "one): path vertices, the luminance of the path throughput arriving "
+                                              "and sent on (dimensionless, summed over the vertices), and their "
+                                              "ratio.", 24});
   if (!p.series.empty()) {
     write_svg_plot(dir + "/energy_balance.svg", p);
     sec.figures.push_back({"energy_balance.svg", "Ratio of the energy sent on to the energy arriving (dimensionless) "

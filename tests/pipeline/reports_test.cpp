@@ -315,7 +315,7 @@ TEST(Reports, SweepRecommendsAResolutionThatMeetsItsTarget) {
   const Dir d;
   const std::string job = d.write("job.yaml", "job: s\nscenes:\n" + kFurnace + "    spp: 4\n    max_depth: 1\n"
                                               "sweep: {resolution: [10x10x20, 20x20x40, 40x40x80]}\n"
-                                              "reports: [{kind: sweep, albedo_error: 0.02}]\n");
+                                              "reports: [{kind: sweep, albedo_error: 0.02}, stability]\n");
   const auto r = run_nefbm("--results " + d.path + "/out run " + job + " --run-id a");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string dir = d.path + "/out/s/a/reports/sweep";
@@ -332,6 +332,13 @@ TEST(Reports, SweepRecommendsAResolutionThatMeetsItsTarget) {
   }
   const auto renders = read_csv(dir + "/renders.csv");
   EXPECT_EQ(renders.size(), 3u);  // two resolutions against the finest
+  // The stability report describes the tables of every resolution rendered
+  // (and no other: the job's own 40x40x80 default is one of them here).
+  std::multiset<std::string> described;
+  for (const auto& row : read_csv(d.path + "/out/s/a/reports/stability/materials.csv"))
+    if (row[0] != "material") described.insert(row[2]);
+  EXPECT_EQ(described, (std::multiset<std::string>{"10x10x20", "10x10x20", "10x10x20", "20x20x40", "20x20x40",
+                                                   "20x20x40", "40x40x80", "40x40x80", "40x40x80"}));
 }
 
 }  // namespace nefbm
