@@ -100,7 +100,9 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
   if (!std::filesystem::exists(p, ec))
     file.fail("no such scene file: " + p.string() + (ec ? " (" + ec.message() + ")" : ""));
   if (!std::filesystem::is_regular_file(p, ec)) file.fail("not a regular file: " + p.string());
-  s.file = p.string();
+  // Absolute and without `..`, so that a run from any folder and a merge
+  // (which reads the job by its absolute path) name the scene alike.
+  s.file = std::filesystem::absolute(p, ec).lexically_normal().string();
   if (const auto n = f.find("name")) {
     s.name = n->text();
     if (!is_folder_name(s.name)) n->fail("must be " + kFolderNameRule + " (it names the scene's output folder)");

@@ -212,14 +212,19 @@ class Runner {
     rec.outputs = {alias ? t.alias_path : t.table_path};
   }
 
-  void bvh(const Artifact& a, ArtifactRecord& rec) {
-    const SceneJob& sj = job_.scenes[a.scene_index];
-    const SweepPoint& pt = plan_.points[a.point_index];
+  // How the scene of a (a geometry or merge artifact) is assembled.
+  AssemblyOptions assembly_options(const Artifact& a) const {
     AssemblyOptions ao;
     ao.catalog_dir = o_.catalog_dir;
     ao.cache_dir = cache_dir_;
     ao.alias_maps = a.alias;
-    ao.resolution_of = [&](const std::string& id) { return resolution_for(job_, pt, id); };
+    ao.resolution_of = [this, &pt = plan_.points[a.point_index]](const std::string& id) { return resolution_for(job_, pt, id); };
+    return ao;
+  }
+
+  void bvh(const Artifact& a, ArtifactRecord& rec) {
+    const SceneJob& sj = job_.scenes[a.scene_index];
+    const AssemblyOptions ao = assembly_options(a);
     auto scene = std::make_shared<AssembledScene>(assemble_scene(sj.spec, ao));
     std::lock_guard<std::mutex> lock(mutex_);
     scenes_[a.id] = std::move(scene);
@@ -310,7 +315,9 @@ class Runner {
     const std::string spp = sj.target_rel_error > 0.0 ? "adaptive, at most " + std::to_string(sj.max_spp) : std::to_string(s.spp);
     const size_t saturated =
         write_render_outputs(out, preview, film,
-                             {{"nefbm.job", job_.job}, {"nefbm.scene", sj.file}, {"nefbm.spp", spp},
+                             {{"nefbm.job", job_.job}, {"nefbm.scene", sj.file},
+                              {"nefbm.materials", materials_header(material_labels(sj.spec, assembly_options(a)))},
+                              {"nefbm.spp", spp},
                               {"nefbm.seed", std::to_string(s.seed)}, {"nefbm.sampling", strategy_name(s.strategy)},
                               {"nefbm.max_depth", std::to_string(s.max_depth)},
                               {"nefbm.samples", std::to_string(total.samples)},

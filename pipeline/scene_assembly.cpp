@@ -54,7 +54,40 @@ std::string format_rgb(const Rgb& c) {
   return buf;
 }
 
+// The file a tabulated object's material is read from.
+std::string material_path(const MaterialRef& ref, const AssemblyOptions& o) {
+  if (ref.catalog_id.empty()) return ref.file;
+  return shared_catalog(o.catalog_dir).find(ref.catalog_id, ref.where, ref.field).path;
+}
+
+std::string material_label(const Material& m, const ChannelResolutions& res) {
+  std::string label = m.id() + " " + m.info().name + " at ";
+  if (res[0] == res[1] && res[1] == res[2]) return label + res[0].str();
+  return label + "R " + res[0].str() + ", G " + res[1].str() + ", B " + res[2].str();
+}
+
 }  // namespace
+
+std::vector<std::string> material_labels(const SceneSpec& spec, const AssemblyOptions& o) {
+  std::vector<std::string> labels;
+  for (const ObjectSpec& obj : spec.objects) {
+    if (obj.material.lambert) {
+      labels.push_back(format_rgb(*obj.material.lambert));
+      continue;
+    }
+    const Material m = load_material_file(material_path(obj.material, o)).material;
+    labels.push_back(material_label(m, o.resolution_of(m.id())));
+  }
+  return labels;
+}
+
+std::string materials_header(const std::vector<std::string>& labels) {
+  std::string out;
+  std::set<std::string> seen;
+  for (const std::string& l : labels)
+    if (seen.insert(l).second) out += (out.empty() ? "" : "; ") + l;
+  return out;
+}
 
 void check_scene_files(const SceneSpec& spec, std::set<std::string>& checked_files) {
   // Keyed by role and file: one EXR may be a texture (any finite value) and
@@ -87,14 +120,11 @@ AssembledScene assemble_scene(const SceneSpec& spec, const AssemblyOptions& o) {
       materials.push_back(m);
       out.material_names.push_back(key);
     } else {
-      std::string path = ref.file;
-      if (!ref.catalog_id.empty()) {
-        path = shared_catalog(o.catalog_dir).find(ref.catalog_id, ref.where, ref.field).path;
-      }
+      const std::string path = material_path(ref, o);
       auto& m = built[path];
       const LoadedMaterial lm = load_material_file(path);
+      const ChannelResolutions res = o.resolution_of(lm.material.id());
       if (!m) {
-        const ChannelResolutions res = o.resolution_of(lm.material.id());
         std::array<TabulatedMaterial::Channel, 3> ch;
         for (int c = 0; c < 3; ++c) {
           const TableArtifact a = cache.get(lm.material, default_channels()[c], res[c], alias);
@@ -105,7 +135,7 @@ AssembledScene assemble_scene(const SceneSpec& spec, const AssemblyOptions& o) {
         m = std::make_shared<const TabulatedMaterial>(std::move(ch));
       }
       materials.push_back(m);
-      out.material_names.push_back(lm.material.id() + " " + lm.material.info().name);
+      out.material_names.push_back(material_label(lm.material, res));
     }
     std::shared_ptr<const Image> tex;
     if (obj.texture) {

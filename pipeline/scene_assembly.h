@@ -28,10 +28,17 @@ struct AssemblyOptions {
 struct AssembledScene {
   SceneSpec spec;
   std::unique_ptr<RenderScene> scene;
-  std::vector<std::string> material_names;  // per object: "0221 Red Dirt", "lambert [..]"
+  std::vector<std::string> material_names;  // per object, as material_labels() gives them
   double table_seconds = 0.0;               // building tables and alias maps
   int tables_built = 0, tables_cached = 0;
 };
+
+// How an image's metadata names each object's material and its tables:
+// "0221 Red Dirt at 40x40x80" ("at R 20x20x40, G 20x20x40, B 32x32x64" when
+// the channels differ), "lambert [0.5, 0.5, 0.5]". Reads each material file.
+std::vector<std::string> material_labels(const SceneSpec& spec, const AssemblyOptions& o);
+// The labels once each, in order, joined by "; ": the nefbm.materials header.
+std::string materials_header(const std::vector<std::string>& labels);
 
 // Reads every file the scene names besides its YAML (textures, the
 // environment map, OBJ meshes) and checks it as assemble_scene will: an

@@ -80,8 +80,7 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   const auto t_done = std::chrono::steady_clock::now();
   const double render_s = std::chrono::duration<double>(t_done - t_ready).count();
   const double seconds = std::chrono::duration<double>(t_done - t0).count();
-  std::string materials;
-  for (const std::string& m : a.material_names) materials += (materials.empty() ? "" : "; ") + m;
+  const std::string materials = materials_header(a.material_names);
   const size_t saturated = write_render_outputs(
       o.out, std::filesystem::path(o.out).replace_extension(".png").string(), film,
       {{"nefbm.scene", a.spec.file}, {"nefbm.materials", materials}, {"nefbm.spp", std::to_string(o.spp)},

@@ -319,7 +319,10 @@ TEST(Job, ShardsMergeToTheUnshardedImage) {
   JobDir d;
   const std::string job = small_job(d);
   const std::string whole = d.path + "/whole", shards = d.path + "/shards";
-  ASSERT_EQ(run_nefbm("--results " + whole + " run " + job + " --run-id w").status, 0);
+  // The whole run names its job by a path with `..` in it; the merge reads it
+  // by the absolute path the run stored.
+  std::filesystem::create_directories(d.path + "/sub");
+  ASSERT_EQ(run_nefbm("--results " + whole + " run " + d.path + "/sub/../job.yaml --run-id w").status, 0);
   for (int i = 0; i < 3; ++i) {
     const auto r = run_nefbm("--results " + shards + " run " + job + " --run-id s --shard " + std::to_string(i) + "/3");
     ASSERT_EQ(r.status, 0) << r.err;
@@ -327,10 +330,17 @@ TEST(Job, ShardsMergeToTheUnshardedImage) {
   EXPECT_FALSE(std::filesystem::exists(shards + "/small/s/furnace/image.exr"));  // shards do not merge
   const auto m = run_nefbm("merge " + shards + "/small/s");
   ASSERT_EQ(m.status, 0) << m.err;
-  for (const char* scene : {"furnace", "lambert"})
-    EXPECT_EQ(read_exr_rgb(whole + "/small/w/" + std::string(scene) + "/image.exr").rgb,
-              read_exr_rgb(shards + "/small/s/" + std::string(scene) + "/image.exr").rgb)
-        << scene;
+  for (const char* scene : {"furnace", "lambert"}) {
+    const std::string w = whole + "/small/w/" + std::string(scene) + "/image.exr",
+                      s = shards + "/small/s/" + std::string(scene) + "/image.exr";
+    EXPECT_EQ(read_exr_rgb(w).rgb, read_exr_rgb(s).rgb) << scene;
+    // Headers too: the file is the same byte for byte.
+    EXPECT_EQ(test::slurp(w), test::slurp(s)) << scene << ": " << read_exr_attribute(w, "nefbm.scene") << " vs "
+                                              << read_exr_attribute(s, "nefbm.scene");
+  }
+  // The image names its materials with their tables.
+  EXPECT_EQ(read_exr_attribute(whole + "/small/w/furnace/image.exr", "nefbm.materials"), "0221 Red Dirt at 12x12x24");
+  EXPECT_EQ(read_exr_attribute(whole + "/small/w/lambert/image.exr", "nefbm.materials"), "lambert [0.5, 0.5, 0.5]");
   EXPECT_EQ(run_nefbm("run " + job + " --shard 3/3").status, 2);
   // Merging before every shard ran fails and says so.
   const std::string part = d.path + "/part";

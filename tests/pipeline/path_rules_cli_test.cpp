@@ -143,7 +143,7 @@ TEST(PathRulesCli, SpecPathsStayWithinTheSpecsRepository) {
                                     "objects:\n  - {type: mesh, file: ../../../outside/m.obj, material: {lambert: [1, 1, 1]}}\n");
   const std::string mesh_job = d.write("repo/jobs/mesh.yaml", "job: mesh\nscenes:\n  - scene: ../configs/scenes/mesh.yaml\n    spp: 1\n");
   expect_refused("validate " + mesh_job,
-                 {repo + "/jobs/../configs/scenes/mesh.yaml:4:24: objects[0].file: ", "outside the spec's repository"});
+                 {repo + "/configs/scenes/mesh.yaml:4:24: objects[0].file: ", "outside the spec's repository"});
   expect_refused("--results " + d.results + " render " + scene + " --spp 1 --out " + d.results + "/m.exr",
                  {scene + ":4:", "objects[0].file: "});
   // A scene whose name cannot be a folder.
