@@ -64,7 +64,7 @@ size_t write_render_outputs(const std::string& exr_path, const std::string& png_
 }
 
 void write_render_stats(const std::string& json_path, const Film& film, const RenderCounters& total,
-                        size_t saturated_values, const std::vector<std::pair<std::string, std::string>>& metadata) {
+                        size_t saturated_values, const nlohmann::ordered_json& fields) {
   struct Worst {
     int x, y;
     double share;  // of the pixel's luminance carried by its largest sample
@@ -76,8 +76,7 @@ void write_render_stats(const std::string& json_path, const Film& film, const Re
       if (p.firefly()) fireflies.push_back({x, y, p.max_luminance / (luminance(p.mean) * p.count)});
     }
   std::stable_sort(fireflies.begin(), fireflies.end(), [](const Worst& a, const Worst& b) { return a.share > b.share; });
-  nlohmann::ordered_json j;
-  for (const auto& [k, v] : metadata) j[k] = v;
+  nlohmann::ordered_json j = fields;
   j["width"] = film.width();
   j["height"] = film.height();
   j["samples"] = total.samples;

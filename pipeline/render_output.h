@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "render/film.h"
 #include "render/integrator.h"
 
@@ -23,8 +25,9 @@ size_t write_render_outputs(const std::string& exr_path, const std::string& png_
 // counters (samples, rays, non-finite samples rejected, image values saturated
 // (write_render_outputs' count), samples clamped, the
 // largest sample), firefly pixels (PixelStats::firefly) with the worst few,
-// and the energy balance per bounce. Atomic.
+// and the energy balance per bounce, after the caller's `fields` (an object:
+// scene, spp, ...). Atomic.
 void write_render_stats(const std::string& json_path, const Film& film, const RenderCounters& total,
-                        size_t saturated_values, const std::vector<std::pair<std::string, std::string>>& metadata);
+                        size_t saturated_values, const nlohmann::ordered_json& fields);
 
 }  // namespace nefbm

@@ -322,8 +322,13 @@ class Runner {
                               {"nefbm.max_depth", std::to_string(s.max_depth)},
                               {"nefbm.samples", std::to_string(total.samples)},
                               {"nefbm.nonfinite_rejected", std::to_string(total.nonfinite)}});
+    // spp: a number, or null for an error-targeted render (each tile its own, up to max_spp).
+    nlohmann::ordered_json fields = {{"scene", sj.name}, {"point", a.point}};
+    fields["spp"] = sj.target_rel_error > 0.0 ? nlohmann::ordered_json() : nlohmann::ordered_json(s.spp);
+    if (sj.target_rel_error > 0.0) fields["target_rel_error"] = sj.target_rel_error, fields["max_spp"] = sj.max_spp;
+    fields["sampling"] = strategy_name(s.strategy);
     write_render_stats(std::filesystem::path(out).replace_filename("render.json").string(), film, total, saturated,
-                       {{"scene", sj.name}, {"point", a.point}, {"spp", spp}, {"sampling", strategy_name(s.strategy)}});
+                       fields);
     rec.outputs = {out, preview, std::filesystem::path(out).replace_filename("render.json").string()};
     rec.status = ArtifactStatus::done;
   }

@@ -28,7 +28,7 @@ double relative_mse(const std::vector<float>& x, const std::vector<float>& ref) 
   return x.empty() ? 0.0 : sum / x.size();
 }
 
-double log_log_slope(const std::vector<double>& x, const std::vector<double>& y) {
+std::optional<double> log_log_slope(const std::vector<double>& x, const std::vector<double>& y) {
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (size_t i = 0; i < x.size(); ++i) {
     if (!(x[i] > 0.0) || !(y[i] > 0.0)) continue;
@@ -36,7 +36,8 @@ double log_log_slope(const std::vector<double>& x, const std::vector<double>& y)
     n += 1, sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
   }
   const double den = n * sxx - sx * sx;
-  return n >= 2 && den > 0.0 ? (n * sxy - sx * sy) / den : 0.0;
+  if (!(n >= 2 && den > 0.0)) return std::nullopt;
+  return (n * sxy - sx * sy) / den;
 }
 
 namespace {
@@ -185,11 +186,15 @@ struct Level {
 struct Curve {
   Strategy strategy;
   std::vector<Level> levels;
-  double slope_spp = 0.0, slope_time = 0.0;
+  std::optional<double> slope_spp, slope_time;  // none from a single level
 };
 
+// A slope as a CSV cell (empty when there is none) and as a label.
+std::string slope_cell(const std::optional<double>& s) { return s ? format("%.4f", *s) : ""; }
+std::string slope_label(const std::optional<double>& s) { return s ? format("slope %.2f", *s) : "no slope: one level"; }
+
 Curve measure(const ReportContext& ctx, const SceneInput& in, Strategy st, const ImageReference& ref) {
-  Curve c{st, {}, 0, 0};
+  Curve c{st, {}, std::nullopt, std::nullopt};
   const int w = in.scene->spec.image.width, h = in.scene->spec.image.height;
   std::vector<PixelStats> px(static_cast<size_t>(w) * h);
   RenderSettings s;
@@ -228,8 +233,8 @@ std::optional<std::pair<double, bool>> time_to(const Curve& c, double target) {
     return std::make_pair(std::exp(std::log(a.seconds) + f * (std::log(b.seconds) - std::log(a.seconds))), false);
   }
   const Level& last = c.levels.back();
-  if (!(c.slope_time < -0.1) || !(last.relmse > 0.0) || !(last.seconds > 0.0)) return std::nullopt;
-  return std::make_pair(last.seconds * std::pow(target / last.relmse, 1.0 / c.slope_time), true);
+  if (!c.slope_time || !(*c.slope_time < -0.1) || !(last.relmse > 0.0) || !(last.seconds > 0.0)) return std::nullopt;
+  return std::make_pair(last.seconds * std::pow(target / last.relmse, 1.0 / *c.slope_time), true);
 }
 
 // relMSE at `seconds`, interpolated in log-log (clamped to the curve's ends).
@@ -244,9 +249,11 @@ double relmse_at(const Curve& c, double seconds) {
   return c.levels.back().relmse;
 }
 
-std::string time_text(const std::optional<std::pair<double, bool>>& t) {
-  if (!t) return "not reached";
-  return format("%.3g s%s", t->first, t->second ? " (extrapolated)" : "");
+// Two CSV cells: the seconds (empty when never reached) and whether they are
+// extrapolated past the last level (1) or measured (0; empty with no time).
+std::string time_cells(const std::optional<std::pair<double, bool>>& t) {
+  if (!t) return ",";
+  return format("%.3g,%d", t->first, t->second ? 1 : 0);
 }
 
 }  // namespace
@@ -256,7 +263,8 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
   s.kind = "convergence";
   s.title = "Error against run time";
   std::string csv = "scene,strategy,spp,seconds,relmse,rmse\n";
-  std::string fits = "scene,strategy,slope_relmse_vs_spp,slope_relmse_vs_seconds,seconds_to_1e-2,seconds_to_1e-3,"
+  std::string fits = "scene,strategy,slope_relmse_vs_spp,slope_relmse_vs_seconds,seconds_to_1e-2,"
+                     "seconds_to_1e-2_extrapolated,seconds_to_1e-3,seconds_to_1e-3_extrapolated,"
                      "relmse_at_equal_time,equal_time_s\n";
   for (size_t si = 0; si < ctx.scenes.size(); ++si) {
     const SceneInput& in = ctx.scenes[si];
@@ -286,8 +294,8 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
     const Curve* best = nullptr;
     for (const Curve& c : curves) {
       const char* name = strategy_name(c.strategy);
-      Series a{format("%s (slope %.2f)", name, c.slope_spp), {}, {}, Marks::line_points, Dash::solid, -1, {}, {}};
-      Series b{format("%s (slope %.2f)", name, c.slope_time), {}, {}, Marks::line_points, Dash::solid, -1, {}, {}};
+      Series a{format("%s (%s)", name, slope_label(c.slope_spp).c_str()), {}, {}, Marks::line_points, Dash::solid, -1, {}, {}};
+      Series b{format("%s (%s)", name, slope_label(c.slope_time).c_str()), {}, {}, Marks::line_points, Dash::solid, -1, {}, {}};
       for (const Level& l : c.levels) {
         csv += format("%s,%s,%d,%.6g,%.6g,%.6g\n", sj.name.c_str(), name, l.spp, l.seconds, l.relmse, l.rmse);
         a.x.push_back(l.spp), a.y.push_back(l.relmse);
@@ -296,18 +304,19 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
       by_spp.series.push_back(std::move(a));
       by_time.series.push_back(std::move(b));
       const double at_equal = relmse_at(c, equal_t);
-      fits += format("%s,%s,%.4f,%.4f,%s,%s,%.6g,%.6g\n", sj.name.c_str(), name, c.slope_spp, c.slope_time,
-                     time_text(time_to(c, 1e-2)).c_str(), time_text(time_to(c, 1e-3)).c_str(), at_equal, equal_t);
+      fits += format("%s,%s,%s,%s,%s,%s,%.6g,%.6g\n", sj.name.c_str(), name, slope_cell(c.slope_spp).c_str(),
+                     slope_cell(c.slope_time).c_str(), time_cells(time_to(c, 1e-2)).c_str(),
+                     time_cells(time_to(c, 1e-3)).c_str(), at_equal, equal_t);
       text += format(" %s relMSE %.3g;", name, at_equal);
       if (!best || at_equal < relmse_at(*best, equal_t)) best = &c;
       if (ref.noise_relmse > 0 && c.levels.back().relmse < 4 * ref.noise_relmse)
         s.flags.push_back({"warning", format("%s %s: at %d spp the error (%.3g) is near the reference's own noise "
                                              "(%.3g); raise reference_spp", sj.name.c_str(), name, c.levels.back().spp,
                                              c.levels.back().relmse, ref.noise_relmse)});
-      if (c.slope_spp > -0.5)
+      if (c.slope_spp && *c.slope_spp > -0.5)
         s.flags.push_back({"warning", format("%s %s: relMSE falls as spp^%.2f, slower than the expected spp^-1 "
                                              "(bias, or a reference that does not match)", sj.name.c_str(), name,
-                                             c.slope_spp)});
+                                             *c.slope_spp)});
     }
     const Level& first = curves.front().levels.front();
     by_spp.references.push_back(ReferenceLine::through(first.spp, first.relmse, -1.0, "slope -1"));
@@ -329,7 +338,9 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
   tables.title = "Tables";
   tables.text = "relMSE is the mean over pixels and channels of (x - ref)^2 / (ref^2 + 0.01); RMSE in W/(sr m^2).";
   tables.tables.push_back({"fits.csv", "Per scene and strategy: fitted log-log slopes of relMSE against spp and "
-                                       "seconds, the time to reach relMSE 1e-2 and 1e-3, and relMSE at equal time.", 40});
+                                       "seconds (empty from a single level), the seconds to reach relMSE 1e-2 and "
+                                       "1e-3 (empty: not reached; _extrapolated 1: along the fitted slope past the "
+                                       "last level), and relMSE at equal time (s).", 40});
   tables.tables.push_back({"convergence.csv", "Every level: spp, cumulative seconds, relMSE and RMSE.", 20});
   s.sections.insert(s.sections.begin(), std::move(tables));
   return s;

@@ -11,6 +11,7 @@
 // seconds with fitted slopes, the time to reach relMSE 1e-2 and 1e-3, and an
 // equal-time comparison of the strategies.
 
+#include <optional>
 #include <string>
 
 #include "reports/report.h"
@@ -24,7 +25,8 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
 // of (x - r)^2 / (r^2 + 0.01).
 double relative_mse(const std::vector<float>& x, const std::vector<float>& ref);
 
-// Least-squares slope of log y against log x (points with x, y > 0).
-double log_log_slope(const std::vector<double>& x, const std::vector<double>& y);
+// Least-squares slope of log y against log x (points with x, y > 0);
+// nullopt with fewer than two distinct such x.
+std::optional<double> log_log_slope(const std::vector<double>& x, const std::vector<double>& y);
 
 }  // namespace nefbm

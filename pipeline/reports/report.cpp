@@ -46,7 +46,10 @@ std::vector<std::string> csv_cells(const std::string& line) {
   return cells;
 }
 
+// A number as a number, an empty cell (a value that does not exist) as null,
+// anything else as text.
 nlohmann::ordered_json cell_value(const std::string& text) {
+  if (text.empty()) return nullptr;
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(v)) return v;

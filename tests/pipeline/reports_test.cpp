@@ -159,6 +159,15 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
   ASSERT_EQ(fits.size(), 2u);
   EXPECT_TRUE(fits[0]["slope_relmse_vs_spp"].is_number());
   EXPECT_EQ(fits[1]["strategy"], "cosine");
+  // Every figure a number, or null where it does not exist (a target never
+  // reached): no "0.227 s (extrapolated)" or "not reached" text.
+  for (const json& row : fits)
+    for (const auto& [key, value] : row.items())
+      if (key != "scene" && key != "strategy") {
+        EXPECT_TRUE(value.is_number() || value.is_null()) << key << " " << value;
+      }
+  const json stats = json::parse(std::ifstream(run + "/furnace-0901/render.json"));
+  EXPECT_EQ(stats["spp"], 8);
   // The furnace's energy balance is its mean albedo: below 1 for this paint.
   const auto balance = read_csv(run + "/reports/stability/energy_balance.csv");
   ASSERT_GE(balance.size(), 2u);
