@@ -7,6 +7,8 @@
 #include <thread>
 
 #include "render/film.h"
+#include "sampling/table_sampler.h"
+#include "tables/brdf_table.h"
 #include "util/error.h"
 
 namespace nefbm {
@@ -39,8 +41,7 @@ ResourceCaps ResourceCaps::from_environment() {
 }
 
 double table_bytes(const Resolution& r, bool with_alias) {
-  // Values (8 B a cell) and, for the alias maps, bin (16 B), PMF and density (8 B each).
-  return static_cast<double>(r.cells()) * (8.0 + (with_alias ? 32.0 : 0.0));
+  return static_cast<double>(BrdfTable::bytes_for(r) + (with_alias ? TableSampler::bytes_for(r) : 0));
 }
 
 double film_bytes(int width, int height) {

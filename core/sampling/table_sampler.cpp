@@ -76,12 +76,6 @@ int TableSampler::empty_rows() const {
   return static_cast<int>(std::count_if(rows_.begin(), rows_.end(), [](const AliasMap& a) { return a.empty(); }));
 }
 
-size_t TableSampler::bytes() const {
-  size_t b = (sin2_edges_.size() + proj_area_.size()) * sizeof(double);
-  for (const AliasMap& a : rows_) b += a.bytes();
-  return b;
-}
-
 TableSampler::Orientation TableSampler::orientation(const Vec3& wr) {
   Orientation o;
   o.wr = wr;

@@ -145,7 +145,12 @@ class TableSampler {
     return mix.w0 * row_residual_albedo(mix.i0) + mix.w1 * row_residual_albedo(mix.i1);
   }
 
-  size_t bytes() const;
+  size_t bytes() const { return bytes_for(table_->resolution()); }
+  // What the sampler of a table of resolution r holds: its alias maps (a
+  // word and a PMF entry a cell) and the theta_i cell edges and areas.
+  static size_t bytes_for(const Resolution& r) {
+    return r.cells() * (sizeof(uint64_t) + sizeof(double)) + (2 * static_cast<size_t>(r.n) + 1) * sizeof(double);
+  }
 
  private:
   struct AliasPick {

@@ -66,7 +66,9 @@ class BrdfTable {
   static PairAngles angles(const Vec3& wr, const Vec3& wi);
   static TableCoords coords(const Vec3& wr, const Vec3& wi, const Resolution& res) { return coords(angles(wr, wi), res); }
 
-  size_t bytes() const { return (values_.size() + rho_d_.size()) * sizeof(double); }
+  size_t bytes() const { return bytes_for(resolution()); }
+  // What a table of resolution r holds: its M N R values and M row minima.
+  static size_t bytes_for(const Resolution& r) { return (r.cells() + static_cast<size_t>(r.m)) * sizeof(double); }
 
   size_t index(int i, int j, int k) const {
     return (static_cast<size_t>(i) * res_.n + j) * res_.r + k;

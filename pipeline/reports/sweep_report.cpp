@@ -10,6 +10,7 @@
 #include "io/atomic_file.h"
 #include "reports/convergence_report.h"
 #include "reports/svg_plot.h"
+#include "sampling/table_sampler.h"
 #include "tables/table_error.h"
 
 namespace nefbm {
@@ -22,14 +23,14 @@ struct Point {
   Resolution res;
   double build_s, l2, max_rel, albedo_max;
   double albedo_at[3];  // at 0, 60, 85 deg
-  size_t bytes;
+  size_t table_bytes, alias_bytes;  // the table, and its alias maps (as tabulate counts them)
 };
 
 const double kAt[3] = {0.0, 60.0, 85.0};
 
 Point measure(const Material& m, const Channel& ch, const BrdfTable& t) {
   const ReferenceWeights w = m.weights_for(ch);
-  Point p{t.resolution(), 0, 0, 0, 0, {0, 0, 0}, t.bytes()};
+  Point p{t.resolution(), 0, 0, 0, 0, {0, 0, 0}, t.bytes(), TableSampler::bytes_for(t.resolution())};
   // Rebuilt here, uncached: build_s is a measurement, not the cache's 0.
   const auto t0 = std::chrono::steady_clock::now();
   (void)build_tables(m, {w}, t.resolution());
@@ -54,8 +55,8 @@ ReportSummary write_sweep_report(const ReportContext& ctx, const std::string& di
   // Materials by id, each with its swept tables in resolution order.
   std::map<std::string, std::vector<const MaterialTables*>> by_material;
   for (const MaterialTables& mt : ctx.materials) by_material[mt.name].push_back(&mt);
-  std::string csv = "material,channel,resolution,cells,build_s,bytes,l2_rel,max_rel,albedo_err_0,albedo_err_60,"
-                    "albedo_err_85,albedo_err_max\n";
+  std::string csv = "material,channel,resolution,cells,build_s,bytes,table_bytes,l2_rel,max_rel,albedo_err_0,"
+                    "albedo_err_60,albedo_err_85,albedo_err_max\n";
   nlohmann::ordered_json rec = nlohmann::ordered_json::object();
   for (auto& [id, list] : by_material) {
     std::sort(list.begin(), list.end(), [](const MaterialTables* a, const MaterialTables* b) {
@@ -80,8 +81,9 @@ ReportSummary write_sweep_report(const ReportContext& ctx, const std::string& di
         const BrdfTable& t = *mt->channels[c].table;
         Point pt = measure(m, ch, t);
         pt.albedo_max = max_albedo_error(m, m.weights_for(ch), t, spec.max_theta_deg);
-        csv += format("%s,%s,%s,%.0f,%.4f,%zu,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g\n", id.c_str(), ch.name.c_str(),
-                      pt.res.str().c_str(), cells(pt.res), pt.build_s, pt.bytes, pt.l2, pt.max_rel, pt.albedo_at[0],
+        csv += format("%s,%s,%s,%.0f,%.4f,%zu,%zu,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g\n", id.c_str(), ch.name.c_str(),
+                      pt.res.str().c_str(), cells(pt.res), pt.build_s, pt.table_bytes + pt.alias_bytes, pt.table_bytes,
+                      pt.l2, pt.max_rel, pt.albedo_at[0],
                       pt.albedo_at[1], pt.albedo_at[2], pt.albedo_max);
         err.x.push_back(cells(pt.res)), err.y.push_back(pt.albedo_max);
         l2.x.push_back(cells(pt.res)), l2.y.push_back(pt.l2);
@@ -154,7 +156,9 @@ ReportSummary write_sweep_report(const ReportContext& ctx, const std::string& di
   tables.text = format("Target: albedo error under %g at every theta_i up to %g deg. A job can take these choices "
                        "with resolution: auto (the default target).", spec.albedo_error, spec.max_theta_deg);
   tables.tables.push_back({"sweep.csv", "Per material, channel and resolution: build seconds (rebuilt, uncached), "
-                                        "table bytes, lookup error (relative L2 and max), albedo error at 0, 60 and "
+                                        "bytes of the table with its alias maps (as tabulate and sweep-resolution "
+                                        "give them) and of the table alone, lookup error (relative L2 and max), "
+                                        "albedo error at 0, 60 and "
                                         "85 deg and the largest up to the target angle.", 40});
   tables.data.push_back({"recommended.json", "The recommended resolution per material and channel (null: none met "
                                              "the target)."});

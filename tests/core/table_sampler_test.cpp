@@ -191,6 +191,20 @@ TEST(TableSampler, EmptyRowsAreFlaggedAndSkipped) {
   EXPECT_NEAR(d.pdf, cosine_pdf(d.wi), 1e-15);
 }
 
+// bytes_for(resolution), which the sweep report and the memory caps use
+// without building, is what a built table and sampler hold.
+TEST(TableSampler, BytesForAResolutionAreWhatABuiltOneHolds) {
+  const Material m = test::one_reference(FirstSurface::cauchy(0.1, 0.1));
+  for (const Resolution res : {Resolution{4, 6, 10}, Resolution{7, 5, 3}}) {
+    const BrdfTable t = test::tabulate(m, res);
+    const TableSampler s(t);
+    size_t rows = 0;
+    for (const AliasMap& a : s.rows()) rows += a.bytes();
+    EXPECT_EQ(s.bytes(), rows + (2 * static_cast<size_t>(res.n) + 1) * sizeof(double)) << res.str();
+    EXPECT_EQ(t.bytes(), (t.values().size() + t.rho_d().size()) * sizeof(double)) << res.str();
+  }
+}
+
 TEST(TableSampler, StiffCasesKeepTheirMass) {
   // s = 0.005 at 10 x 10 x 20, tau = 0 and a 4-decade table peak: finite,
   // every row keeps residual mass, and the sampled albedo matches the table's.

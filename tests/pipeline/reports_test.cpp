@@ -331,12 +331,22 @@ TEST(Reports, SweepRecommendsAResolutionThatMeetsItsTarget) {
   const json rec = json::parse(std::ifstream(dir + "/recommended.json"));
   ASSERT_TRUE(rec.contains("0221"));
   const auto rows = read_csv(dir + "/sweep.csv");
+  const auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin());
+  };
+  // bytes as tabulate gives them: the table with its alias maps.
+  for (const auto& row : rows)
+    if (row[0] != "material") {
+      const Resolution res = *parse_resolution(row[2], 1024);
+      EXPECT_EQ(std::stoul(row[column("table_bytes")]), BrdfTable::bytes_for(res)) << row[2];
+      EXPECT_EQ(std::stoul(row[column("bytes")]), BrdfTable::bytes_for(res) + TableSampler::bytes_for(res)) << row[2];
+    }
   for (const char* ch : {"R", "G", "B"}) {
     if (rec["0221"][ch].is_null()) continue;
     const std::string chosen = rec["0221"][ch];
     for (const auto& row : rows)
       if (row[1] == ch && row[2] == chosen) {
-        EXPECT_LE(std::stod(row[11]), 0.02) << ch;
+        EXPECT_LE(std::stod(row[column("albedo_err_max")]), 0.02) << ch;
       }
   }
   const auto renders = read_csv(dir + "/renders.csv");
