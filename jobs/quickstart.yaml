@@ -1,13 +1,13 @@
-# A first job: two materials, the white furnace and the standard object,
-# and four reports: energy, stability, convergence of the furnace (against
-# its analytic answer) and the BRDF views. Under a minute on 2 cores from a
+# A first job: the white furnace and the standard object, both of Red Dirt,
+# and four reports: energy and the BRDF views of both materials, stability,
+# and convergence of the furnace (against its analytic answer). Under a minute on 2 cores from a
 # cold cache; open <results>/quickstart/latest/report.html.
 job: quickstart
 seed: 1
 materials:
   - id: "0221"                 # Red Dirt
     resolution: 20x20x40
-  - id: "0901"                 # Gloss Paint on Metal: finer in blue, where its lobe is narrowest
+  - id: "0901"                 # Gloss Paint on Metal, for the reports: a narrow lobe, its B table finer (resolution is per channel)
     resolution: {R: 24x24x48, G: 24x24x48, B: 32x32x64}
 scenes:
   - scene: ../configs/scenes/furnace.yaml

@@ -55,13 +55,13 @@ const Catalog& shared_catalog(const std::string& dir) {
   return *c;
 }
 
-LoadedMaterial resolve_material(const std::string& path_or_id, const std::string& catalog_dir) {
+LoadedMaterial resolve_material(const std::string& path_or_id, const std::string& catalog_dir, const std::string& option) {
   std::error_code ec;
   const bool looks_like_path = path_or_id.find('/') != std::string::npos ||
                                fs::path(path_or_id).extension() == ".yaml" ||
                                fs::is_regular_file(path_or_id, ec);
   if (looks_like_path) return load_material_file(path_or_id);
-  return load_material_file(shared_catalog(catalog_dir).find(path_or_id, {"<command line>", 0, 0}, "--material").path);
+  return load_material_file(shared_catalog(catalog_dir).find(path_or_id, {"<command line>", 0, 0}, option).path);
 }
 
 }  // namespace nefbm

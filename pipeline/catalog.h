@@ -43,6 +43,7 @@ std::string default_catalog_dir();
 
 // --material PATH|ID: an existing file, or anything with a '/' or ending in
 // .yaml, is a path; otherwise a catalog id.
-LoadedMaterial resolve_material(const std::string& path_or_id, const std::string& catalog_dir);
+LoadedMaterial resolve_material(const std::string& path_or_id, const std::string& catalog_dir,
+                                const std::string& option = "--material");  // named in an unknown id's message
 
 }  // namespace nefbm

@@ -48,6 +48,14 @@ bool is_slurm_time(const std::string& t) {
   return fields <= 2;
 }
 
+bool is_slurm_memory(const std::string& m) {
+  // digits, then at most one unit: K, M, G or T (sbatch's default unit is M)
+  const size_t end = m.find_first_not_of("0123456789");
+  if (end == 0 || m.empty()) return false;
+  if (end == std::string::npos) return true;
+  return end + 1 == m.size() && std::string("KMGTkmgt").find(m[end]) != std::string::npos;
+}
+
 namespace {
 
 // An #SBATCH line's value: sbatch groups a double-quoted value, but has no

@@ -27,6 +27,8 @@ struct SlurmSubmission {
 // hours:minutes:seconds, days-hours, days-hours:minutes,
 // days-hours:minutes:seconds, UNLIMITED or INFINITE.
 bool is_slurm_time(const std::string& t);
+// A memory size as sbatch --mem takes it: digits with an optional K, M, G or T.
+bool is_slurm_memory(const std::string& m);
 
 // <run>/slurm: the scripts, submit.json and the tasks' logs.
 std::string slurm_dir(const std::string& run_dir);

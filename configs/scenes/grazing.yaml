@@ -1,8 +1,8 @@
 # Grazing angles: a 200 x 200 plane of Weathered Concrete seen from 1 unit above it, 95 units
 # from its centre, looking at the centre (0.6 deg below the horizon: the view meets the plane at
 # ~89.4 deg from its normal there, and nearer grazing beyond). The sun stands 85 deg from the
-# normal straight ahead, so the plane's forward-scattering peak faces the camera. No sky: what
-# lies above the plane's far edge is black.
+# normal straight ahead, so the plane's forward-scattering peak faces the camera. No sky: above
+# the plane's far edge only the sun's disc (5 deg up, straight ahead) shows; the rest is black.
 camera: {position: [0, -95, 1], look_at: [0, 0, 0], up: [0, 0, 1], fov_deg: 40}
 image: {width: 640, height: 320}
 lights:

@@ -42,7 +42,7 @@ const char* form_name(FirstSurface::Form f) {
 const double kShowAngles[] = {0.0, 60.0, 85.0};
 
 void show(const MaterialsOptions& o, const GlobalOptions& g) {
-  const LoadedMaterial lm = resolve_material(o.show_id, g.catalog_dir);
+  const LoadedMaterial lm = resolve_material(o.show_id, g.catalog_dir, "id");
   const Material& m = lm.material;
   for (const std::string& w : lm.warnings) std::cerr << "nefbm: " << w << "\n";
   const MaterialInfo& info = m.info();

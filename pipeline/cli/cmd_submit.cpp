@@ -83,6 +83,9 @@ void submit(const SubmitOptions& o, const GlobalOptions& g) {
                      "expected a Slurm time limit (minutes, minutes:seconds, hours:minutes:seconds, days-hours, "
                      "days-hours:minutes, days-hours:minutes:seconds or UNLIMITED); got '" + o.time_limit + "'");
   s.time_limit = o.time_limit;
+  if (!o.mem.empty() && !is_slurm_memory(o.mem))
+    throw InputError(cli, "--mem", "expected a memory size as sbatch --mem takes it (digits with an optional unit K, M, "
+                                   "G or T, e.g. 8G); got '" + o.mem + "'");
   s.mem = o.mem;
   s.cpus_per_task = o.cpus_per_task;
 

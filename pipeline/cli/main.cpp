@@ -20,11 +20,15 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   auto global = std::make_shared<cli::GlobalOptions>();
   global->catalog_dir = default_catalog_dir();
+  // An empty folder name would read as the current folder or the root's.
+  const auto not_empty = [](const std::string& v) { return v.empty() ? std::string("must not be empty") : std::string(); };
   app.add_option("--catalog", global->catalog_dir, "Material catalog folder")
       ->envname("NEFBM_CATALOG")
+      ->check(not_empty)
       ->capture_default_str();
   app.add_option("--results", global->results_dir, "Results root (caches under <results>/cache)")
       ->envname("NEFBM_RESULTS")
+      ->check(not_empty)
       ->capture_default_str();
   cli::add_materials_command(app, global);
   cli::add_eval_command(app, global);

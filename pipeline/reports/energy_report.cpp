@@ -147,13 +147,14 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
   std::string csv = "material,channel,resolution,theta_i,albedo,first_surface,diffuse,volumetric,albedo_table,"
                     "albedo_sampled,albedo_sampled_stderr,above_1,above_dhr\n";
   std::string overview = "material,name,channel,albedo_0,albedo_85,albedo_89.9,growth_85_to_89.9,paper_grazing,"
-                         "model_over_paper_89.9,first_above_1_deg,first_above_dhr_deg,dhr\n";
+                         "model_over_paper_89.9,first_above_1_deg,first_above_dhr_deg,first_surface_above_1_deg,dhr\n";
   ReportSection first;
   first.title = "Overview";
   first.text = "Directional albedo a(theta_i) = integral of rho cos theta_r over the hemisphere, per channel. "
                "The paper gives 1 + pi rho_D + 4 pi rho_V at grazing incidence (its first-surface term tending to 1); "
                "the model's first-surface albedo instead grows without bound as theta_i -> 90 deg (spec section 5). "
-               "Table: the tabulated BRDF's albedo; sampler: a Monte Carlo estimate through the alias maps, " +
+               "In energy.csv, albedo_table is the tabulated BRDF's albedo and albedo_sampled a Monte Carlo estimate "
+               "through the alias maps, " +
                std::to_string(kSamples) + " samples a point.";
   int above_1 = 0, above_dhr = 0;
   std::vector<ReportSection> per_material;
@@ -179,9 +180,9 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
                    {"dhr", e.dhr}, {"paper_grazing", e.paper_grazing}, {"growth_85_to_89.9", growth},
                    {"first_above_1_deg", e.first_above_1}, {"first_above_dhr_deg", e.first_above_dhr},
                    {"first_surface_above_1_deg", e.first_surface_above_1}, {"rows", rows}});
-      overview += format("%s,\"%s\",%s,%.6g,%.6g,%.6g,%.4g,%.6g,%.4g,%g,%g,%.4g\n", mt.name.c_str(),
+      overview += format("%s,\"%s\",%s,%.6g,%.6g,%.6g,%.4g,%.6g,%.4g,%g,%g,%g,%.4g\n", mt.name.c_str(),
                          m.info().name.c_str(), e.channel.c_str(), a0.total, a85.total, a90.total, growth,
-                         e.paper_grazing, vs_paper, e.first_above_1, e.first_above_dhr, e.dhr);
+                         e.paper_grazing, vs_paper, e.first_above_1, e.first_above_dhr, e.first_surface_above_1, e.dhr);
       above_1 += e.first_above_1 >= 0;
       above_dhr += e.first_above_dhr >= 0;
       if (e.first_above_1 >= 0 && e.first_above_1 < 85)
@@ -225,7 +226,8 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
   write_table(dir, "overview", overview);
   first.tables.push_back({"overview.csv", "Per material and channel: albedo at 0, 85 and 89.9 deg, growth from 85 to "
                                           "89.9 deg, the paper's grazing value and the model's ratio to it, the first "
-                                          "angle above 1 and above the DHR (-1: never).", 40});
+                                          "angle above 1 and above the DHR, and the first at which the "
+                                          "first-surface term alone exceeds 1 (-1: never).", 40});
   first.tables.push_back({"energy.csv", "Every angle, term and estimate.", 16});
   first.data.push_back({"energy.json", "The same, as JSON."});
   s.sections.push_back(std::move(first));

@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -86,8 +87,10 @@ std::string seconds_text(double s) {
   char buf[64];
   if (s < 60)
     std::snprintf(buf, sizeof buf, "%.2f s", s);
-  else
-    std::snprintf(buf, sizeof buf, "%.0f s (%d min %02d s)", s, static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  else {
+    const long whole = std::lround(s);  // one rounding for both forms: 94.9 s is 95 s, 1 min 35 s
+    std::snprintf(buf, sizeof buf, "%ld s (%ld min %02ld s)", whole, whole / 60, whole % 60);
+  }
   return buf;
 }
 

@@ -198,6 +198,10 @@ TEST(Cli, MalformedOptionsAreRefusedNamingTheOption) {
       {"energy --material 0221 --channel G --seed -2", "--seed: Value -2 not in range"},
       {"eval --material 0221 --channel G --geometry " + d.path, "--geometry: is a folder"},
       {"--results " + d.path + " submit " + job + " --shards 2 --time 'two hours' --dry-run", "--time: expected a Slurm time limit"},
+      {"--results " + d.path + " submit " + job + " --shards 2 --mem lots --dry-run", "--mem: expected a memory size"},
+      {"--results '' materials", "--results: must not be empty"},
+      {"--catalog '' materials", "--catalog: must not be empty"},
+      {"--results " + d.path + " submit " + job + " --shards 2 --mem 8GB --dry-run", "--mem: expected a memory size"},
   };
   for (const Case& c : cases) {
     const auto r = run_nefbm(c.args);
