@@ -69,6 +69,16 @@ ResourceEstimate estimate_job(const JobSpec& job, const Plan& plan, int threads)
       const SceneJob& s = job.scenes[a.scene_index];
       const SweepPoint& p = plan.points[a.point_index];
       for (const TileRect& r : a.rects) e.samples += static_cast<double>(r.width()) * r.height() * (p.spp > 0 ? p.spp : s.spp);
+    } else if (a.kind == ArtifactKind::report && job.reports[a.report_index].kind == "convergence") {
+      // Each strategy renders up to max_spp, and the reference its spp (at
+      // most: a furnace's reference is analytic and renders nothing).
+      const ReportSpec& r = job.reports[a.report_index];
+      for (const auto& [scene, bvh] : a.report_scenes) {
+        const SceneJob& s = job.scenes[scene];
+        const int ref = r.reference_spp > 0 ? r.reference_spp : s.reference_spp ? *s.reference_spp : 16 * r.max_spp;
+        e.samples += static_cast<double>(s.spec.image.width) * s.spec.image.height *
+                     (static_cast<double>(r.max_spp) * static_cast<double>(r.strategies.size()) + ref);
+      }
     }
     if (bytes > largest) largest = bytes, e.largest = a.label;
   }
