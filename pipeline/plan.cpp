@@ -260,6 +260,13 @@ class Builder {
     return files;
   }
 
+  // What a report writes (its files, columns, flags and captions) changes with
+  // the code, not only with its inputs: a cached report of another version is
+  // never copied into a run. 2: table flags at every angle to 85 deg, numbers
+  // as numbers in fits and render.json, bytes with alias maps in sweep.csv,
+  // the stability report at every rendered resolution.
+  static constexpr uint64_t kReportFormatVersion = 2;
+
   // What each report kind reads:
   //   energy, brdf: the tables of the job's materials (else of its scenes');
   //   stability:    every render, and the tables and alias maps of the scenes' materials at
@@ -276,7 +283,7 @@ class Builder {
     r.scene = spec.kind;
     r.report_index = index;
     Hasher h;
-    h.add(std::string_view("report")).add(std::string_view(spec.kind)).add(report_options(spec));
+    h.add(std::string_view("report")).add(kReportFormatVersion).add(std::string_view(spec.kind)).add(report_options(spec));
     const SweepPoint none;
     const auto tables_of = [&](const std::vector<std::string>& files, bool alias, const SweepPoint& pt) {
       for (const std::string& f : files) {
