@@ -130,7 +130,8 @@ std::string YamlField::text() const {
 double YamlField::number() const {
   if (!node_.IsScalar()) fail("expected a number");
   const std::string& s = node_.Scalar();
-  if (!plain()) fail("expected a number, got the quoted string \"" + s + "\"");
+  if (node_.Tag() == "!") fail("expected a number, got the quoted string \"" + s + "\"");
+  if (!plain()) fail("expected a plain number, got '" + s + "' with the tag " + node_.Tag() + "; write it without a tag");
   const char* first = s.data();
   const char* last = s.data() + s.size();
   if (first != last && *first == '+') ++first;

@@ -74,6 +74,24 @@ TEST(YamlField, AnEmptyValueIsPlacedWhereItIsMissing) {
   EXPECT_EQ(seq[1].location().str(), "t.yaml:3:3");
 }
 
+// A number is written plain: quoted, it is a string; tagged (!!int, a custom
+// tag), it is refused as such, not called a quoted string.
+TEST(YamlField, ANumberIsWrittenPlain) {
+  const auto refusal = [](const std::string& text) {
+    try {
+      parse_yaml(text, "t.yaml").require("n").number();
+      return std::string("accepted");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+  };
+  EXPECT_EQ(refusal("n: 2\n"), "accepted");
+  EXPECT_EQ(refusal("n: \"2\"\n"), "t.yaml:1:4: n: expected a number, got the quoted string \"2\"");
+  EXPECT_EQ(refusal("n: !!int 2\n"),
+            "t.yaml:1:4: n: expected a plain number, got '2' with the tag tag:yaml.org,2002:int; write it without a tag");
+  EXPECT_NE(refusal("n: !custom 2\n").find("with the tag !custom"), std::string::npos);
+}
+
 // A control character quoted from the input (a NUL in a key, an escape
 // sequence) is shown as \xNN: it neither cuts the message short nor reaches
 // the terminal.
