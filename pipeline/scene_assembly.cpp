@@ -70,13 +70,19 @@ std::string material_label(const Material& m, const ChannelResolutions& res) {
 
 std::vector<std::string> material_labels(const SceneSpec& spec, const AssemblyOptions& o) {
   std::vector<std::string> labels;
+  std::map<std::string, std::string> by_file;  // each material file read once, however many objects share it
   for (const ObjectSpec& obj : spec.objects) {
     if (obj.material.lambert) {
       labels.push_back(format_rgb(*obj.material.lambert));
       continue;
     }
-    const Material m = load_material_file(material_path(obj.material, o)).material;
-    labels.push_back(material_label(m, o.resolution_of(m.id())));
+    const std::string path = material_path(obj.material, o);
+    auto it = by_file.find(path);
+    if (it == by_file.end()) {
+      const Material m = load_material_file(path).material;
+      it = by_file.emplace(path, material_label(m, o.resolution_of(m.id()))).first;
+    }
+    labels.push_back(it->second);
   }
   return labels;
 }

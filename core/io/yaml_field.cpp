@@ -12,6 +12,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "util/number_text.h"
+
 namespace nefbm {
 
 namespace {
@@ -132,12 +134,9 @@ double YamlField::number() const {
   const std::string& s = node_.Scalar();
   if (node_.Tag() == "!") fail("expected a number, got the quoted string \"" + s + "\"");
   if (!plain()) fail("expected a plain number, got '" + s + "' with the tag " + node_.Tag() + "; write it without a tag");
-  const char* first = s.data();
-  const char* last = s.data() + s.size();
-  if (first != last && *first == '+') ++first;
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(first, last, v);
-  if (ec != std::errc() || ptr != last || first == last) fail("expected a number, got '" + s + "'");
+  const std::optional<double> parsed = parse_number(s);
+  if (!parsed) fail("expected a number, got '" + s + "'");
+  const double v = *parsed;
   if (!std::isfinite(v)) fail("must be a finite number, got '" + s + "'");
   // A denormal keeps fewer than 53 bits and its reciprocal overflows: no input
   // may bring one into the computation.

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -41,7 +42,8 @@ class ObjTextCheck {
 
   void run() {
     // Positive indices may refer forward (tinyobjloader resolves them after
-    // reading), so faces are checked against the totals: count first.
+    // reading), so faces are checked against the totals: the first pass
+    // checks the numbers and counts them, the second the faces.
     for (int pass = 0; pass < 2; ++pass) {
       counted_ = {0, 0, 0};
       for_each_line([&](std::string_view key, const std::vector<Token>& args) { check(key, args, pass == 1); });
@@ -67,7 +69,8 @@ class ObjTextCheck {
       // A comment is a line of its own (tinyobjloader refuses a '#' after a face).
       const size_t first = l.find_first_not_of(" \t\r");
       if (first == std::string_view::npos || l[first] == '#') continue;
-      std::vector<Token> tokens;
+      tokens_.clear();
+      std::vector<Token>& tokens = tokens_;
       for (size_t i = 0; i < l.size();) {
         const size_t b = l.find_first_not_of(" \t\r", i);
         if (b == std::string_view::npos) break;
@@ -92,14 +95,9 @@ class ObjTextCheck {
       fail(key, column_, "expected " + (lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi)) +
                              " numbers, got " + std::to_string(args.size()));
     for (const Token& t : args) {
-      const char* first = t.text.data() + (t.text[0] == '+' ? 1 : 0);
-      const char* last = t.text.data() + t.text.size();
-      double v = 0.0;
-      const auto [ptr, ec] = std::from_chars(first, last, v);
-      if (ec == std::errc::invalid_argument || ptr != last || first == last)
-        fail(key, t.column, "expected a number, got '" + std::string(t.text) + "'");
-      if (ec == std::errc::result_out_of_range || !std::isfinite(v))
-        fail(key, t.column, "must be a finite number within double range, got '" + std::string(t.text) + "'");
+      const std::optional<double> v = parse_number(t.text);
+      if (!v) fail(key, t.column, "expected a number, got '" + std::string(t.text) + "'");
+      if (!std::isfinite(*v)) fail(key, t.column, "must be a finite number within double range, got '" + std::string(t.text) + "'");
     }
   }
 
@@ -122,13 +120,13 @@ class ObjTextCheck {
 
   void check(std::string_view key, const std::vector<Token>& args, bool faces) {
     if (key == "v") {
-      numbers(key, args, 3, 7);  // x y z [w], or x y z r g b [a] as some writers add colours
+      if (!faces) numbers(key, args, 3, 7);  // x y z [w], or x y z r g b [a] as some writers add colours
       ++counted_[kV];
     } else if (key == "vt") {
-      numbers(key, args, 1, 3);
+      if (!faces) numbers(key, args, 1, 3);
       ++counted_[kVt];
     } else if (key == "vn") {
-      numbers(key, args, 3, 3);
+      if (!faces) numbers(key, args, 3, 3);
       ++counted_[kVn];
     } else if (key == "f" && faces) {
       if (args.size() < 3) fail(key, column_, "a face needs at least 3 corners, got " + std::to_string(args.size()));
@@ -149,6 +147,7 @@ class ObjTextCheck {
   const std::string& text_;
   int line_ = 0, column_ = 0;
   std::array<long long, 3> counted_{}, totals_{};
+  std::vector<Token> tokens_;  // the current line's, reused from line to line
 };
 
 }  // namespace

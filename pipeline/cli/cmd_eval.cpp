@@ -1,16 +1,18 @@
 // nefbm eval: the model at given geometries, one JSON object a line.
 
-#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
 #include "catalog.h"
 #include "commands.h"
 #include "util/error.h"
+#include "util/number_text.h"
 
 namespace nefbm::cli {
 
@@ -37,19 +39,15 @@ std::vector<SignedGeometry> read_geometries(std::istream& in, const std::string&
       pos = line.find_first_not_of(" \t\r,", pos);
       if (pos == std::string::npos) break;
       const size_t end = std::min(line.find_first_of(" \t\r,", pos), line.size());
-      const char* first = line.data() + pos;
-      const char* last = line.data() + end;
-      if (*first == '+') ++first;
-      double x = 0.0;
-      const auto [ptr, ec] = std::from_chars(first, last, x);
+      const std::optional<double> x = parse_number(std::string_view(line).substr(pos, end - pos));
       const char* what = count == 0 ? "theta_i" : count == 1 ? "theta_r" : count == 2 ? "dphi" : "geometry";
       if (count == 3)
         throw InputError({name, lineno, static_cast<int>(pos) + 1}, "geometry",
                          "expected three numbers 'theta_i theta_r dphi', got more");
-      if (ec != std::errc() || ptr != last || !std::isfinite(x))
+      if (!x || !std::isfinite(*x))
         throw InputError({name, lineno, static_cast<int>(pos) + 1}, what,
                          "expected a number of degrees, got '" + line.substr(pos, end - pos) + "'");
-      v[count++] = x;
+      v[count++] = *x;
       pos = end;
     }
     if (count == 0) continue;

@@ -99,7 +99,9 @@ std::string angles_where(const std::vector<Row>& rows, Pred holds) {
 constexpr double kTableTolerance = 0.05;
 constexpr double kTableCheckedToDeg = 85.0;
 double table_error(const Row& r) { return r.table / r.total - 1.0; }
-bool table_off(const Row& r) { return r.theta <= kTableCheckedToDeg && std::abs(table_error(r)) > kTableTolerance; }
+// |table_error| where it is checked, 0 beyond.
+double checked_table_error(const Row& r) { return r.theta <= kTableCheckedToDeg ? std::abs(table_error(r)) : 0.0; }
+bool table_off(const Row& r) { return checked_table_error(r) > kTableTolerance; }
 
 void plot_material(const std::string& path, const std::string& name, const Material& m,
                    const std::vector<ChannelEnergy>& channels) {
@@ -192,8 +194,7 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
                                              a90.total)});
       // A table that loses or gains energy against the model at any angle up to 85 deg.
       const auto worst = std::max_element(e.rows.begin(), e.rows.end(), [](const Row& a, const Row& b) {
-        return (a.theta <= kTableCheckedToDeg ? std::abs(table_error(a)) : 0.0) <
-               (b.theta <= kTableCheckedToDeg ? std::abs(table_error(b)) : 0.0);
+        return checked_table_error(a) < checked_table_error(b);
       });
       if (table_off(*worst))
         s.flags.push_back({"warning", format("%s %s %s: the %s table's albedo is more than %g%% off the model's %s "
