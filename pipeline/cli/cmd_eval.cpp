@@ -1,5 +1,6 @@
 // nefbm eval: the model at given geometries, one JSON object a line.
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,6 +18,11 @@
 namespace nefbm::cli {
 
 namespace {
+
+// A signed polar angle: in [-90, 90] deg, the sign choosing the side of the
+// plane (../shared/docs/nef-bm-model.md). 1000 is not read as 280 = -80.
+bool is_polar_angle(double deg) { return std::fabs(deg) <= 90.0; }
+constexpr const char* kPolarRange = "must lie in [-90, 90] deg (a negative angle is on the far side of the normal)";
 
 struct EvalOptions {
   std::string material;
@@ -47,6 +53,7 @@ std::vector<SignedGeometry> read_geometries(std::istream& in, const std::string&
       if (!x || !std::isfinite(*x))
         throw InputError({name, lineno, static_cast<int>(pos) + 1}, what,
                          "expected a number of degrees, got '" + line.substr(pos, end - pos) + "'");
+      if (count < 2 && !is_polar_angle(*x)) throw InputError({name, lineno, static_cast<int>(pos) + 1}, what, kPolarRange);
       v[count++] = *x;
       pos = end;
     }
@@ -74,6 +81,8 @@ void run(const EvalOptions& o, const GlobalOptions& g) {
                        "give all three of --theta-i, --theta-r, --phi, or --geometry alone");
     for (double x : {*o.theta_i, *o.theta_r, *o.phi})
       if (!std::isfinite(x)) throw InputError({"<command line>", 0, 0}, "--theta-i/--theta-r/--phi", "must be finite");
+    if (!is_polar_angle(*o.theta_i)) throw InputError({"<command line>", 0, 0}, "--theta-i", kPolarRange);
+    if (!is_polar_angle(*o.theta_r)) throw InputError({"<command line>", 0, 0}, "--theta-r", kPolarRange);
     geometries.push_back({Degrees(*o.theta_i), Degrees(*o.theta_r), Degrees(*o.phi)});
   } else if (o.geometry == "-") {
     geometries = read_geometries(std::cin, "<stdin>");

@@ -67,6 +67,21 @@ TEST(Cli, BadGeometryLineIsExitTwoWithLine) {
   EXPECT_TRUE(r.out.empty());  // nothing computed from refused input
 }
 
+TEST(Cli, PolarAngleOutsideMinus90To90IsExitTwo) {
+  // 1000 deg was read as 280 = -80 deg, and gave a BRDF.
+  const auto flag = run_nefbm("eval --material 0221 --channel G --theta-i 1000 --theta-r 10 --phi 0");
+  EXPECT_EQ(flag.status, 2);
+  EXPECT_NE(flag.err.find("--theta-i"), std::string::npos) << flag.err;
+  EXPECT_NE(flag.err.find("[-90, 90]"), std::string::npos) << flag.err;
+  EXPECT_TRUE(flag.out.empty());
+  EXPECT_EQ(run_nefbm("eval --material 0221 --channel G --theta-i 10 --theta-r -90.5 --phi 0").status, 2);
+  const auto file = run_nefbm("eval --material 0221 --channel G --geometry -", "30 30 180\n10 95 0\n");
+  EXPECT_EQ(file.status, 2);
+  EXPECT_NE(file.err.find("<stdin>:2:4: theta_r"), std::string::npos) << file.err;
+  // The horizon and the far side stay valid; phi is any azimuth.
+  EXPECT_EQ(run_nefbm("eval --material 0221 --channel G --theta-i -90 --theta-r 90 --phi 720").status, 0);
+}
+
 TEST(Cli, BadMaterialFileIsExitTwoWithFileFieldLine) {
   const std::string path = "/tmp/nefbm_cli_bad_" + std::to_string(::getpid()) + ".yaml";
   std::ofstream(path) << "id: \"9999\"\nname: x\ncategory: soil\nreference:\n  - wavelength_um: 0.5\n    n: -1\n";
