@@ -42,8 +42,8 @@ bool is_folder_name(const std::string& n) {
 
 Resolution resolution(const YamlField& f) {
   const std::string t = f.text();
-  if (auto r = parse_resolution(t, 1024)) return *r;
-  f.fail("expected MxNxR with each extent in 1..1024 (e.g. 40x40x80), got '" + t + "'");
+  if (auto r = parse_resolution(t)) return *r;
+  f.fail("expected MxNxR with each extent in 1.." + std::to_string(kMaxResolutionExtent) + " (e.g. 40x40x80), got '" + t + "'");
 }
 
 ChannelResolutions channel_resolutions(const YamlField& f) {

@@ -17,7 +17,11 @@ struct Resolution {
   bool operator==(const Resolution&) const = default;
 };
 
-// "MxNxR" with each extent in [1, max_extent]; nullopt for anything else.
-std::optional<Resolution> parse_resolution(const std::string& text, int max_extent = 4096);
+// The largest extent a resolution may have, wherever it is given (a job or
+// the command line); the memory caps refuse what is too big as a whole.
+inline constexpr int kMaxResolutionExtent = 4096;
+
+// "MxNxR" with each extent in [1, kMaxResolutionExtent]; nullopt for anything else.
+std::optional<Resolution> parse_resolution(const std::string& text);
 
 }  // namespace nefbm

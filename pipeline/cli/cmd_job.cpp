@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -79,9 +80,11 @@ void validate(const JobOptions& o, const GlobalOptions& g) {
   const JobSpec& j = c.job;
   const Plan& p = c.plan;
   const ResourceEstimate& e = c.estimate;
-  std::cout << o.job << ": ok (" << j.materials.size() << " material entries, " << j.scenes.size() << " scenes, "
-            << j.reports.size() << " reports, " << p.nodes.size() << " artifacts; estimated "
-            << e.memory_bytes / (1 << 20) << " MiB, " << e.samples << " samples)\n";
+  auto count = [](size_t n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); };
+  char estimate[96];
+  std::snprintf(estimate, sizeof estimate, "estimated %.3g MiB, %.3g samples", e.memory_bytes / (1 << 20), e.samples);
+  std::cout << o.job << ": ok (" << count(j.materials.size(), "material") << ", " << count(j.scenes.size(), "scene") << ", "
+            << count(j.reports.size(), "report") << ", " << count(p.nodes.size(), "artifact") << "; " << estimate << ")\n";
 }
 
 void plan(const JobOptions& o, const GlobalOptions& g) {

@@ -15,7 +15,8 @@ void SpectralOption::add_to(CLI::App& cmd) {
 Resolution parse_resolution_option(const std::string& text, const std::string& option) {
   if (auto r = parse_resolution(text)) return *r;
   throw InputError({"<command line>", 0, 0}, option,
-                   "expected MxNxR with each extent in 1..4096, e.g. 40x40x80; got '" + text + "'");
+                   "expected MxNxR with each extent in 1.." + std::to_string(kMaxResolutionExtent) +
+                       ", e.g. 40x40x80; got '" + text + "'");
 }
 
 const Channel& channel_option(const std::string& name) {

@@ -94,6 +94,9 @@ TEST(Job, EveryKindOfMistakeIsRefusedWithItsPlace) {
       {"a second document", head + "    spp: 1\n---\njob: y\n", "bad.yaml:5:1: a second YAML document"},
       {"unquoted id", "job: x\nmaterials:\n  - id: 0221\n    resolution: 8x8x8\nscenes: []\nreports: [energy]\n", "quoted string"},
       {"bad resolution", "job: x\nmaterials:\n  - id: \"0221\"\n    resolution: 8x8\nscenes: []\nreports: [energy]\n", ":4:17: materials[0].resolution"},
+      // The same limit as the command line's --resolution (it was 1024 here, 4096 there).
+      {"resolution extent over the limit", "job: x\nmaterials:\n  - id: \"0221\"\n    resolution: 4097x1x1\nscenes: []\nreports: [energy]\n",
+       ":4:17: materials[0].resolution: expected MxNxR with each extent in 1..4096"},
       {"unknown sampling", head + "    spp: 1\n    sampling: mys\n", "did you mean 'mis'"},
       {"unknown report", head + "    spp: 1\nreports: [enrgy]\n", "did you mean 'energy'"},
       {"bad job name", "job: a/b\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n", ":1:6: job: must be a name"},

@@ -337,7 +337,7 @@ TEST(Reports, SweepRecommendsAResolutionThatMeetsItsTarget) {
   // bytes as tabulate gives them: the table with its alias maps.
   for (const auto& row : rows)
     if (row[0] != "material") {
-      const Resolution res = *parse_resolution(row[2], 1024);
+      const Resolution res = *parse_resolution(row[2]);
       EXPECT_EQ(std::stoul(row[column("table_bytes")]), BrdfTable::bytes_for(res)) << row[2];
       EXPECT_EQ(std::stoul(row[column("bytes")]), BrdfTable::bytes_for(res) + TableSampler::bytes_for(res)) << row[2];
     }
