@@ -7,6 +7,7 @@
 #include "catalog.h"
 #include "image/exr_file.h"
 #include "image/png_file.h"
+#include "io/path_rules.h"
 #include "render/obj_mesh.h"
 
 namespace nefbm {
@@ -30,8 +31,7 @@ std::shared_ptr<const Image> checked(Image image, const std::string& path, doubl
 }
 
 std::shared_ptr<const Image> read_texture(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".exr") return checked(read_exr_rgb(path), path, std::numeric_limits<float>::max(), "a texture");
+  if (has_extension(path, ".exr")) return checked(read_exr_rgb(path), path, std::numeric_limits<float>::max(), "a texture");
   return std::make_shared<const Image>(read_png(path, true));
 }
 

@@ -1,6 +1,7 @@
 #include "io/path_rules.h"
 
 #include <algorithm>
+#include <cctype>
 #include <system_error>
 
 namespace nefbm {
@@ -155,6 +156,12 @@ void require_plain_name(const std::string& name, const FileLocation& where, cons
                      (what.empty() ? "" : what + " ") + "'" + name.substr(0, 16) + "...' names a folder and has " +
                          std::to_string(name.size()) + " characters; at most " + std::to_string(kMaxNameBytes) +
                          " are allowed");
+}
+
+bool has_extension(const fs::path& path, const std::string& lower_ext) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == lower_ext;
 }
 
 }  // namespace nefbm

@@ -67,4 +67,8 @@ inline constexpr size_t kMaxNameBytes = 64;
 void require_plain_name(const std::string& name, const FileLocation& where, const std::string& field,
                         const std::string& what = "");
 
+// Whether `path`'s extension is `lower_ext` (".exr") in any case: x.EXR is an
+// EXR file as x.exr is.
+bool has_extension(const std::filesystem::path& path, const std::string& lower_ext);
+
 }  // namespace nefbm

@@ -46,7 +46,7 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
                      "must lie in [1, " + std::to_string(kMaxPathDepth) + "], as in a job spec");
   if (o.tile < 1) throw InputError({"<command line>", 0, 0}, "--tile", "must be at least 1");
   if (o.threads < 0) throw InputError({"<command line>", 0, 0}, "--threads", "must be 0 (all cores) or more");
-  if (std::filesystem::path(o.out).extension() != ".exr")
+  if (!has_extension(o.out, ".exr"))
     throw InputError({"<command line>", 0, 0}, "--out", "the image must be a .exr file");
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);

@@ -183,4 +183,9 @@ TEST(PathRules, AnOutputFileMustNameAFile) {
     expect_refused([&] { output_file_path(t.root, ours, kWhere, "--out"); }, "--out", "is the results ");
 }
 
+TEST(PathRules, AnExtensionIsMatchedInAnyCase) {
+  for (const char* p : {"a.exr", "dir.x/a.EXR", "a.Exr"}) EXPECT_TRUE(has_extension(p, ".exr")) << p;
+  for (const char* p : {"a.exr.png", "exr", "a.ex", "dir.exr/a", "a.exrx"}) EXPECT_FALSE(has_extension(p, ".exr")) << p;
+}
+
 }  // namespace nefbm

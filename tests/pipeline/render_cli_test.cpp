@@ -62,6 +62,10 @@ TEST(RenderCli, ThreadsAndTilesDoNotChangeABit) {
   const Image a = read_exr_rgb(d.path + "/t1.exr"), b = read_exr_rgb(d.path + "/t2.exr"), c = read_exr_rgb(d.path + "/t3.exr");
   EXPECT_EQ(a.rgb, b.rgb);
   EXPECT_EQ(a.rgb, c.rgb);
+  // An upper-case .EXR is an EXR file too (it was refused), the same image.
+  render(d, "T4.EXR", "--threads 2 --tile 16");
+  EXPECT_EQ(a.rgb, read_exr_rgb(d.path + "/T4.EXR").rgb);
+  EXPECT_TRUE(std::filesystem::exists(d.path + "/T4.png"));
   // A different seed is a different image.
   render(d, "s2.exr", "--seed 2");
   EXPECT_NE(a.rgb, read_exr_rgb(d.path + "/s2.exr").rgb);
