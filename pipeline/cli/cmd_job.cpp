@@ -136,6 +136,7 @@ int run(const JobOptions& o, const GlobalOptions& g) {
   // Everything the run writes is in its folder and the cache (io/path_rules.h).
   require_folder_path(g.results_dir, {"<command line>", 0, 0}, "--results");
   contained_path(g.results_dir, run_dir(ro, j), {"<command line>", 0, 0}, "--results");
+  require_folder_path(run_dir(ro, j), {"<command line>", 0, 0}, "--results");  // <results>/<job> a plain file: before any work
   for (const std::string& line : resolve_auto_resolutions(j, g.catalog_dir, g.cache_dir()))
     std::cerr << "resolution: auto: " << line << "\n";
   resolve_time_budgets(j, {run_dir(ro, j), g.catalog_dir, g.cache_dir(), true});

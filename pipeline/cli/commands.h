@@ -24,6 +24,7 @@ struct GlobalOptions {
     const std::string dir = results_dir + "/cache";
     require_folder_path(results_dir, {"<command line>", 0, 0}, "--results");
     contained_path(results_dir, dir, {"<command line>", 0, 0}, "--results");
+    require_folder_path(dir, {"<command line>", 0, 0}, "--results");
     return dir;
   }
 };

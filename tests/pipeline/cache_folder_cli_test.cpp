@@ -4,6 +4,7 @@
 // writes nothing there (GlobalOptions::cache_dir, pipeline/cli/commands.h).
 
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -50,6 +51,26 @@ TEST(CacheFolderCli, ACacheLinkLeadingOutOfTheResultsRootIsRefused) {
   // Without --table, energy needs no cache, so nothing to refuse.
   EXPECT_EQ(run_nefbm("--results " + results + " energy --material 0221 --channel G --theta-i 0").status, 0);
   EXPECT_TRUE(fs::is_empty(elsewhere));
+}
+
+// A plain file where a command would make a folder (the cache, a job's
+// folder) is refused up front with exit status 2, not found out by the first
+// write (exit 1).
+TEST(CacheFolderCli, APlainFileWhereAFolderGoesIsRefusedBeforeAnyWork) {
+  test::SpecDir d("cache_folder_file");
+  const std::string results = d.path + "/results";
+  fs::create_directories(results);
+  std::ofstream(results + "/cache") << "";
+  const auto tab = run_nefbm("--results " + results + " tabulate --material 0221 --channel G --resolution 4x4x8");
+  EXPECT_EQ(tab.status, 2) << tab.err;
+  EXPECT_NE(tab.err.find("--results: " + results + "/cache is not a folder"), std::string::npos) << tab.err;
+  fs::remove(results + "/cache");
+  const std::string job = d.write("j.yaml", "job: j\nmaterials:\n  - id: \"0221\"\n    resolution: 4x4x8\nscenes: []\nreports: [energy]\n");
+  std::ofstream(results + "/j") << "";
+  const auto run = run_nefbm("--results " + results + " run " + job);
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("--results: " + results + "/j is not a folder"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(results + "/cache"));  // nothing was built
 }
 
 }  // namespace nefbm
