@@ -86,6 +86,10 @@ std::vector<std::string> YamlField::keys() const {
     if (!it->first.IsScalar())
       throw InputError(at(source_->file, it->first.Mark()), path_, "a key must be a plain name");
     const std::string k = it->first.Scalar();
+    // yaml-cpp 0.7 reads a merge key as a key named "<<" and merges nothing.
+    if (k == "<<" && it->first.Tag() == "?")
+      throw InputError(at(source_->file, it->first.Mark()), path_.empty() ? k : path_ + "." + k,
+                       "YAML merge keys (<<) are not supported: write the fields out (anchors & and aliases * work)");
     if (std::find(keys.begin(), keys.end(), k) != keys.end())
       throw InputError(at(source_->file, it->first.Mark()), path_.empty() ? k : path_ + "." + k,
                        "duplicate key");
@@ -126,6 +130,11 @@ bool YamlField::plain() const { return node_.Tag() == "?"; }
 
 std::string YamlField::text() const {
   if (!node_.IsScalar()) fail("expected a single value");
+  // Plain, quoted, or tagged a string (!!str): a text. Another tag (!foo,
+  // !!binary) asks for a meaning nefbm does not give it.
+  const std::string& tag = node_.Tag();
+  if (tag != "?" && tag != "!" && tag != "tag:yaml.org,2002:str")
+    fail("expected a plain value, got '" + node_.Scalar() + "' with the tag " + tag + "; write it without a tag");
   return node_.Scalar();
 }
 

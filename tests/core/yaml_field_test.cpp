@@ -92,6 +92,37 @@ TEST(YamlField, ANumberIsWrittenPlain) {
   EXPECT_NE(refusal("n: !custom 2\n").find("with the tag !custom"), std::string::npos);
 }
 
+// A text value is plain, quoted or !!str; another tag (!foo) asks for a
+// meaning the reader does not give it, and is refused rather than dropped.
+TEST(YamlField, ATaggedTextIsRefused) {
+  const auto refusal = [](const std::string& text) {
+    try {
+      return parse_yaml(text, "t.yaml").require("c").text();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+  };
+  EXPECT_EQ(refusal("c: soil\n"), "soil");
+  EXPECT_EQ(refusal("c: 'soil'\n"), "soil");
+  EXPECT_EQ(refusal("c: !!str 0221\n"), "0221");
+  EXPECT_EQ(refusal("c: !foo soil\n"), "t.yaml:1:4: c: expected a plain value, got 'soil' with the tag !foo; write it without a tag");
+}
+
+// yaml-cpp reads a merge key as a key named "<<" and merges nothing: refused
+// where it stands, wherever the map is read, with what to write instead.
+TEST(YamlField, AMergeKeyIsRefusedWhereItStands) {
+  const YamlField root = parse_yaml("base: &b {spp: 4}\nscenes:\n  - <<: *b\n    tile: 8\n", "t.yaml");
+  try {
+    root.require("scenes")[0].keys();
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).substr(0, 34), "t.yaml:3:5: scenes[0].<<: YAML mer") << e.what();
+  }
+  // A quoted "<<" is an ordinary key, and anchors and aliases themselves work.
+  EXPECT_EQ(parse_yaml("'<<': 1\n", "t.yaml").keys().front(), "<<");
+  EXPECT_EQ(parse_yaml("a: &x 3\nb: *x\n", "t.yaml").require("b").number(), 3.0);
+}
+
 // A control character quoted from the input (a NUL in a key, an escape
 // sequence) is shown as \xNN: it neither cuts the message short nor reaches
 // the terminal.
