@@ -66,6 +66,18 @@ std::string material_label(const Material& m, const ChannelResolutions& res) {
   return label + "R " + res[0].str() + ", G " + res[1].str() + ", B " + res[2].str();
 }
 
+// Runs read(), which reads `file`; an InputError in the file gains where the
+// scene names it.
+template <class Read>
+void read_named(const SceneSpec& spec, const std::string& file, Read read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    const auto at = spec.named_at.find(file);
+    if (at == spec.named_at.end()) throw;
+    throw e.with_note("; the file is named at " + at->second);
+  }
+}
 }  // namespace
 
 std::vector<std::string> material_labels(const SceneSpec& spec, const AssemblyOptions& o) {
@@ -100,12 +112,14 @@ void check_scene_files(const SceneSpec& spec, std::set<std::string>& checked_fil
   // an environment map (at most kMaxEmission), each checked as such.
   const auto first_time = [&](const std::string& key) { return checked_files.insert(key).second; };
   for (const ObjectSpec& obj : spec.objects) {
-    if (obj.texture && first_time("texture " + obj.texture->file)) read_texture(obj.texture->file);
-    if (const auto* m = std::get_if<MeshObject>(&obj.shape); m && first_time(mesh_key(*m))) load_obj_mesh(*m);
+    if (obj.texture && first_time("texture " + obj.texture->file))
+      read_named(spec, obj.texture->file, [&] { read_texture(obj.texture->file); });
+    if (const auto* m = std::get_if<MeshObject>(&obj.shape); m && first_time(mesh_key(*m)))
+      read_named(spec, m->file, [&] { load_obj_mesh(*m); });
   }
   for (const LightSpec& l : spec.lights)
     if (const auto* e = std::get_if<EnvironmentLight>(&l); e && !e->map.empty() && first_time("environment " + e->map))
-      read_environment_map(e->map);
+      read_named(spec, e->map, [&] { read_environment_map(e->map); });
 }
 
 AssembledScene assemble_scene(const SceneSpec& spec, const AssemblyOptions& o) {

@@ -5,6 +5,7 @@
 // scene_file.h reads it, embree_scene.h turns it into geometry.
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <variant>
@@ -124,6 +125,10 @@ struct ObjectSpec {
 struct SceneSpec {
   std::string file;  // where it was read from
   std::string name;  // the file's name without .yaml
+  // Each input file (mesh, texture, environment map; resolved path) and where
+  // the scene first names it, "scene.yaml:12:11 (objects[2].file)": an error
+  // in the file is reported with the line that led to it.
+  std::map<std::string, std::string> named_at;
   CameraSpec camera;
   ImageSpec image;
   std::vector<LightSpec> lights;

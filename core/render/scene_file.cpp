@@ -138,11 +138,13 @@ class Reader {
     const YamlField objects = root.require("objects");
     objects.expect_sequence(true);
     for (size_t i = 0; i < objects.size(); ++i) s.objects.push_back(read_object(objects[i]));
+    s.named_at = std::move(named_at_);
     return s;
   }
 
  private:
   fs::path folder_;
+  mutable std::map<std::string, std::string> named_at_;  // SceneSpec::named_at, as the files are read
 
   // A path relative to the scene's folder (or absolute) naming an existing
   // file; a relative one stays within the scene's repository (io/path_rules.h).
@@ -153,6 +155,7 @@ class Reader {
     std::error_code ec;
     if (!fs::exists(resolved, ec)) f.fail("no such file: " + resolved);
     if (!fs::is_regular_file(resolved, ec)) f.fail("not a regular file: " + resolved);
+    named_at_.emplace(resolved, f.location().str() + " (" + f.path() + ")");
     return resolved;
   }
 

@@ -46,6 +46,7 @@ std::string compose(const FileLocation& loc, const std::string& field, const std
 InputError::InputError(FileLocation location, std::string field, const std::string& message)
     : std::runtime_error(compose(location, field, message)),
       location_(std::move(location)),
-      field_(std::move(field)) {}
+      field_(std::move(field)),
+      message_(message) {}
 
 }  // namespace nefbm

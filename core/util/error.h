@@ -25,10 +25,16 @@ class InputError : public std::runtime_error {
 
   const FileLocation& location() const { return location_; }
   const std::string& field() const { return field_; }
+  const std::string& message() const { return message_; }
+
+  // The same error with `note` after its message: what led to the input (the
+  // scene line that names a bad mesh file).
+  InputError with_note(const std::string& note) const { return InputError(location_, field_, message_ + note); }
 
  private:
   FileLocation location_;
   std::string field_;
+  std::string message_;
 };
 
 }  // namespace nefbm

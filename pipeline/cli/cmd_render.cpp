@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
@@ -52,6 +53,8 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   if (o.threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
 
   const SceneSpec spec = load_scene_file(o.scene);
+  std::set<std::string> checked;
+  check_scene_files(spec, checked);  // a bad mesh or image before any table is built
   int tabulated = 0;
   for (const ObjectSpec& obj : spec.objects) tabulated += !obj.material.lambert;
   check_caps(estimate_render(spec, res, tabulated, o.spp, ao.alias_maps), ResourceCaps::from_environment(),

@@ -281,6 +281,9 @@ TEST(Job, ABadMeshOrImageIsRefusedBeforeAnyWork) {
       const auto r = run_nefbm(command);
       EXPECT_EQ(r.status, 2) << command;
       EXPECT_NE(r.err.find(d.path + expect), std::string::npos) << command << ": " << r.err;
+      // With the scene line that names the file.
+      const std::string named = scene == "mesh" ? "/mesh.yaml:3:30 (objects[0].file)" : "/sky.yaml:3:56 (lights[0].map)";
+      EXPECT_NE(r.err.find("; the file is named at " + d.path + named), std::string::npos) << command << ": " << r.err;
     }
     EXPECT_FALSE(std::filesystem::exists(root + "/small")) << scene;
   }

@@ -89,6 +89,17 @@ TEST(RenderCli, BadScenesAndOptionsAreExitTwo) {
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.err.find(bad + ":4:60: objects[0].material: no material with id \"4242\""), std::string::npos)
       << unknown.err;
+  // A bad mesh: at its line, with the scene line that names it, before any table is built.
+  std::ofstream(d.path + "/bad.obj") << "v 0 0 0\nv 1 0 0\nf 1 2 3\n";
+  std::ofstream(bad) << "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
+                        "objects:\n  - {type: mesh, file: bad.obj, material: \"0221\"}\n";
+  const auto mesh = run_nefbm("--results " + d.path + " render " + bad + " --spp 1 --out " + d.path + "/x.exr");
+  EXPECT_EQ(mesh.status, 2);
+  EXPECT_NE(mesh.err.find(d.path + "/bad.obj:3:7: f: vertex 3 does not exist: the file has 2 vertices; the file is named at " +
+                          bad + ":4:24 (objects[0].file)"),
+            std::string::npos)
+      << mesh.err;
+  EXPECT_FALSE(std::filesystem::exists(d.path + "/cache"));
   // Where no file can be written: refused before the render, not at its last rename.
   std::filesystem::create_directories(d.path + "/folder.exr");
   const auto into_folder = run_nefbm("--results " + d.path + " render " + kFurnace + " --spp 1 --out " + d.path + "/folder.exr");
