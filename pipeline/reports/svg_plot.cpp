@@ -466,8 +466,18 @@ Extent series_extent_y(const Plot& p) {
       e = extent_of(ends, p.y.scale, e);
     }
   }
-  for (const ReferenceLine& r : p.references)
-    if (r.horizontal) e = extent_of({r.y0}, p.y.scale, e);
+  // A line at the range's very end would lie on the frame, unseen (a target of
+  // 0.01 was the log axis's floor): on a log axis it gets a factor of 2 of
+  // room either way, on a linear one 5% of the data's span.
+  for (const ReferenceLine& r : p.references) {
+    if (!r.horizontal) continue;
+    if (p.y.scale == Scale::log10) {
+      e = extent_of({r.y0 / 2, r.y0 * 2}, p.y.scale, e);
+    } else {
+      const double room = e ? 0.05 * (e->second - e->first) : 0.0;
+      e = extent_of({r.y0 - room, r.y0 + room}, p.y.scale, e);
+    }
+  }
   return e;
 }
 

@@ -137,6 +137,31 @@ TEST(SvgPlot, WellFormedAndFiniteWithAwkwardData) {
   EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
 }
 
+// A horizontal reference line on an automatic range lies strictly inside the
+// frame: a sweep's target of 0.01 was the log axis's floor, drawn on the frame.
+TEST(SvgPlot, AReferenceLineIsNeverOnTheFrame) {
+  for (const Scale scale : {Scale::log10, Scale::linear}) {
+    for (const double target : {0.01, 1.0}) {
+      Plot p;
+      p.x = {"x", Scale::linear, std::nullopt, 0.0};
+      p.y = {"y", scale, std::nullopt, 0.0};
+      Series a;
+      a.name = "error";
+      a.x = {1, 2, 3};
+      a.y = target < 1 ? std::vector<double>{0.5, 0.1, 0.02} : std::vector<double>{0.2, 0.5, 0.9};
+      p.series = {a};
+      p.references = {ReferenceLine::at_y(target, "target")};
+      const std::string svg = svg_plot(p);
+      std::smatch line, frame;
+      ASSERT_TRUE(std::regex_search(svg, line, std::regex("<line x1=\"[^\"]+\" y1=\"([^\"]+)\"[^>]*stroke-dasharray=\"6 4\"")));
+      ASSERT_TRUE(std::regex_search(svg, frame, std::regex("<rect x=\"[^\"]+\" y=\"([^\"]+)\" width=\"[^\"]+\" height=\"([^\"]+)\" fill=\"none\" stroke=\"#333333\"")));
+      const double y = std::stod(line[1]), top = std::stod(frame[1]), bottom = top + std::stod(frame[2]);
+      EXPECT_GT(y, top + 2) << (scale == Scale::log10 ? "log " : "linear ") << target;
+      EXPECT_LT(y, bottom - 2) << (scale == Scale::log10 ? "log " : "linear ") << target;
+    }
+  }
+}
+
 TEST(SvgPlot, LogAxisTicksAtDecadesWithMinorTicks) {
   Plot p;
   p.x = {"x", Scale::linear, std::nullopt, 0.0};
