@@ -264,8 +264,11 @@ class Builder {
   // the code, not only with its inputs: a cached report of another version is
   // never copied into a run. 2: table flags at every angle to 85 deg, numbers
   // as numbers in fits and render.json, bytes with alias maps in sweep.csv,
-  // the stability report at every rendered resolution.
-  static constexpr uint64_t kReportFormatVersion = 2;
+  // the stability report at every rendered resolution. 3: JSON tables typed
+  // by column (ids as text, integers as integers), the energy balance's last
+  // bounce as and_later, the worst firefly as three columns, angles that do
+  // not exist empty.
+  static constexpr uint64_t kReportFormatVersion = 3;
 
   // What each report kind reads:
   //   energy, brdf: the tables of the job's materials (else of its scenes');

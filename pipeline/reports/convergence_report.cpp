@@ -332,8 +332,8 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
                                equal_t, strategy_name(best->strategy), relmse_at(*best, equal_t)));
     s.sections.push_back(std::move(sec));
   }
-  write_table(dir, "convergence", csv);
-  write_table(dir, "fits", fits);
+  write_table(dir, "convergence", csv, {"scene", "strategy"});
+  write_table(dir, "fits", fits, {"scene", "strategy"});
   ReportSection tables;
   tables.title = "Tables";
   tables.text = "relMSE is the mean over pixels and channels of (x - ref)^2 / (ref^2 + 0.01); RMSE in W/(sr m^2).";

@@ -42,6 +42,11 @@ struct ChannelEnergy {
   double first_above_1 = -1.0, first_above_dhr = -1.0, first_surface_above_1 = -1.0;
 };
 
+// A first angle or a DHR that does not exist (-1 above): null in JSON, an
+// empty cell in CSV.
+nlohmann::ordered_json or_null(double v) { return v < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); }
+std::string cell(double v, const char* fmt) { return v < 0 ? std::string() : format(fmt, v); }
+
 bool is_above_dhr(const ChannelEnergy& e, const Row& r) { return e.dhr >= 0 && r.total > e.dhr * (1.0 + 1e-6); }
 
 ChannelEnergy channel_energy(const Material& m, int c, const TableArtifact& t) {
@@ -179,12 +184,14 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
       const Row &a0 = at(e, 0), &a85 = at(e, 85), &a90 = at(e, 89.9);
       const double growth = a90.total / a85.total, vs_paper = a90.total / e.paper_grazing;
       j.push_back({{"material", mt.name}, {"name", m.info().name}, {"channel", e.channel}, {"resolution", e.resolution},
-                   {"dhr", e.dhr}, {"paper_grazing", e.paper_grazing}, {"growth_85_to_89.9", growth},
-                   {"first_above_1_deg", e.first_above_1}, {"first_above_dhr_deg", e.first_above_dhr},
-                   {"first_surface_above_1_deg", e.first_surface_above_1}, {"rows", rows}});
-      overview += format("%s,\"%s\",%s,%.6g,%.6g,%.6g,%.4g,%.6g,%.4g,%g,%g,%g,%.4g\n", mt.name.c_str(),
+                   {"dhr", or_null(e.dhr)}, {"paper_grazing", e.paper_grazing}, {"growth_85_to_89.9", growth},
+                   {"first_above_1_deg", or_null(e.first_above_1)}, {"first_above_dhr_deg", or_null(e.first_above_dhr)},
+                   {"first_surface_above_1_deg", or_null(e.first_surface_above_1)}, {"rows", rows}});
+      overview += format("%s,\"%s\",%s,%.6g,%.6g,%.6g,%.4g,%.6g,%.4g,%s,%s,%s,%s\n", mt.name.c_str(),
                          m.info().name.c_str(), e.channel.c_str(), a0.total, a85.total, a90.total, growth,
-                         e.paper_grazing, vs_paper, e.first_above_1, e.first_above_dhr, e.first_surface_above_1, e.dhr);
+                         e.paper_grazing, vs_paper, cell(e.first_above_1, "%g").c_str(),
+                         cell(e.first_above_dhr, "%g").c_str(), cell(e.first_surface_above_1, "%g").c_str(),
+                         cell(e.dhr, "%.4g").c_str());
       above_1 += e.first_above_1 >= 0;
       above_dhr += e.first_above_dhr >= 0;
       if (e.first_above_1 >= 0 && e.first_above_1 < 85)
@@ -209,13 +216,16 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
     ReportSection sec;
     sec.title = mt.name + " " + m.info().name;
     const ChannelEnergy& g = channels[1];
+    const std::string above_dhr_text =
+        g.dhr < 0 ? std::string("(the material gives no DHR spectrum)")
+                  : format("above the DHR (%.3g) %s", g.dhr,
+                           angles_where(g.rows, [&](const Row& r) { return is_above_dhr(g, r); }).c_str());
     sec.text = format("G: albedo %.4g at 0 deg, %.4g at 85 deg, %.4g at 89.9 deg (x%.3g from 85 deg); the paper's "
-                      "grazing value is %.4g. Albedo above 1 %s, above the DHR (%.3g) %s; the first-surface "
+                      "grazing value is %.4g. Albedo above 1 %s, %s; the first-surface "
                       "term alone exceeds the paper's limit of 1 %s.",
                       at(g, 0).total, at(g, 85).total, at(g, 89.9).total, at(g, 89.9).total / at(g, 85).total,
-                      g.paper_grazing, angles_where(g.rows, [](const Row& r) { return r.total > 1.0; }).c_str(), g.dhr,
-                      angles_where(g.rows, [&](const Row& r) { return is_above_dhr(g, r); }).c_str(),
-                      angles_where(g.rows, [](const Row& r) { return r.first_surface > 1.0; }).c_str());
+                      g.paper_grazing, angles_where(g.rows, [](const Row& r) { return r.total > 1.0; }).c_str(),
+                      above_dhr_text.c_str(), angles_where(g.rows, [](const Row& r) { return r.first_surface > 1.0; }).c_str());
     sec.figures.push_back({svg, "Directional albedo (dimensionless, log scale) against theta_i (deg): the model per "
                                 "channel (lines), the table (points), the alias sampler for G with one standard "
                                 "error, and the G first-surface and volumetric terms; albedo 1, the paper's grazing "
@@ -224,11 +234,12 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
   }
   write_file_atomically(dir + "/energy.json", j.dump(1) + "\n");
   write_file_atomically(dir + "/energy.csv", csv);  // its JSON is energy.json, nested by material
-  write_table(dir, "overview", overview);
+  write_table(dir, "overview", overview, {"material", "name", "channel"});
   first.tables.push_back({"overview.csv", "Per material and channel: albedo at 0, 85 and 89.9 deg, growth from 85 to "
                                           "89.9 deg, the paper's grazing value and the model's ratio to it, the first "
                                           "angle above 1 and above the DHR, and the first at which the "
-                                          "first-surface term alone exceeds 1 (-1: never).", 40});
+                                          "first-surface term alone exceeds 1 (each empty where it never does), and "
+                                          "the channel's DHR (empty where the material gives no DHR spectrum).", 40});
   first.tables.push_back({"energy.csv", "Every angle, term and estimate.", 16});
   first.data.push_back({"energy.json", "The same, as JSON."});
   s.sections.push_back(std::move(first));

@@ -1,5 +1,6 @@
 #include "reports/report.h"
 
+#include <charconv>
 #include <cstdarg>
 #include <cmath>
 #include <cstdio>
@@ -46,18 +47,23 @@ std::vector<std::string> csv_cells(const std::string& line) {
   return cells;
 }
 
-// A number as a number, an empty cell (a value that does not exist) as null,
-// anything else as text.
-nlohmann::ordered_json cell_value(const std::string& text) {
+// A cell of a text column as text, of another column as an integer or a
+// number; an empty cell (a value that does not exist) as null.
+nlohmann::ordered_json cell_value(const std::string& text, bool is_text) {
   if (text.empty()) return nullptr;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(v)) return v;
+  if (is_text) return text;
+  long long i = 0;
+  const char* end = text.data() + text.size();
+  if (const auto [ptr, ec] = std::from_chars(text.data(), end, i); ec == std::errc() && ptr == end) return i;
+  char* stop = nullptr;
+  const double v = std::strtod(text.c_str(), &stop);
+  if (stop == text.c_str() + text.size() && std::isfinite(v)) return v;
   return text;
 }
 }  // namespace
 
-void write_table(const std::string& dir, const std::string& stem, const std::string& csv) {
+void write_table(const std::string& dir, const std::string& stem, const std::string& csv,
+                 const std::set<std::string>& text_columns) {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
@@ -66,7 +72,8 @@ void write_table(const std::string& dir, const std::string& stem, const std::str
   while (std::getline(in, line)) {
     const std::vector<std::string> cells = csv_cells(line);
     nlohmann::ordered_json row = nlohmann::ordered_json::object();
-    for (size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cell_value(cells[i]);
+    for (size_t i = 0; i < header.size() && i < cells.size(); ++i)
+      row[header[i]] = cell_value(cells[i], text_columns.count(header[i]) > 0);
     rows.push_back(std::move(row));
   }
   write_file_atomically(dir + "/" + stem + ".csv", csv);

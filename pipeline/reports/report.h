@@ -3,6 +3,7 @@
 // report.html reads (pipeline/reports/html_report.h). A report lives in its
 // own folder, <run>/reports/<kind>/, and names its files relative to it.
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,9 +38,13 @@ struct ReportSummary {
 void write_summary(const std::string& dir, const ReportSummary& s);
 
 // Writes a table as <dir>/<stem>.csv and, for machines that prefer it,
-// <dir>/<stem>.json: an array with one object a row, keyed by the header,
-// numbers as numbers. The CSV's cells may be double-quoted (no quotes inside).
-void write_table(const std::string& dir, const std::string& stem, const std::string& csv);
+// <dir>/<stem>.json: an array with one object a row, keyed by the header.
+// The columns in text_columns are text in the JSON (a catalog id 0221 is
+// "0221", not 221); in the others an integer is an integer, any other number
+// a number. An empty cell (a value that does not exist) is null. The CSV's
+// cells may be double-quoted (no quotes inside).
+void write_table(const std::string& dir, const std::string& stem, const std::string& csv,
+                 const std::set<std::string>& text_columns);
 
 // printf-style formatting into a std::string (for CSV rows and sentences).
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));

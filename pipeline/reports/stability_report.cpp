@@ -101,7 +101,7 @@ ReportSection energy_balance_section(const ReportContext& ctx, const std::string
              "dimensionless (each path reaches its first surface with 1), so at bounce 1 the arriving sum is the count "
              "of vertices. Their ratio is the mean directional albedo the paths met at that bounce; above 1, the "
              "materials gained energy there.";
-  std::string csv = "render,bounce,vertices,arriving,sent,ratio\n";
+  std::string csv = "render,bounce,vertices,arriving,sent,ratio,and_later\n";
   Plot p;
   p.title = "Energy sent on / arriving, per bounce";
   p.x = {"bounce", Scale::linear, std::nullopt, 1.0};
@@ -112,9 +112,9 @@ ReportSection energy_balance_section(const ReportContext& ctx, const std::string
     Series s{render_name(r), {}, {}, Marks::line_points, Dash::solid, -1, {}, {}};
     for (const auto& b : j["bounces"]) {
       const double ratio = b["ratio"].get<double>();
-      csv += format("%s,%d%s,%llu,%.9g,%.9g,%.6g\n", render_name(r).c_str(), b["bounce"].get<int>(),
-                    b["last"].get<bool>() ? "+" : "", static_cast<unsigned long long>(b["vertices"].get<uint64_t>()),
-                    b["arriving"].get<double>(), b["sent"].get<double>(), ratio);
+      csv += format("%s,%d,%llu,%.9g,%.9g,%.6g,%d\n", render_name(r).c_str(), b["bounce"].get<int>(),
+                    static_cast<unsigned long long>(b["vertices"].get<uint64_t>()), b["arriving"].get<double>(),
+                    b["sent"].get<double>(), ratio, b["last"].get<bool>() ? 1 : 0);
       s.x.push_back(b["bounce"].get<int>());
       s.y.push_back(ratio);
       if (ratio > 1.0 + 1e-3 && b["vertices"].get<uint64_t>() >= 1000)
@@ -123,9 +123,9 @@ ReportSection energy_balance_section(const ReportContext& ctx, const std::string
     }
     if (ctx.renders.size() <= 12) p.series.push_back(std::move(s));
   }
-  write_table(dir, "energy_balance", csv);
-  sec.tables.push_back({"energy_balance.csv", "Per render and bounce (the last bounce, marked +, counts every later "
-                                              "one): path vertices, the luminance of the path throughput arriving "
+  write_table(dir, "energy_balance", csv, {"render"});
+  sec.tables.push_back({"energy_balance.csv", "Per render and bounce (the last bounce, with and_later 1, counts every "
+                                              "later one): path vertices, the luminance of the path throughput arriving "
                                               "and sent on (dimensionless, summed over the vertices), and their "
                                               "ratio.", 24});
   if (!p.series.empty()) {
@@ -145,16 +145,17 @@ ReportSummary write_stability_report(const ReportContext& ctx, const std::string
   renders.text = "Non-finite samples are rejected by the film and counted; clamping happens only where a scene sets "
                  "clamp; a firefly pixel is one where a single sample carries more than half of the pixel's "
                  "luminance. A value beyond float range is written to the EXR as +-FLT_MAX and counted as saturated.";
-  std::string csv = "render,samples,nonfinite_rejected,saturated_values,clamped,max_sample_luminance,firefly_pixels,pixels,worst_firefly\n";
+  std::string csv = "render,samples,nonfinite_rejected,saturated_values,clamped,max_sample_luminance,firefly_pixels,pixels,"
+                    "worst_firefly_x,worst_firefly_y,worst_firefly_share\n";
   uint64_t nonfinite = 0, clamped = 0, fireflies = 0;
   for (const RenderInput& r : ctx.renders) {
     const nlohmann::json j = read_json(r.stats_json);
     const uint64_t nf = j["nonfinite_rejected"], sat = j["saturated_values"], cl = j["clamped"], ff = j["firefly_pixels"];
     const int pixels = j["width"].get<int>() * j["height"].get<int>();
-    std::string worst = "";
+    std::string worst = ",,";  // none: three empty cells
     if (!j["worst_fireflies"].empty()) {
       const auto& w = j["worst_fireflies"][0];
-      worst = format("(%d %d) %.2f", w["x"].get<int>(), w["y"].get<int>(), w["share"].get<double>());
+      worst = format("%d,%d,%.4f", w["x"].get<int>(), w["y"].get<int>(), w["share"].get<double>());
     }
     csv += format("%s,%llu,%llu,%llu,%llu,%.6g,%llu,%d,%s\n", render_name(r).c_str(),
                   static_cast<unsigned long long>(j["samples"].get<uint64_t>()), static_cast<unsigned long long>(nf),
@@ -172,10 +173,11 @@ ReportSummary write_stability_report(const ReportContext& ctx, const std::string
       s.flags.push_back({"warning", format("%s: %llu firefly pixels (%.1f%% of the image)", render_name(r).c_str(),
                                            static_cast<unsigned long long>(ff), 100.0 * ff / pixels)});
   }
-  write_table(dir, "renders", csv);
+  write_table(dir, "renders", csv, {"render"});
   renders.tables.push_back({"renders.csv", "Per render: samples, non-finite samples rejected, image values saturated at float range, samples clamped, the "
                                            "largest sample luminance (W/(sr m^2)), firefly pixels, and the worst "
-                                           "(pixel x y, share of its luminance in one sample).", 40});
+                                           "one (its pixel x and y, and the share of its luminance one sample "
+                                           "carries; empty where there is none).", 40});
   s.sections.push_back(std::move(renders));
 
   ReportSection materials;
@@ -198,7 +200,7 @@ ReportSummary write_stability_report(const ReportContext& ctx, const std::string
                                           st.rows)});
       }
     }
-  write_table(dir, "materials", mcsv);
+  write_table(dir, "materials", mcsv, {"material", "channel", "resolution"});
   materials.tables.push_back({"materials.csv", "Per material and channel: the table's peak-to-mean, the alias rows' "
                                                "smallest and mean normalised entropy, and empty rows.", 40});
   s.sections.push_back(std::move(materials));

@@ -147,8 +147,8 @@ ReportSummary write_sweep_report(const ReportContext& ctx, const std::string& di
     renders.figures.push_back({svg, scene + ": relMSE (dimensionless) of each render against the reference render, "
                                     "against the table's cell count, one line per spp."});
   }
-  write_table(dir, "sweep", csv);
-  write_table(dir, "renders", rcsv);
+  write_table(dir, "sweep", csv, {"material", "channel", "resolution"});
+  write_table(dir, "renders", rcsv, {"scene", "resolution", "reference"});
   write_file_atomically(dir + "/recommended.json", rec.dump(1) + "\n");
   renders.tables.push_back({"renders.csv", "Per scene, spp and resolution: relMSE against the reference render.", 30});
   ReportSection tables;

@@ -176,6 +176,29 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
   const auto renders = read_csv(run + "/reports/stability/renders.csv");
   ASSERT_EQ(renders.size(), 2u);
   EXPECT_EQ(renders[1][2], "0");  // no non-finite samples
+  // Each JSON table typed by column: a catalog id stays text ("0901", not
+  // 901.0), a count is an integer, a value that does not exist is null.
+  const json overview = json::parse(std::ifstream(run + "/reports/energy/overview.json"));
+  ASSERT_EQ(overview.size(), 3u);
+  EXPECT_EQ(overview[0]["material"], "0901");
+  EXPECT_TRUE(overview[0]["albedo_85"].is_number_float());
+  for (const char* k : {"first_above_1_deg", "first_above_dhr_deg", "first_surface_above_1_deg", "dhr"})
+    EXPECT_TRUE(overview[0][k].is_number() || overview[0][k].is_null()) << k << " " << overview[0][k];
+  const json materials = json::parse(std::ifstream(run + "/reports/stability/materials.json"));
+  EXPECT_EQ(materials[0]["material"], "0901");
+  EXPECT_TRUE(materials[0]["rows"].is_number_integer()) << materials[0]["rows"];
+  const json balance_json = json::parse(std::ifstream(run + "/reports/stability/energy_balance.json"));
+  ASSERT_FALSE(balance_json.empty());
+  for (const json& b : balance_json) {
+    EXPECT_TRUE(b["bounce"].is_number_integer()) << b["bounce"];
+    EXPECT_TRUE(b["vertices"].is_number_integer()) << b["vertices"];
+  }
+  // A bounce counts every later one only at the last bounce tracked, which
+  // these depth-2 paths do not reach.
+  for (const json& b : balance_json) EXPECT_EQ(b["and_later"], 0) << b["bounce"];
+  const json renders_json = json::parse(std::ifstream(run + "/reports/stability/renders.json"));
+  EXPECT_TRUE(renders_json[0]["samples"].is_number_integer());
+  EXPECT_TRUE(renders_json[0]["worst_firefly_x"].is_number_integer() || renders_json[0]["worst_firefly_x"].is_null());
 
   // A rerun takes every report from the cache, byte for byte.
   const auto again = run_nefbm("--results " + d.path + "/out run " + job + " --run-id b");
