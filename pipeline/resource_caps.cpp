@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "render/film.h"
+#include "reports/convergence_report.h"
 #include "sampling/table_sampler.h"
 #include "tables/brdf_table.h"
 #include "util/error.h"
@@ -70,12 +71,15 @@ ResourceEstimate estimate_job(const JobSpec& job, const Plan& plan, int threads)
       const SweepPoint& p = plan.points[a.point_index];
       for (const TileRect& r : a.rects) e.samples += static_cast<double>(r.width()) * r.height() * (p.spp > 0 ? p.spp : s.spp);
     } else if (a.kind == ArtifactKind::report && job.reports[a.report_index].kind == "convergence") {
-      // Each strategy renders up to max_spp, and the reference its spp (at
-      // most: a furnace's reference is analytic and renders nothing).
+      // Each strategy renders up to max_spp, and the reference its spp (a
+      // furnace's reference is analytic and renders nothing).
       const ReportSpec& r = job.reports[a.report_index];
       for (const auto& [scene, bvh] : a.report_scenes) {
         const SceneJob& s = job.scenes[scene];
-        const int ref = r.reference_spp > 0 ? r.reference_spp : s.reference_spp ? *s.reference_spp : 16 * r.max_spp;
+        const int ref = furnace_light(s.spec)  ? 0
+                        : r.reference_spp > 0 ? r.reference_spp
+                        : s.reference_spp     ? *s.reference_spp
+                                              : 16 * r.max_spp;
         e.samples += static_cast<double>(s.spec.image.width) * s.spec.image.height *
                      (static_cast<double>(r.max_spp) * static_cast<double>(r.strategies.size()) + ref);
       }

@@ -79,13 +79,16 @@ struct ImageReference {
   double noise_relmse = 0.0;  // the reference's own expected relMSE (0 for analytic)
 };
 
-// A white furnace: one sphere, one uniform environment light.
+}  // namespace
+
 const EnvironmentLight* furnace_light(const SceneSpec& spec) {
   if (spec.lights.size() != 1 || spec.objects.size() != 1) return nullptr;
   if (!std::holds_alternative<SphereObject>(spec.objects[0].shape) || spec.objects[0].texture) return nullptr;
   const auto* env = std::get_if<EnvironmentLight>(&spec.lights[0]);
   return env && env->map.empty() ? env : nullptr;
 }
+
+namespace {
 
 // By the material file (a catalog id resolved as the plan resolved it): two
 // files may give one id.

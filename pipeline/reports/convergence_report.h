@@ -21,6 +21,11 @@ namespace nefbm {
 
 ReportSummary write_convergence_report(const ReportContext& ctx, const std::string& dir);
 
+// A white furnace (one untextured sphere, one uniform environment light, its
+// light returned): its reference is analytic and renders nothing; nullptr
+// for any other scene.
+const EnvironmentLight* furnace_light(const SceneSpec& spec);
+
 // relMSE of an image against a reference: the mean over pixels and channels
 // of (x - r)^2 / (r^2 + 0.01).
 double relative_mse(const std::vector<float>& x, const std::vector<float>& ref);

@@ -247,17 +247,27 @@ TEST(Cli, RequestsOverTheResourceCapsAreRefusedUpFront) {
   EXPECT_EQ(std::system(("NEFBM_MAX_MEMORY_GB=0.001 " + std::string(NEFBM_BIN) +
                          " tabulate --material 0221 --channel G --resolution 64x64x128 --no-cache >/dev/null 2>&1").c_str()) >> 8, 2);
   // A job counts its convergence report's renders too: a 1-spp scene whose
-  // report renders a 2^24-spp reference (1.8e13 samples) is over the cap of 1e12.
+  // report renders a 2^24-spp reference (1.8e13 samples) is over the cap of
+  // 1e12. A white furnace's reference is analytic: it renders nothing and
+  // counts nothing.
   const test::TempDir d("caps");
-  const std::string lambert = d.path + "/lambert.yaml", job = d.path + "/job.yaml";
-  std::ofstream(lambert) << "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 1024, height: 1024}\n"
-                            "lights: [{type: environment, radiance: [1, 1, 1]}]\n"
-                            "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: {lambert: [0.5, 0.5, 0.5]}}]\n";
-  std::ofstream(job) << "job: caps\nscenes:\n  - {scene: lambert.yaml, spp: 1}\n"
-                        "reports:\n  - {kind: convergence, scenes: [lambert], reference_spp: 16777216}\n";
-  const auto v = test::run_nefbm("validate " + job);
-  EXPECT_EQ(v.status, 2);
-  EXPECT_NE(v.err.find("samples, over the cap"), std::string::npos) << v.err;
+  const std::string job = d.path + "/job.yaml";
+  const std::string head = "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 1024, height: 1024}\n"
+                           "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: {lambert: [0.5, 0.5, 0.5]}}]\n";
+  std::ofstream(d.path + "/lit.yaml") << head << "lights: [{type: environment, radiance: [1, 1, 1]}, "
+                                                 "{type: sun, direction: [0, 0, 1], irradiance: [1, 1, 1]}]\n";
+  std::ofstream(d.path + "/furnace.yaml") << head << "lights: [{type: environment, radiance: [1, 1, 1]}]\n";
+  for (const std::string scene : {"lit", "furnace"}) {
+    std::ofstream(job) << "job: caps\nscenes:\n  - {scene: " << scene << ".yaml, spp: 1}\n"
+                       << "reports:\n  - {kind: convergence, scenes: [" << scene << "], reference_spp: 16777216}\n";
+    const auto v = test::run_nefbm("validate " + job);
+    EXPECT_EQ(v.status, scene == "lit" ? 2 : 0) << scene << ": " << v.err;
+    if (scene == "lit") {
+      EXPECT_NE(v.err.find("samples, over the cap"), std::string::npos) << v.err;
+    } else {  // 1024^2 at 1 spp, and each of the four strategies to 64 spp: 1024^2 x 257
+      EXPECT_NE(v.out.find("2.69e+08 samples"), std::string::npos) << v.out;
+    }
+  }
 }
 
 }  // namespace nefbm
