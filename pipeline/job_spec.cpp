@@ -123,7 +123,7 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
     (budget ? *budget : *target).fail("give one of spp, time_budget_s and target_rel_error");
   if (const auto cap = f.find("max_spp")) {
     if (!target) cap->fail("max_spp caps target_rel_error; with spp or time_budget_s it has no meaning");
-    s.max_spp = cap->integer(1, 1 << 24);
+    s.max_spp = cap->integer(1, kMaxSpp);
   }
   if (target) {
     s.target_rel_error = target->number();
@@ -134,7 +134,7 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
     if (!(s.time_budget_s > 0.0) || s.time_budget_s > 7 * 86400.0) budget->fail("must lie in (0, 604800] seconds");
     s.spp = 0;  // chosen by the run (see time_budget.h)
   } else {
-    s.spp = f.require("spp").integer(1, 1 << 24);
+    s.spp = f.require("spp").integer(1, kMaxSpp);
   }
   if (const auto v = f.find("sampling"))
     if (!parse_strategy(v->text(), s.sampling)) {
@@ -143,7 +143,7 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
       v->fail("one of mis, brdf, light, cosine, got '" + v->text() + "'" + hint);
     }
   if (const auto v = f.find("max_depth")) s.max_depth = v->integer(1, kMaxPathDepth);
-  if (const auto v = f.find("tile")) s.tile = v->integer(1, 4096);
+  if (const auto v = f.find("tile")) s.tile = v->integer(1, kMaxTile);
   if (const auto v = f.find("clamp")) {
     s.clamp_luminance = v->number();
     if (!(s.clamp_luminance > 0.0) || !std::isfinite(s.clamp_luminance)) v->fail("must be a luminance > 0 in W/(sr m^2)");
@@ -151,7 +151,7 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
   if (const auto r = f.find("reference")) {
     r->expect_map();
     refuse_unknown_keys(*r, {"spp"});
-    s.reference_spp = r->require("spp").integer(1, 1 << 24);
+    s.reference_spp = r->require("spp").integer(1, kMaxSpp);
   }
   const auto each = f.find("for_each_material");
   if (!each) return {s};
@@ -232,7 +232,7 @@ ReportSpec report(const YamlField& f) {
     r.max_spp = v->integer(1, 1 << 16);
     if ((r.max_spp & (r.max_spp - 1)) != 0) v->fail("must be a power of two (the levels are 1, 2, 4, ..., max_spp)");
   }
-  if (const auto v = f.find("reference_spp")) r.reference_spp = v->integer(1, 1 << 24);
+  if (const auto v = f.find("reference_spp")) r.reference_spp = v->integer(1, kMaxSpp);
   if (const auto v = f.find("albedo_error")) {
     r.albedo_error = v->number();
     if (!(r.albedo_error > 0.0) || r.albedo_error >= 1.0) v->fail("must lie in (0, 1), e.g. 0.01 for 1 percent");
@@ -317,7 +317,7 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
     if (const auto s = sw->find("spp")) {
       s->expect_sequence(true);
       for (size_t i = 0; i < s->size(); ++i) {
-        const int spp = (*s)[i].integer(1, 1 << 24);
+        const int spp = (*s)[i].integer(1, kMaxSpp);
         if (std::find(j.sweep_spp.begin(), j.sweep_spp.end(), spp) != j.sweep_spp.end()) (*s)[i].fail("given twice");
         j.sweep_spp.push_back(spp);
       }

@@ -21,6 +21,10 @@ namespace nefbm {
 
 using ChannelResolutions = std::array<Resolution, 3>;  // R, G, B
 
+// Limits a job spec and the render command share.
+inline constexpr int kMaxSpp = 1 << 24;   // samples a pixel, of a scene, sweep point or reference
+inline constexpr int kMaxTile = 4096;     // tile size in pixels
+
 struct MaterialSelection {
   std::string id;    // a catalog id; empty with all = true
   bool all = false;  // every catalog material

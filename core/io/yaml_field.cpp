@@ -6,7 +6,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <sstream>
 #include <string_view>
 
@@ -167,9 +166,7 @@ int YamlField::integer(int lo, int hi) const {
   long long v = 0;
   const auto [ptr, ec] = std::from_chars(first, last, v);
   if (ec == std::errc::invalid_argument || ptr != last) fail("must be an integer, got " + s);
-  const std::string range = hi == std::numeric_limits<int>::max()
-                                ? ">= " + std::to_string(lo)
-                                : "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  const std::string range = "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (ec == std::errc::result_out_of_range || v < lo || v > hi) fail("must be an integer " + range + ", got " + s);
   return static_cast<int>(v);
 }

@@ -173,6 +173,7 @@ int merge(const JobOptions& o, const GlobalOptions&) {
   if (ro.results_root.empty()) ro.results_root = ".";
   ro.run_id = dir.filename().string();
   require_plain_name(ro.run_id, {"<command line>", 0, 0}, "run_dir", "the run folder's name");
+  if (o.threads < 0) throw InputError({"<command line>", 0, 0}, "--threads", "must be 0 (all cores) or more");
   ro.threads = o.threads;
   ro.progress_bar = ::isatty(2);
   JobSpec j = load_job_spec(info["job_file"].get<std::string>(), ro.catalog_dir);

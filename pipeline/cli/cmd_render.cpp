@@ -41,11 +41,13 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   if (!parse_strategy(o.sampling, strategy))
     throw InputError({"<command line>", 0, 0}, "--sampling", "one of mis, brdf, light, cosine; got '" + o.sampling + "'");
   ao.alias_maps = needs_alias_maps(strategy);
-  if (o.spp < 1) throw InputError({"<command line>", 0, 0}, "--spp", "must be at least 1");
+  if (o.spp < 1 || o.spp > kMaxSpp)
+    throw InputError({"<command line>", 0, 0}, "--spp", "must lie in [1, " + std::to_string(kMaxSpp) + "], as in a job spec");
   if (o.max_depth < 1 || o.max_depth > kMaxPathDepth)
     throw InputError({"<command line>", 0, 0}, "--max-depth",
                      "must lie in [1, " + std::to_string(kMaxPathDepth) + "], as in a job spec");
-  if (o.tile < 1) throw InputError({"<command line>", 0, 0}, "--tile", "must be at least 1");
+  if (o.tile < 1 || o.tile > kMaxTile)
+    throw InputError({"<command line>", 0, 0}, "--tile", "must lie in [1, " + std::to_string(kMaxTile) + "], as in a job spec");
   if (o.threads < 0) throw InputError({"<command line>", 0, 0}, "--threads", "must be 0 (all cores) or more");
   if (!has_extension(o.out, ".exr"))
     throw InputError({"<command line>", 0, 0}, "--out", "the image must be a .exr file");
@@ -121,15 +123,15 @@ void add_render_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glo
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render one scene to an EXR and a PNG preview");
   cmd->add_option("scene", o->scene, "Scene file (configs/scenes/*.yaml)")->required();
-  cmd->add_option("--spp", o->spp, "Samples per pixel")->required();
+  cmd->add_option("--spp", o->spp, "Samples per pixel, 1 to 16777216")->required();
   cmd->add_option("--sampling", o->sampling, "mis, brdf, light or cosine")->capture_default_str();
-  cmd->add_option("--max-depth", o->max_depth, "Path length (1: camera ray and direct light)")->capture_default_str();
-  cmd->add_option("--table", o->table, "Table resolution per channel, MxNxR")->capture_default_str();
+  cmd->add_option("--max-depth", o->max_depth, "Path length, 1 to 64 (1: camera ray and direct light)")->capture_default_str();
+  cmd->add_option("--table", o->table, "Table resolution per channel, MxNxR, each extent 1 to 4096")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Random seed, 0 to 2147483647 as in a job spec")
       ->check(CLI::Range(uint64_t{0}, kMaxSeed))
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
-  cmd->add_option("--tile", o->tile, "Tile size in pixels")->capture_default_str();
+  cmd->add_option("--tile", o->tile, "Tile size in pixels, 1 to 4096")->capture_default_str();
   cmd->add_option("--out", o->out, "Output EXR (the PNG preview goes beside it)")->required();
   cmd->add_flag("--json", o->json, "Print a JSON summary");
   cmd->callback([o, global] { run(*o, *global); });

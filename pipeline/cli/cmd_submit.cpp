@@ -48,7 +48,7 @@ std::string sbatch(const std::string& args) {
 void submit(const SubmitOptions& o, const GlobalOptions& g) {
   const FileLocation cli{"<command line>", 0, 0};
   if (o.shards < 1) throw InputError(cli, "--shards", "must be 1 or more");
-  if (o.cpus_per_task < 0) throw InputError(cli, "--cpus-per-task", "must be 1 or more (0: the cluster's default)");
+  if (o.cpus_per_task < 0) throw InputError(cli, "--cpus-per-task", "must be 0 (the cluster's default) or more");
   SlurmSubmission s;
   s.run_id = o.run_id;
   if (s.run_id.empty()) {

@@ -107,6 +107,7 @@ TEST(Job, EveryKindOfMistakeIsRefusedWithItsPlace) {
        ":6:43: reports[0].scenes[1]: no scene 'nope' in this job"},
       {"unknown root key", "job: x\nsceens: []\n", "did you mean 'scenes'"},
       {"zero budget", head + "    time_budget_s: 0\n", "scenes[0].time_budget_s: must lie in (0, 604800]"},
+      {"seed over the limit", "job: x\nseed: 2147483648\n" + head.substr(7) + "    spp: 1\n", ":2:7: seed: must be an integer in [0, 2147483647], got 2147483648"},
       {"scene file error", "job: x\nscenes:\n  - scene: " + d.write("broken.yaml", "camera: {position: [0, 0, 0], look_at: [0, 0, 0]}\n") + "\n    spp: 1\n", "broken.yaml:1:"},
   };
   for (const Case& c : cases) {
@@ -334,6 +335,7 @@ TEST(Job, ShardsMergeToTheUnshardedImage) {
     ASSERT_EQ(r.status, 0) << r.err;
   }
   EXPECT_FALSE(std::filesystem::exists(shards + "/small/s/furnace/image.exr"));  // shards do not merge
+  EXPECT_EQ(run_nefbm("merge " + shards + "/small/s --threads -2").status, 2);  // as run refuses it
   const auto m = run_nefbm("merge " + shards + "/small/s");
   ASSERT_EQ(m.status, 0) << m.err;
   for (const char* scene : {"furnace", "lambert"}) {

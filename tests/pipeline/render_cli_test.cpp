@@ -82,6 +82,9 @@ TEST(RenderCli, BadScenesAndOptionsAreExitTwo) {
   EXPECT_FALSE(std::filesystem::exists(d.path + "/x.exr"));
   EXPECT_EQ(run_nefbm("render " + kFurnace + " --spp 1 --sampling fancy --out " + d.path + "/x.exr").status, 2);
   EXPECT_EQ(run_nefbm("render " + kFurnace + " --spp 0 --out " + d.path + "/x.exr").status, 2);
+  // The job spec's limits: 2^24 spp, tiles of 4096 pixels.
+  EXPECT_EQ(run_nefbm("render " + kFurnace + " --spp 16777217 --out " + d.path + "/x.exr").status, 2);
+  EXPECT_EQ(run_nefbm("render " + kFurnace + " --spp 1 --tile 4097 --out " + d.path + "/x.exr").status, 2);
   EXPECT_EQ(run_nefbm("render " + kFurnace + " --spp 1 --out " + d.path + "/x.png").status, 2);
   std::ofstream(bad) << "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
                         "objects:\n  - {type: sphere, center: [0, 0, 0], radius: 1, material: \"4242\"}\n";
