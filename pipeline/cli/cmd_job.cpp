@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -83,7 +84,10 @@ void validate(const JobOptions& o, const GlobalOptions& g) {
   auto count = [](size_t n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); };
   char estimate[96];
   std::snprintf(estimate, sizeof estimate, "estimated %.3g MiB, %.3g samples", e.memory_bytes / (1 << 20), e.samples);
-  std::cout << o.job << ": ok (" << count(j.materials.size(), "material") << ", " << count(j.scenes.size(), "scene") << ", "
+  std::set<std::string> tabulated;  // materials, however named (all: true, a sweep, a scene's)
+  for (const Artifact& a : p.nodes)
+    if (a.kind == ArtifactKind::table) tabulated.insert(a.material_file);
+  std::cout << o.job << ": ok (" << count(tabulated.size(), "material") << " tabulated, " << count(j.scenes.size(), "scene") << ", "
             << count(j.reports.size(), "report") << ", " << count(p.nodes.size(), "artifact") << "; " << estimate << ")\n";
 }
 

@@ -47,6 +47,10 @@ struct ChannelEnergy {
 nlohmann::ordered_json or_null(double v) { return v < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); }
 std::string cell(double v, const char* fmt) { return v < 0 ? std::string() : format(fmt, v); }
 
+// Where grazing incidence begins, deg: an albedo above 1 from here on is the
+// model's known flaw, below it a warning.
+constexpr double kGrazingDeg = 85.0;
+
 bool is_above_dhr(const ChannelEnergy& e, const Row& r) { return e.dhr >= 0 && r.total > e.dhr * (1.0 + 1e-6); }
 
 ChannelEnergy channel_energy(const Material& m, int c, const TableArtifact& t) {
@@ -163,7 +167,7 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
                "In energy.csv, albedo_table is the tabulated BRDF's albedo and albedo_sampled a Monte Carlo estimate "
                "through the alias maps, " +
                std::to_string(kSamples) + " samples a point.";
-  int above_1 = 0, above_dhr = 0;
+  int above_1 = 0, above_1_early = 0, above_dhr = 0;
   std::vector<ReportSection> per_material;
   for (const MaterialTables& mt : ctx.materials) {
     const Material& m = *mt.material;
@@ -194,9 +198,13 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
                          cell(e.dhr, "%.4g").c_str());
       above_1 += e.first_above_1 >= 0;
       above_dhr += e.first_above_dhr >= 0;
-      if (e.first_above_1 >= 0 && e.first_above_1 < 85)
-        s.flags.push_back({"warning", format("%s %s %s: albedo exceeds 1 %s (%.3g at 89.9 deg)", mt.name.c_str(),
-                                             m.info().name.c_str(), e.channel.c_str(),
+      // The model's gain toward grazing is its known flaw (the summary counts
+      // it); a gain already below kGrazingDeg is warned of.
+      const bool early = e.first_above_1 >= 0 && e.first_above_1 < kGrazingDeg;
+      above_1_early += early;
+      if (early)
+        s.flags.push_back({"warning", format("%s %s %s: albedo exceeds 1 below %g deg, %s (%.3g at 89.9 deg)", mt.name.c_str(),
+                                             m.info().name.c_str(), e.channel.c_str(), kGrazingDeg,
                                              angles_where(e.rows, [](const Row& r) { return r.total > 1.0; }).c_str(),
                                              a90.total)});
       // A table that loses or gains energy against the model at any angle up to 85 deg.
@@ -246,8 +254,9 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
   if (!ctx.renders.empty()) s.sections.push_back(energy_balance_section(ctx, dir, s.flags));
   for (ReportSection& sec : per_material) s.sections.push_back(std::move(sec));
   const size_t n = 3 * ctx.materials.size();
-  s.summary.push_back(format("%zu material channels: %d exceed albedo 1 and %d exceed their DHR below 90 deg.", n,
-                             above_1, above_dhr));
+  s.summary.push_back(format("%zu material channels: %d exceed albedo 1 below 90 deg (%d of them already below "
+                             "%g deg, each warned of) and %d exceed their DHR.",
+                             n, above_1, above_1_early, kGrazingDeg, above_dhr));
   s.summary.push_back("The model's first-surface albedo grows without bound toward 90 deg, where the paper states "
                       "1 + pi rho_D + 4 pi rho_V: see model_over_paper_89.9 in the overview.");
   return s;

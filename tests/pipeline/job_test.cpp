@@ -70,6 +70,12 @@ TEST(Job, ShippedJobsValidate) {
   for (const char* j : {"quickstart", "nightly-catalog", "resolution-sweep", "grazing-energy", "paper-figures"}) {
     const auto r = run_nefbm("validate " + kRoot + "/jobs/" + j + ".yaml");
     EXPECT_EQ(r.status, 0) << j << ": " << r.err;
+    // The materials it tabulates, however named: all: true is the whole
+    // catalog, a sweep's its scenes' (it said "1 material", "0 materials").
+    const std::string expect = std::string(j) == "nightly-catalog"    ? "(32 materials tabulated,"
+                               : std::string(j) == "resolution-sweep" ? "(2 materials tabulated,"
+                                                                      : " tabulated,";
+    EXPECT_NE(r.out.find(expect), std::string::npos) << j << ": " << r.out;
   }
 }
 

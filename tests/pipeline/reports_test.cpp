@@ -147,6 +147,18 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
     warned += flagged;
   }
   EXPECT_EQ(warned, 3) << "these coarse tables of a narrow lobe are each off somewhere";
+  // An albedo above 1 is warned of exactly when it begins below 85 deg (at 85
+  // and beyond it is the model's known grazing gain, counted in the summary).
+  for (const json& ch : energy) {
+    double first = -1;
+    for (const json& row : ch["rows"])
+      if (first < 0 && row["albedo"].get<double>() > 1.0) first = row["theta_i"].get<double>();
+    bool flagged = false;
+    for (const json& f : summary["flags"])
+      flagged |= f["text"].get<std::string>().find(ch["channel"].get<std::string>() + ": albedo exceeds 1 below 85 deg") !=
+                 std::string::npos;
+    EXPECT_EQ(flagged, first >= 0 && first < 85) << ch["channel"] << " first above 1 at " << first;
+  }
   // Against the furnace's analytic answer, relMSE falls as 1/spp.
   for (const auto& row : read_csv(run + "/reports/convergence/fits.csv")) {
     if (row[0] == "scene") continue;
