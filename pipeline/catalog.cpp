@@ -6,6 +6,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <string>
+#include <vector>
 
 #include "io/yaml_field.h"
 #include "util/error.h"
@@ -42,8 +44,16 @@ Catalog::Catalog(const std::string& dir) : dir_(dir) {
 const CatalogEntry& Catalog::find(const std::string& id, const FileLocation& where, const std::string& field) const {
   for (const CatalogEntry& e : entries_)
     if (e.id == id) return e;
+  // Every id it resembles, not the first: "022" is one edit from both 0202 and 0221.
+  std::vector<std::string> like;
+  for (const CatalogEntry& e : entries_)
+    if (resembles(id, {e.id})) like.push_back(e.id);
+  std::string hint;
+  for (size_t i = 0; i < like.size() && i < 4; ++i)
+    hint += (i == 0 ? "; did you mean " : i + 1 == std::min<size_t>(like.size(), 4) ? " or " : ", ") + like[i];
+  if (!hint.empty()) hint += "?";
   throw InputError(where, field,
-                   "no material with id \"" + id + "\" in the catalog " + dir_ + " (nefbm materials lists them)");
+                   "no material with id \"" + id + "\" in the catalog " + dir_ + " (nefbm materials lists them)" + hint);
 }
 
 const Catalog& shared_catalog(const std::string& dir) {

@@ -120,7 +120,8 @@ std::optional<ImageReference> analytic_furnace(const ReportContext& ctx, const S
   const Camera camera(spec.camera, spec.image);
   const int w = spec.image.width, h = spec.image.height;
   ImageReference r;
-  r.kind = "analytic white furnace";
+  r.kind = "analytic white furnace (radiance x the tabulated BRDF's directional albedo: what the render converges "
+           "to, so the table's own error, which the energy and sweep reports give, is not part of this error)";
   r.rgb.assign(3 * static_cast<size_t>(w) * h, 0.0f);
   tbb::parallel_for(0, h, [&](int y) {
     for (int x = 0; x < w; ++x) {

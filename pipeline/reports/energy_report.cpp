@@ -141,7 +141,10 @@ void plot_material(const std::string& path, const std::string& name, const Mater
   }
   p.series.push_back(sampled);
   p.series.push_back(fs);
-  p.series.push_back(vol);
+  // A log axis cannot show 0: a material without a volumetric term (a metal)
+  // gets no such line, and its legend says so.
+  if (std::any_of(vol.y.begin(), vol.y.end(), [](double v) { return v > 0.0; })) p.series.push_back(vol);
+  else p.series.push_back({"volumetric G: 0", {}, {}, Marks::line, Dash::dotted, 5, {}, {}});
   p.references.push_back(ReferenceLine::at_y(1.0, "albedo 1"));
   p.references.push_back(ReferenceLine::at_y(g.paper_grazing, "paper's grazing value G"));
   if (g.dhr > 0) p.references.push_back(ReferenceLine::at_y(g.dhr, "DHR G"));

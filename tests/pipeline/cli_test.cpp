@@ -99,6 +99,11 @@ TEST(Cli, UnknownIdAndBadOptionsAreExitTwo) {
   EXPECT_EQ(run_nefbm("energy --material 0221 --channel G --theta-i 0,95").status, 2);
   EXPECT_EQ(run_nefbm("eval --material 0221 --wavelength -1 --theta-i 0 --theta-r 0 --phi 0").status, 2);
   EXPECT_EQ(run_nefbm("frobnicate").status, 2);
+  // A near miss names every id it resembles, not the first.
+  const auto near = run_nefbm("materials show 022");
+  EXPECT_EQ(near.status, 2);
+  EXPECT_NE(near.err.find("; did you mean 0202, 0221, 0222 or 0223?"), std::string::npos) << near.err;
+  EXPECT_EQ(run_nefbm("materials show 4242").err.find("did you mean"), std::string::npos);
 }
 
 TEST(Cli, MaterialsShowPrintsParametersAndAlbedo) {
