@@ -328,9 +328,18 @@ std::string marker(Point p, const char* colour) {
   return "<circle cx=\"" + px(p.x) + "\" cy=\"" + px(p.y) + "\" r=\"2.4\" fill=\"" + colour + "\"/>\n";
 }
 
-std::string stroke_attrs(const Series& s, const char* colour) {
+// A series coloured by its position that is past the palette's end gets a
+// dash of its own (dashed for the second eight, dotted for the third), so
+// that no two lines of a plot look alike.
+Dash series_dash(const Series& s, size_t index) {
+  if (s.colour >= 0 || s.dash != Dash::solid) return s.dash;
+  constexpr Dash kCycle[] = {Dash::solid, Dash::dashed, Dash::dotted};
+  return kCycle[(index / kPaletteSize) % 3];
+}
+
+std::string stroke_attrs(const Series& s, size_t index, const char* colour) {
   return std::string("fill=\"none\" stroke=\"") + colour + "\" stroke-width=\"1.8\" stroke-linejoin=\"round\"" +
-         dash_array(s.dash);
+         dash_array(series_dash(s, index));
 }
 
 double legend_width(const std::vector<Series>& series) {
@@ -356,7 +365,7 @@ std::string legend(const std::vector<Series>& series, double x, double y) {
     const char* c = palette(series_colour(s, i));
     const double cy = y + 14 + 18 * rows++;
     if (s.marks != Marks::points)
-      out += line({x + 8, cy}, {x + 32, cy}, stroke_attrs(s, c));
+      out += line({x + 8, cy}, {x + 32, cy}, stroke_attrs(s, i, c));
     if (s.marks != Marks::line) out += marker({x + 20, cy}, c);
     out += text(x + 38, cy + 4, s.name, "fill=\"#222\"");
   }
@@ -400,7 +409,7 @@ std::string series_svg(const Series& s, size_t index, const AxisMap& ax, const A
   if (s.marks != Marks::points) {
     PathBuilder path(r);
     for (size_t i = 0; i < n; ++i) path.point(at(i));
-    if (const std::string d = path.d(); !d.empty()) out += "<path d=\"" + d + "\" " + stroke_attrs(s, c) + "/>\n";
+    if (const std::string d = path.d(); !d.empty()) out += "<path d=\"" + d + "\" " + stroke_attrs(s, index, c) + "/>\n";
   }
   // Markers; a line's isolated points (no usable neighbour) get one too, so they show.
   for (size_t i = 0; i < n; ++i) {
@@ -439,10 +448,31 @@ std::string reference_line_svg(const std::pair<Point, Point>& seg) {
 }
 
 // The label at the line's right end, drawn over the series with a white halo.
-std::string reference_label_svg(const std::pair<Point, Point>& seg, const std::string& label, const Rect& r) {
+// Where each reference line's label goes: above the line's right end, and
+// then moved apart so that no two of the 11 px labels print over each other
+// (albedo 1, the paper's grazing value and a DHR can lie within a few pixels).
+std::vector<Point> reference_label_places(const std::vector<std::pair<Point, Point>>& segs, const Rect& r) {
+  constexpr double kLine = 12;  // px between baselines
+  std::vector<Point> at;
+  for (const auto& seg : segs) {
+    const Point end = seg.first.x > seg.second.x ? seg.first : seg.second;
+    at.push_back({std::max(end.x - 4, r.x0 + 4), std::max(end.y - 5, r.y0 + 12)});
+  }
+  std::vector<size_t> order(at.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return at[a].y < at[b].y; });
+  for (size_t k = 1; k < order.size(); ++k)  // downward, then back up from the frame's bottom
+    at[order[k]].y = std::max(at[order[k]].y, at[order[k - 1]].y + kLine);
+  for (size_t k = order.size(); k-- > 0;) {
+    const double limit = k + 1 < order.size() ? at[order[k + 1]].y - kLine : r.y1 - 3;
+    at[order[k]].y = std::min(at[order[k]].y, limit);
+  }
+  return at;
+}
+
+std::string reference_label_svg(Point at, const std::string& label) {
   if (label.empty()) return "";
-  const Point end = seg.first.x > seg.second.x ? seg.first : seg.second;
-  return text(std::max(end.x - 4, r.x0 + 4), std::max(end.y - 5, r.y0 + 12), label,
+  return text(at.x, at.y, label,
               "text-anchor=\"end\" font-size=\"11\" fill=\"#444\" stroke=\"#ffffff\" stroke-width=\"3\" "
               "paint-order=\"stroke\"");
 }
@@ -545,7 +575,13 @@ std::string svg_plot(const Plot& p) {
     if (const auto seg = reference_segment(ref, ax, ay, r)) refs.push_back({&ref, *seg});
   for (const auto& [ref, seg] : refs) out += reference_line_svg(seg);
   for (size_t i = 0; i < p.series.size(); ++i) out += series_svg(p.series[i], i, ax, ay, r);
-  for (const auto& [ref, seg] : refs) out += reference_label_svg(seg, ref->label, r);
+  std::vector<std::pair<Point, Point>> segs;
+  for (const auto& [ref, seg] : refs)
+    if (!ref->label.empty()) segs.push_back(seg);
+  const std::vector<Point> places = reference_label_places(segs, r);
+  size_t label = 0;
+  for (const auto& [ref, seg] : refs)
+    if (!ref->label.empty()) out += reference_label_svg(places[label++], ref->label);
   out += "<rect x=\"" + px(r.x0) + "\" y=\"" + px(r.y0) + "\" width=\"" + px(r.x1 - r.x0) + "\" height=\"" +
          px(r.y1 - r.y0) + "\" fill=\"none\" stroke=\"#333333\"/>\n" + ticks;
   out += text((r.x0 + r.x1) / 2, p.height - 12.0, p.x.label, "text-anchor=\"middle\" font-size=\"13\" fill=\"#222\"");
@@ -608,7 +644,7 @@ std::string svg_polar_plot(const PolarPlot& p) {
     if (s.marks != Marks::points) {
       PathBuilder path(bounds);
       for (size_t k = 0; k < n; ++k) path.point(at(k));
-      if (const std::string d = path.d(); !d.empty()) out += "<path d=\"" + d + "\" " + stroke_attrs(s, colour) + "/>\n";
+      if (const std::string d = path.d(); !d.empty()) out += "<path d=\"" + d + "\" " + stroke_attrs(s, i, colour) + "/>\n";
     }
     if (s.marks != Marks::line)
       for (size_t k = 0; k < n; ++k)

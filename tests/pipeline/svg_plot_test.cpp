@@ -162,6 +162,39 @@ TEST(SvgPlot, AReferenceLineIsNeverOnTheFrame) {
   }
 }
 
+// Labels of reference lines a few pixels apart are moved apart, never printed
+// over each other; a ninth series coloured by position is dashed, not a copy
+// of the first.
+TEST(SvgPlot, CloseReferenceLabelsAndManySeriesStayTellable) {
+  Plot p;
+  p.x = {"x", Scale::linear, std::nullopt, 0.0};
+  p.y = {"y", Scale::log10, std::nullopt, 0.0};
+  for (int i = 0; i < 9; ++i) {
+    Series a;
+    a.name = "s" + std::to_string(i);
+    a.x = {1, 2};
+    a.y = {0.5 + 0.1 * i, 2.0};
+    p.series.push_back(a);
+  }
+  p.references = {ReferenceLine::at_y(1.0, "albedo 1"), ReferenceLine::at_y(1.01, "paper"), ReferenceLine::at_y(1.03, "DHR")};
+  const std::string svg = svg_plot(p);
+  std::vector<double> ys;
+  const std::regex label("<text x=\"[^\"]+\" y=\"([^\"]+)\"[^>]*fill=\"#444\"");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), label); it != std::sregex_iterator(); ++it)
+    ys.push_back(std::stod((*it)[1]));
+  ASSERT_EQ(ys.size(), 3u);
+  std::sort(ys.begin(), ys.end());
+  EXPECT_GE(ys[1] - ys[0], 11.5);
+  EXPECT_GE(ys[2] - ys[1], 11.5);
+  // The first and the ninth share a colour; only the ninth is dashed.
+  std::smatch first, ninth;
+  ASSERT_TRUE(std::regex_search(svg, first, std::regex("<path d=\"[^\"]+\" fill=\"none\" stroke=\"#0072B2\"[^/]*/>")));
+  EXPECT_EQ(first.str().find("dasharray"), std::string::npos) << first.str();
+  const std::string rest = first.suffix();
+  ASSERT_TRUE(std::regex_search(rest, ninth, std::regex("<path d=\"[^\"]+\" fill=\"none\" stroke=\"#0072B2\"[^/]*/>")));
+  EXPECT_NE(ninth.str().find("stroke-dasharray=\"7 4\""), std::string::npos) << ninth.str();
+}
+
 TEST(SvgPlot, LogAxisTicksAtDecadesWithMinorTicks) {
   Plot p;
   p.x = {"x", Scale::linear, std::nullopt, 0.0};
