@@ -66,11 +66,16 @@ void print_summary(const Plan& plan, const RunReport& r) {
     ++counts[kind_name(a.kind)][status_name(r.records[a.id].status)];
     seconds[kind_name(a.kind)] += r.records[a.id].seconds;
   }
-  std::cerr << "summary (" << r.run_dir << ", " << r.seconds << " s):\n";
+  const auto secs = [](double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g s", s);
+    return std::string(buf);
+  };
+  std::cerr << "summary (" << r.run_dir << ", " << secs(r.seconds) << "):\n";
   for (const auto& [kind, by_status] : counts) {
     std::cerr << "  " << kind << ":";
     for (const auto& [status, n] : by_status) std::cerr << " " << n << " " << status;
-    std::cerr << "  (" << seconds[kind] << " s of work)\n";
+    std::cerr << "  (" << secs(seconds[kind]) << " of work)\n";
   }
   for (const Artifact& a : plan.nodes)
     if (r.records[a.id].status == ArtifactStatus::failed) std::cerr << "  FAILED " << a.label << ": " << r.records[a.id].error << "\n";

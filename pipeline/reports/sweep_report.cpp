@@ -89,13 +89,25 @@ ReportSummary write_sweep_report(const ReportContext& ctx, const std::string& di
         l2.x.push_back(cells(pt.res)), l2.y.push_back(pt.l2);
         if (chosen.empty() && pt.albedo_max <= spec.albedo_error) chosen = pt.res.str();
       }
+      // Whether finer tables help at all: the error from the coarsest to the
+      // finest swept table. A lobe narrower than a cell at every swept
+      // resolution leaves it flat (0901's, about 0.4 from 20x20x40 to 80x80x160).
+      const double coarsest = err.y.empty() ? 0.0 : err.y.front(), finest = err.y.empty() ? 0.0 : err.y.back();
+      const bool converging = err.y.size() < 2 || finest <= 0.5 * coarsest;
       p.series.push_back(std::move(err));
       p.series.push_back(std::move(l2));
       rec[id][ch.name] = chosen.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(chosen);
       text += " " + ch.name + " " + (chosen.empty() ? "none of the swept resolutions" : chosen) + ";";
       if (chosen.empty())
-        s.flags.push_back({"warning", format("%s %s: no swept resolution keeps the albedo error under %g up to %g deg",
-                                             id.c_str(), ch.name.c_str(), spec.albedo_error, spec.max_theta_deg)});
+        s.flags.push_back({"warning", format("%s %s: no swept resolution keeps the albedo error under %g up to %g deg%s",
+                                             id.c_str(), ch.name.c_str(), spec.albedo_error, spec.max_theta_deg,
+                                             converging ? ""
+                                                        : format(", and the error does not fall with resolution over "
+                                                                 "the sweep (%.3g at %s, %.3g at %s): finer tables of "
+                                                                 "this grid may not reach it",
+                                                                 coarsest, list.front()->channels[c].table->resolution().str().c_str(),
+                                                                 finest, list.back()->channels[c].table->resolution().str().c_str())
+                                                              .c_str())});
     }
     const std::string svg = "sweep_" + id + ".svg";
     write_svg_plot(dir + "/" + svg, p);

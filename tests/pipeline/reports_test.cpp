@@ -395,4 +395,26 @@ TEST(Reports, SweepRecommendsAResolutionThatMeetsItsTarget) {
                                                    "20x20x40", "40x40x80", "40x40x80", "40x40x80"}));
 }
 
+// A lobe narrower than a cell at every swept resolution (0901's): the sweep
+// says that its error does not fall, with the errors at both ends.
+TEST(Reports, SweepSaysWhenTheErrorDoesNotFallWithResolution) {
+  const Dir d;
+  const std::string job = d.write("job.yaml", "job: s\nscenes:\n" + kFurnace + "    spp: 1\n    max_depth: 1\n"
+                                              "    for_each_material: [\"0901\"]\n"
+                                              "sweep: {resolution: [10x10x20, 20x20x40]}\nreports: [{kind: sweep}]\n");
+  const auto r = run_nefbm("--results " + d.path + "/out run " + job + " --run-id a");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json summary = json::parse(std::ifstream(d.path + "/out/s/a/reports/sweep/summary.json"));
+  int flat = 0;
+  for (const json& f : summary["flags"]) {
+    const std::string t = f["text"];
+    if (t.find("the error does not fall with resolution") == std::string::npos) continue;
+    ++flat;
+    EXPECT_EQ(t.substr(0, 5), "0901 ") << t;
+    EXPECT_NE(t.find(" at 10x10x20, "), std::string::npos) << t;
+    EXPECT_NE(t.find(" at 20x20x40)"), std::string::npos) << t;
+  }
+  EXPECT_EQ(flat, 3);  // each channel
+}
+
 }  // namespace nefbm
