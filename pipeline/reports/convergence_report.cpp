@@ -344,7 +344,10 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
   tables.tables.push_back({"fits.csv", "Per scene and strategy: fitted log-log slopes of relMSE against spp and "
                                        "seconds (empty from a single level), the seconds to reach relMSE 1e-2 and "
                                        "1e-3 (empty: not reached; _extrapolated 1: along the fitted slope past the "
-                                       "last level), and relMSE at equal time (s).", 40});
+                                       "last level), and relMSE at the equal time equal_time_s. Every figure against "
+                                       "seconds (the slope against seconds, the seconds to each target, equal time and "
+                                       "the relMSE there) is measured on this machine in this run, and differs "
+                                       "from run to run; those against spp do not.", 40});
   tables.tables.push_back({"convergence.csv", "Every level: spp, cumulative seconds, relMSE and RMSE.", 20});
   s.sections.insert(s.sections.begin(), std::move(tables));
   return s;

@@ -182,7 +182,9 @@ ReportSummary write_stability_report(const ReportContext& ctx, const std::string
 
   ReportSection materials;
   materials.title = "Materials";
-  materials.text = "Stiffness of each table: the peak-to-mean of its specular residual over all cells, and the alias "
+  materials.text = "The tables the renders sample (the scenes' materials, at every resolution rendered; a job's "
+                   "materials that no scene renders are in the energy and BRDF reports). "
+                   "Stiffness of each table: the peak-to-mean of its specular residual over all cells, and the alias "
                    "rows' entropy over log(cells) (1: uniform, 0: one cell). A row with nothing to sample has no "
                    "specular sampling (the cosine branch alone serves it).";
   std::string mcsv = "material,channel,resolution,peak_to_mean,min_row_entropy,mean_row_entropy,empty_rows,rows\n";
@@ -208,8 +210,8 @@ ReportSummary write_stability_report(const ReportContext& ctx, const std::string
   s.summary.push_back(format("%zu renders: %llu non-finite samples rejected, %llu clamped, %llu firefly pixels.",
                              ctx.renders.size(), static_cast<unsigned long long>(nonfinite),
                              static_cast<unsigned long long>(clamped), static_cast<unsigned long long>(fireflies)));
-  s.summary.push_back(format("%zu material channels: %d with alias rows that needed the fallback (no specular "
-                             "sampling).", 3 * ctx.materials.size(), fallback_tables));
+  s.summary.push_back(format("%zu rendered material channels: %d with alias rows that needed the fallback (no "
+                             "specular sampling).", 3 * ctx.materials.size(), fallback_tables));
   return s;
 }
 
