@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -313,15 +314,19 @@ class Runner {
       write_file_atomically(std::filesystem::path(out).replace_filename("tiles.json").string(), tiles.dump(1) + "\n");
     }
     const std::string spp = sj.target_rel_error > 0.0 ? "adaptive, at most " + std::to_string(sj.max_spp) : std::to_string(s.spp);
-    const size_t saturated =
-        write_render_outputs(out, preview, film,
-                             {{"nefbm.job", job_.job}, {"nefbm.scene", sj.file},
-                              {"nefbm.materials", materials_header(material_labels(sj.spec, assembly_options(a)))},
-                              {"nefbm.spp", spp},
-                              {"nefbm.seed", std::to_string(s.seed)}, {"nefbm.sampling", strategy_name(s.strategy)},
-                              {"nefbm.max_depth", std::to_string(s.max_depth)},
-                              {"nefbm.samples", std::to_string(total.samples)},
-                              {"nefbm.nonfinite_rejected", std::to_string(total.nonfinite)}});
+    std::vector<std::pair<std::string, std::string>> header{
+        {"nefbm.job", job_.job}, {"nefbm.scene", sj.file},
+        {"nefbm.materials", materials_header(material_labels(sj.spec, assembly_options(a)))}, {"nefbm.spp", spp},
+        {"nefbm.seed", std::to_string(s.seed)}, {"nefbm.sampling", strategy_name(s.strategy)},
+        {"nefbm.max_depth", std::to_string(s.max_depth)}, {"nefbm.samples", std::to_string(total.samples)},
+        {"nefbm.nonfinite_rejected", std::to_string(total.nonfinite)}};
+    // A clamped image is biased: it says so, and by how much it was allowed.
+    if (sj.clamp_luminance > 0.0) {
+      char clamp[32];  // W/(sr m^2), the shortest text that reads back as the value
+      const auto end = std::to_chars(clamp, clamp + sizeof clamp, sj.clamp_luminance).ptr;
+      header.push_back({"nefbm.clamp", std::string(clamp, end)});
+    }
+    const size_t saturated = write_render_outputs(out, preview, film, std::move(header));
     // spp: a number, or null for an error-targeted render (each tile its own, up to max_spp).
     nlohmann::ordered_json fields = {{"scene", sj.name}, {"point", a.point}};
     fields["spp"] = sj.target_rel_error > 0.0 ? nlohmann::ordered_json() : nlohmann::ordered_json(s.spp);

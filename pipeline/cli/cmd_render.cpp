@@ -88,9 +88,12 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   const std::string materials = materials_header(a.material_names);
   const size_t saturated = write_render_outputs(
       o.out, std::filesystem::path(o.out).replace_extension(".png").string(), film,
-      {{"nefbm.scene", a.spec.file}, {"nefbm.materials", materials}, {"nefbm.spp", std::to_string(o.spp)},
+      // As a job's image says them: the scene absolute, the samples traced.
+      {{"nefbm.scene", std::filesystem::absolute(a.spec.file).lexically_normal().string()},
+       {"nefbm.materials", materials}, {"nefbm.spp", std::to_string(o.spp)},
        {"nefbm.seed", std::to_string(o.seed)}, {"nefbm.sampling", o.sampling},
        {"nefbm.max_depth", std::to_string(o.max_depth)}, {"nefbm.table", o.table},
+       {"nefbm.samples", std::to_string(total.samples)}, {"nefbm.nonfinite_rejected", std::to_string(total.nonfinite)},
        {"nefbm.seconds", std::to_string(seconds)}});
   if (saturated > 0)
     std::cerr << "nefbm: warning: " << saturated << " image values lie beyond float range and are written as +-FLT_MAX\n";

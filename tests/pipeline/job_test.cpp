@@ -352,6 +352,11 @@ TEST(Job, ShardsMergeToTheUnshardedImage) {
     EXPECT_EQ(test::slurp(w), test::slurp(s)) << scene << ": " << read_exr_attribute(w, "nefbm.scene") << " vs "
                                               << read_exr_attribute(s, "nefbm.scene");
   }
+  // A clamped image says it is, and at what luminance; an unclamped one has no such attribute.
+  const std::string clamped = small_job(d, "    clamp: 0.1\n");
+  ASSERT_EQ(run_nefbm("--results " + d.path + "/clamped run " + clamped + " --run-id c").status, 0);
+  EXPECT_EQ(read_exr_attribute(d.path + "/clamped/small/c/lambert/image.exr", "nefbm.clamp"), "0.1");
+  EXPECT_EQ(read_exr_attribute(whole + "/small/w/lambert/image.exr", "nefbm.clamp"), "");
   // The image names its materials with their tables.
   EXPECT_EQ(read_exr_attribute(whole + "/small/w/furnace/image.exr", "nefbm.materials"), "0221 Red Dirt at 12x12x24");
   EXPECT_EQ(read_exr_attribute(whole + "/small/w/lambert/image.exr", "nefbm.materials"), "lambert [0.5, 0.5, 0.5]");

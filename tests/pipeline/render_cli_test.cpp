@@ -52,6 +52,9 @@ TEST(RenderCli, WritesLayersMetadataAndPreview) {
   EXPECT_EQ(read_exr_attribute(d.path + "/a.exr", "nefbm.spp"), "4");
   EXPECT_EQ(read_exr_attribute(d.path + "/a.exr", "nefbm.sampling"), "mis");
   EXPECT_NE(read_exr_attribute(d.path + "/a.exr", "nefbm.materials").find("0221"), std::string::npos);
+  // As a job's image: the scene absolute, and the samples traced.
+  EXPECT_EQ(read_exr_attribute(d.path + "/a.exr", "nefbm.scene"), std::filesystem::path(kFurnace).lexically_normal().string());
+  EXPECT_EQ(read_exr_attribute(d.path + "/a.exr", "nefbm.samples"), std::to_string(64 * 64 * 4));
 }
 
 TEST(RenderCli, ThreadsAndTilesDoNotChangeABit) {
