@@ -32,16 +32,16 @@ std::string absolute_path(const std::string& path) { return fs::absolute(path).l
 std::string sbatch(const std::string& args) {
   const std::string cmd = "sbatch --parsable " + args;
   FILE* out = ::popen(cmd.c_str(), "r");
-  if (!out) throw std::runtime_error("cannot run " + cmd);
+  if (!out) throw ExternalCommandError("cannot run " + cmd);
   std::string text;
   char buf[256];
   while (std::fgets(buf, sizeof buf, out)) text += buf;
   const int raw = ::pclose(out);
   const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  if (status == 127) throw std::runtime_error("sbatch not found: run nefbm submit where Slurm's commands are on PATH");
+  if (status == 127) throw ExternalCommandError("sbatch not found: run nefbm submit where Slurm's commands are on PATH");
   const std::string id = text.substr(0, text.find_first_of(";\n"));
   if (status != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
-    throw std::runtime_error(cmd + " failed (exit " + std::to_string(status) + "): " + text);
+    throw ExternalCommandError(cmd + " failed (exit " + std::to_string(status) + "): " + text);
   return id;
 }
 
@@ -105,8 +105,8 @@ void submit(const SubmitOptions& o, const GlobalOptions& g) {
   std::string merge_job;
   try {
     merge_job = sbatch("--dependency=afterok:" + array_job + " " + shell_quote(merge_sbatch));
-  } catch (const std::exception& e) {
-    throw std::runtime_error(std::string(e.what()) + "; the shards are queued as array job " + array_job +
+  } catch (const ExternalCommandError& e) {
+    throw ExternalCommandError(std::string(e.what()) + "; the shards are queued as array job " + array_job +
                              ": merge by hand once they finish (nefbm merge " + s.run_dir + ") or scancel " + array_job);
   }
   write_submit_record(s, array_job, merge_job);

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -13,6 +14,12 @@
 #include "tables/resolution.h"
 
 namespace nefbm::cli {
+
+// A program nefbm runs for the user (sbatch) that is missing or fails: said
+// with the program's own words, exit status 1, and not an internal error.
+struct ExternalCommandError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct GlobalOptions {
   std::string catalog_dir;

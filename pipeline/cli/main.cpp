@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
   } catch (const WriteError& e) {  // the results folder is full, read-only, ...: no internal error
     std::cerr << "nefbm: " << e.what() << "\n";
     return 1;
+  } catch (const cli::ExternalCommandError& e) {  // sbatch refused the job, or is not there
+    std::cerr << "nefbm: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "nefbm: internal error: " << e.what() << "\n";
     return 1;

@@ -160,6 +160,9 @@ TEST(Submit, SubmitsTheArrayThenTheMergeAfterIt) {
 
   EXPECT_EQ(failed.status, 1);
   EXPECT_TRUE(contains(failed.err, "Invalid partition")) << failed.err;
+  // The cluster's refusal, not a fault of nefbm's.
+  EXPECT_TRUE(contains(failed.err, "nefbm: sbatch --parsable ")) << failed.err;
+  EXPECT_FALSE(contains(failed.err, "internal error")) << failed.err;
 }
 
 TEST(Submit, ABadJobIsRefusedBeforeAnythingIsWritten) {
