@@ -130,8 +130,10 @@ class Runner {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       if (!needed_[id]) {
-        // Everything downstream of it is in the cache already: nothing to compute.
+        // Everything downstream of it is in the cache already: nothing to
+        // compute. Its cached file, where it has one, is still listed.
         if (a.kind == ArtifactKind::report) copy_cached_report(a, rec);
+        list_cached_file(a, rec);
         rec.status = ArtifactStatus::cached;
         rec.seconds = seconds_since(t0);
         progress_.finished(a, rec);
@@ -178,6 +180,16 @@ class Runner {
   }
 
   std::string report_cache(const Artifact& a) const { return cache_dir_ + "/report/" + a.key.hex(); }
+
+  // A table's, alias maps' or tile group's file in the cache, as the
+  // manifest's output of an artifact this run did not need, if it is there.
+  void list_cached_file(const Artifact& a, ArtifactRecord& rec) const {
+    std::string file;
+    if (a.kind == ArtifactKind::table || a.kind == ArtifactKind::alias) file = TableCache(cache_dir_).path_for(kind_name(a.kind), a.key);
+    if (a.kind == ArtifactKind::tile) file = tile_path(cache_dir_, a.key);
+    std::error_code ec;
+    if (!file.empty() && std::filesystem::is_regular_file(file, ec)) rec.outputs = {file};
+  }
 
   // The report's files, from the cache into <run>/reports/<kind>/.
   void copy_cached_report(const Artifact& a, ArtifactRecord& rec) {

@@ -35,8 +35,10 @@ class TableCache {
 
   TableArtifact get(const Material& m, const Channel& channel, Resolution res, bool with_sampler) const;
 
- private:
+  // Where the file of kind "table" or "alias" with this key is (or would be).
   std::string path_for(const std::string& kind, const Hash128& key) const;
+
+ private:
   std::string dir_;
 };
 

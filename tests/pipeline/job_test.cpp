@@ -181,6 +181,9 @@ TEST(Job, RerunComputesNothingAndImagesMatch) {
   for (const json& a : m["artifacts"]) {
     if (a["kind"] == "table" || a["kind"] == "alias" || a["kind"] == "tile") {
       EXPECT_EQ(a["status"], "cached") << a["label"];
+      // Still with the cached file it stands for (it listed none).
+      ASSERT_EQ(a["outputs"].size(), 1u) << a["label"];
+      EXPECT_TRUE(std::filesystem::is_regular_file(a["outputs"][0].get<std::string>())) << a["label"];
     }
   }
   EXPECT_EQ(read_exr_rgb(root + "/small/a/furnace/image.exr").rgb, read_exr_rgb(root + "/small/b/furnace/image.exr").rgb);
