@@ -91,6 +91,12 @@ struct JobSpec {
   std::map<std::string, ChannelResolutions> auto_resolutions;
 };
 
+// The spp of a convergence report's rendered reference for scene s: the
+// report's reference_spp, else the scene's reference.spp, else 16 x max_spp.
+inline int convergence_reference_spp(const ReportSpec& r, const SceneJob& s) {
+  return r.reference_spp > 0 ? r.reference_spp : s.reference_spp ? *s.reference_spp : 16 * r.max_spp;
+}
+
 // Every report kind a job may name.
 const std::vector<std::string>& report_kinds();
 

@@ -76,10 +76,7 @@ ResourceEstimate estimate_job(const JobSpec& job, const Plan& plan, int threads)
       const ReportSpec& r = job.reports[a.report_index];
       for (const auto& [scene, bvh] : a.report_scenes) {
         const SceneJob& s = job.scenes[scene];
-        const int ref = furnace_light(s.spec)  ? 0
-                        : r.reference_spp > 0 ? r.reference_spp
-                        : s.reference_spp     ? *s.reference_spp
-                                              : 16 * r.max_spp;
+        const int ref = furnace_light(s.spec) ? 0 : convergence_reference_spp(r, s);
         e.samples += static_cast<double>(s.spec.image.width) * s.spec.image.height *
                      (static_cast<double>(r.max_spp) * static_cast<double>(r.strategies.size()) + ref);
       }

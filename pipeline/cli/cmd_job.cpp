@@ -4,7 +4,6 @@
 
 #include <charconv>
 #include <chrono>
-#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +20,7 @@
 #include "io/atomic_file.h"
 #include "io/path_rules.h"
 #include "reports/html_report.h"
+#include "reports/report.h"
 #include "resource_caps.h"
 #include "run_graph.h"
 #include "time_budget.h"
@@ -66,16 +66,11 @@ void print_summary(const Plan& plan, const RunReport& r) {
     ++counts[kind_name(a.kind)][status_name(r.records[a.id].status)];
     seconds[kind_name(a.kind)] += r.records[a.id].seconds;
   }
-  const auto secs = [](double s) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g s", s);
-    return std::string(buf);
-  };
-  std::cerr << "summary (" << r.run_dir << ", " << secs(r.seconds) << "):\n";
+  std::cerr << "summary (" << r.run_dir << ", " << format("%.3g s", r.seconds) << "):\n";
   for (const auto& [kind, by_status] : counts) {
     std::cerr << "  " << kind << ":";
     for (const auto& [status, n] : by_status) std::cerr << " " << n << " " << status;
-    std::cerr << "  (" << secs(seconds[kind]) << " of work)\n";
+    std::cerr << "  (" << format("%.3g s", seconds[kind]) << " of work)\n";
   }
   for (const Artifact& a : plan.nodes)
     if (r.records[a.id].status == ArtifactStatus::failed) std::cerr << "  FAILED " << a.label << ": " << r.records[a.id].error << "\n";
@@ -87,13 +82,12 @@ void validate(const JobOptions& o, const GlobalOptions& g) {
   const Plan& p = c.plan;
   const ResourceEstimate& e = c.estimate;
   auto count = [](size_t n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); };
-  char estimate[96];
-  std::snprintf(estimate, sizeof estimate, "estimated %.3g MiB, %.3g samples", e.memory_bytes / (1 << 20), e.samples);
   std::set<std::string> tabulated;  // materials, however named (all: true, a sweep, a scene's)
   for (const Artifact& a : p.nodes)
     if (a.kind == ArtifactKind::table) tabulated.insert(a.material_file);
   std::cout << o.job << ": ok (" << count(tabulated.size(), "material") << " tabulated, " << count(j.scenes.size(), "scene") << ", "
-            << count(j.reports.size(), "report") << ", " << count(p.nodes.size(), "artifact") << "; " << estimate << ")\n";
+            << count(j.reports.size(), "report") << ", " << count(p.nodes.size(), "artifact")
+            << format("; estimated %.3g MiB, %.3g samples)\n", e.memory_bytes / (1 << 20), e.samples);
 }
 
 void plan(const JobOptions& o, const GlobalOptions& g) {

@@ -273,11 +273,8 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
   for (size_t si = 0; si < ctx.scenes.size(); ++si) {
     const SceneInput& in = ctx.scenes[si];
     const SceneJob& sj = *in.job;
-    const int ref_spp = ctx.spec->reference_spp > 0 ? ctx.spec->reference_spp
-                        : sj.reference_spp ? *sj.reference_spp
-                                           : 16 * ctx.spec->max_spp;
     const std::optional<ImageReference> analytic = analytic_furnace(ctx, in);
-    const ImageReference ref = analytic ? *analytic : rendered_reference(ctx, in, ref_spp);
+    const ImageReference ref = analytic ? *analytic : rendered_reference(ctx, in, convergence_reference_spp(*ctx.spec, sj));
     std::vector<Curve> curves;
     for (Strategy st : ctx.spec->strategies) curves.push_back(measure(ctx, in, st, ref));
     // Equal time: the shortest of the strategies' full runs.
