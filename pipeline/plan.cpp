@@ -275,7 +275,8 @@ class Builder {
   //   stability:    every render, and the tables and alias maps of the scenes' materials at
   //                 every resolution they render with;
   //   convergence:  the geometry, with alias maps, of its scenes;
-  //   sweep:        the tables at every swept resolution, and every render;
+  //   sweep:        the tables of the job's and its scenes' materials at every
+  //                 swept resolution, and every render;
   //   catalog:      the renders of the for_each_material scenes.
   // Reports read renders, so a sharded run writes none: `nefbm merge` does.
   void add_report(const ReportSpec& spec, int index) {
@@ -311,7 +312,11 @@ class Builder {
       for (const auto& [sp, id] : merges_) r.deps.push_back(id);
     }
     if (spec.kind == "sweep") {
-      for (const SweepPoint& pt : plan_.points) tables_of(scene_material_files(), false, pt);
+      std::vector<std::string> swept = job_material_files(), rendered = scene_material_files();
+      swept.insert(swept.end(), rendered.begin(), rendered.end());
+      std::sort(swept.begin(), swept.end());
+      swept.erase(std::unique(swept.begin(), swept.end()), swept.end());
+      for (const SweepPoint& pt : plan_.points) tables_of(swept, false, pt);
       for (const auto& [sp, id] : merges_) r.deps.push_back(id);
     }
     if (spec.kind == "catalog")

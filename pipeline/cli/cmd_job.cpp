@@ -81,12 +81,11 @@ void validate(const JobOptions& o, const GlobalOptions& g) {
   const JobSpec& j = c.job;
   const Plan& p = c.plan;
   const ResourceEstimate& e = c.estimate;
-  auto count = [](size_t n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); };
   std::set<std::string> tabulated;  // materials, however named (all: true, a sweep, a scene's)
   for (const Artifact& a : p.nodes)
     if (a.kind == ArtifactKind::table) tabulated.insert(a.material_file);
-  std::cout << o.job << ": ok (" << count(tabulated.size(), "material") << " tabulated, " << count(j.scenes.size(), "scene") << ", "
-            << count(j.reports.size(), "report") << ", " << count(p.nodes.size(), "artifact")
+  std::cout << o.job << ": ok (" << counted(tabulated.size(), "material") << " tabulated, " << counted(j.scenes.size(), "scene") << ", "
+            << counted(j.reports.size(), "report") << ", " << counted(p.nodes.size(), "artifact")
             << format("; estimated %.3g MiB, %.3g samples)\n", e.memory_bytes / (1 << 20), e.samples);
 }
 

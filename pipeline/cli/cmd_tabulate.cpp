@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "io/checked_file.h"
 #include "io/path_rules.h"
+#include "reports/report.h"
 #include "resource_caps.h"
 #include "table_cache.h"
 #include "tables/table_error.h"
@@ -59,7 +60,8 @@ void run(const TabulateOptions& o, const GlobalOptions& g) {
               a.build_seconds, bytes, a.table->bytes(), a.sampler->bytes());
   std::printf("  diffuse share %.4f, lookup error against the model: L2 %.3e relative, max %.3e (%d geometries)\n",
               j["diffuse_share"].get<double>(), err.l2_rel, err.max_rel, err.points);
-  if (a.sampler->empty_rows() > 0) std::printf("  %d rows without specular residual (no specular sampling there)\n", a.sampler->empty_rows());
+  if (a.sampler->empty_rows() > 0)
+    std::cout << "  " << counted(a.sampler->empty_rows(), "row") << " without specular residual (no specular sampling there)\n";
 }
 
 }  // namespace

@@ -17,8 +17,8 @@ ReportSummary write_brdf_report(const ReportContext& ctx, const std::string& dir
         sec.figures.push_back({f.file, f.caption});
     s.sections.push_back(std::move(sec));
   }
-  s.summary.push_back(format("In-plane curves, lobes and hemisphere pictures of %zu materials, per channel.",
-                             ctx.materials.size()));
+  s.summary.push_back("In-plane curves, lobes and hemisphere pictures of " +
+                      counted(ctx.materials.size(), "material") + ", per channel.");
   return s;
 }
 

@@ -32,12 +32,12 @@ ReportSummary write_catalog_report(const ReportContext& ctx, const std::string& 
     const SceneJob& first = *ctx.renders.front().scene;
     scene = first.name.substr(0, first.name.size() - first.material_override.size() - 1);
   }
-  sec.text = format("%zu materials, each rendered on the scene %s.", cells.size(), scene.c_str());
+  sec.text = counted(cells.size(), "material") + ", each rendered on the scene " + scene + ".";
   sec.figures.push_back({"contact_sheet.png", "Every material of the catalog job, labelled with its id and name "
                                               "(tone-mapped sRGB preview)."});
   sec.data.push_back({"contact_sheet.exr", "The same sheet as linear radiance, W/(sr m^2), labels burned in."});
   s.sections.push_back(std::move(sec));
-  s.summary.push_back(format("%zu materials on one sheet.", cells.size()));
+  s.summary.push_back(counted(cells.size(), "material") + " on one sheet.");
   return s;
 }
 

@@ -92,4 +92,8 @@ std::string format(const char* fmt, ...) {
   return out;
 }
 
+std::string counted(unsigned long long n, const char* noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 }  // namespace nefbm

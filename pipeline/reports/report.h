@@ -49,4 +49,7 @@ void write_table(const std::string& dir, const std::string& stem, const std::str
 // printf-style formatting into a std::string (for CSV rows and sentences).
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 
+// "1 material", "3 materials": n and the noun, plural (with an s) unless n is 1.
+std::string counted(unsigned long long n, const char* noun);
+
 }  // namespace nefbm

@@ -207,11 +207,10 @@ ReportSummary write_stability_report(const ReportContext& ctx, const std::string
                                                "smallest and mean normalised entropy, and empty rows.", 40});
   s.sections.push_back(std::move(materials));
   s.sections.push_back(energy_balance_section(ctx, dir, s.flags));
-  s.summary.push_back(format("%zu renders: %llu non-finite samples rejected, %llu clamped, %llu firefly pixels.",
-                             ctx.renders.size(), static_cast<unsigned long long>(nonfinite),
-                             static_cast<unsigned long long>(clamped), static_cast<unsigned long long>(fireflies)));
-  s.summary.push_back(format("%zu rendered material channels: %d with alias rows that needed the fallback (no "
-                             "specular sampling).", 3 * ctx.materials.size(), fallback_tables));
+  s.summary.push_back(counted(ctx.renders.size(), "render") + ": " + counted(nonfinite, "non-finite sample") +
+                      " rejected, " + std::to_string(clamped) + " clamped, " + counted(fireflies, "firefly pixel") + ".");
+  s.summary.push_back(counted(3 * ctx.materials.size(), "rendered material channel") + ": " +
+                      std::to_string(fallback_tables) + " with alias rows that needed the fallback (no specular sampling).");
   return s;
 }
 

@@ -176,8 +176,9 @@ ReportSummary write_sweep_report(const ReportContext& ctx, const std::string& di
                                              "the target)."});
   s.sections.insert(s.sections.begin(), std::move(tables));
   s.sections.push_back(std::move(renders));
-  s.summary.push_back(format("%zu materials swept over %zu resolutions; recommendations in recommended.json.",
-                             by_material.size(), by_material.empty() ? size_t(0) : by_material.begin()->second.size()));
+  s.summary.push_back(counted(by_material.size(), "material") + " swept over " +
+                      counted(by_material.empty() ? size_t(0) : by_material.begin()->second.size(), "resolution") +
+                      "; recommendations in recommended.json.");
   return s;
 }
 

@@ -415,6 +415,26 @@ TEST(Reports, SweepSaysWhenTheErrorDoesNotFallWithResolution) {
     EXPECT_NE(t.find(" at 20x20x40)"), std::string::npos) << t;
   }
   EXPECT_EQ(flat, 3);  // each channel
+  EXPECT_EQ(summary["summary"][0], "1 material swept over 2 resolutions; recommendations in recommended.json.");
+}
+
+// The sweep covers the job's materials: entries as well as the scenes'.
+TEST(Reports, SweepCoversTheJobsMaterialsAndTheScenes) {
+  const Dir d;
+  const std::string job = d.write("job.yaml", "job: s\nmaterials:\n  - id: \"0901\"\n    resolution: 40x40x80\n"
+                                              "scenes:\n" + kFurnace + "    spp: 1\n    max_depth: 1\n"
+                                              "sweep: {resolution: [10x10x20, 20x20x40]}\nreports: [sweep]\n");
+  const auto r = run_nefbm("--results " + d.path + "/out run " + job + " --run-id a");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::multiset<std::string> rows;
+  for (const auto& row : read_csv(d.path + "/out/s/a/reports/sweep/sweep.csv"))
+    if (row[0] != "material") rows.insert(row[0] + " " + row[2]);
+  EXPECT_EQ(rows.count("0901 10x10x20"), 3u);
+  EXPECT_EQ(rows.count("0901 20x20x40"), 3u);
+  EXPECT_EQ(rows.count("0221 10x10x20"), 3u);  // the furnace's material
+  EXPECT_EQ(rows.size(), 12u);
+  const json summary = json::parse(std::ifstream(d.path + "/out/s/a/reports/sweep/summary.json"));
+  EXPECT_EQ(summary["summary"][0], "2 materials swept over 2 resolutions; recommendations in recommended.json.");
 }
 
 }  // namespace nefbm
