@@ -4,7 +4,6 @@
 
 #include <charconv>
 #include <chrono>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -46,18 +45,13 @@ void parse_shard(const std::optional<std::string>& given, RunOptions& ro) {
   const auto a = std::from_chars(text.data(), end, i);
   const bool slash = a.ec == std::errc() && a.ptr != end && *a.ptr == '/';
   const auto b = slash ? std::from_chars(a.ptr + 1, end, n) : a;
-  if (!slash || b.ec != std::errc() || b.ptr != end || n < 1 || i < 0 || i >= n)
-    throw InputError({"<command line>", 0, 0}, "--shard", "expected I/N with 0 <= I < N, e.g. 0/3; got '" + text + "'");
+  if (!slash || b.ec != std::errc() || b.ptr != end || n < 1 || n > kMaxShards || i < 0 || i >= n)
+    throw InputError({"<command line>", 0, 0}, "--shard",
+                     "expected I/N with 0 <= I < N <= " + std::to_string(kMaxShards) + ", e.g. 0/3; got '" + text + "'");
   ro.shard_index = i;
   ro.shard_count = n;
 }
 
-std::string timestamp_run_id() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::gmtime(&t));
-  return buf;
-}
 
 void print_summary(const Plan& plan, const RunReport& r) {
   std::map<std::string, std::map<std::string, int>> counts;

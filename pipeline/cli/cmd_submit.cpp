@@ -3,7 +3,6 @@
 #include <sys/wait.h>
 
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 
@@ -47,16 +46,11 @@ std::string sbatch(const std::string& args) {
 
 void submit(const SubmitOptions& o, const GlobalOptions& g) {
   const FileLocation cli{"<command line>", 0, 0};
-  if (o.shards < 1) throw InputError(cli, "--shards", "must be 1 or more");
+  if (o.shards < 1 || o.shards > kMaxShards)
+    throw InputError(cli, "--shards", "must lie in [1, " + std::to_string(kMaxShards) + "]");
   if (o.cpus_per_task < 0) throw InputError(cli, "--cpus-per-task", "must be 0 (the cluster's default) or more");
   SlurmSubmission s;
-  s.run_id = o.run_id;
-  if (s.run_id.empty()) {
-    const std::time_t t = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::gmtime(&t));
-    s.run_id = buf;
-  }
+  s.run_id = o.run_id.empty() ? timestamp_run_id() : o.run_id;
   require_plain_name(s.run_id, cli, "--run-id");
   if (s.run_id == "latest") throw InputError(cli, "--run-id", "'latest' names the link to the last run");
 

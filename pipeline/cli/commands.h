@@ -36,6 +36,17 @@ struct GlobalOptions {
   }
 };
 
+// At most this many shards a run (--shard I/N, submit --shards N); more than a
+// run has tile groups leaves some of them with nothing to render.
+inline constexpr int kMaxShards = 1 << 16;
+
+// Every integer option of app and its subcommands reads decimal digits only
+// (CLI11 alone reads 010 as 8 and 0x10 as 16); call once all are added.
+void require_decimal_integers(CLI::App& app);
+
+// A run's default id: the UTC time, YYYYMMDD-HHMMSS.
+std::string timestamp_run_id();
+
 // --resolution MxNxR, refused with exit status 2 when malformed.
 Resolution parse_resolution_option(const std::string& text, const std::string& option);
 // --channel R|G|B for commands that need a channel (not a wavelength).

@@ -222,12 +222,23 @@ TEST(Cli, MalformedOptionsAreRefusedNamingTheOption) {
       {"--results '' materials", "--results: must not be empty"},
       {"--catalog '' materials", "--catalog: must not be empty"},
       {"--results " + d.path + " submit " + job + " --shards 2 --mem 8GB --dry-run", "--mem: expected a memory size"},
+      // Integers are decimal, as in a job spec (CLI11 alone reads 0x10 as 16).
+      {"--results " + d.path + " render " + furnace + " --spp 0x10" + out, "<command line>: --spp: expected a decimal integer"},
+      {"--results " + d.path + " render " + furnace + " --spp 1e2" + out, "--spp: expected a decimal integer"},
+      {"--results " + d.path + " render " + furnace + " --spp 1 --seed 0b1" + out, "--seed: expected a decimal integer"},
+      {"--results " + d.path + " run " + job + " --threads 0x2", "--threads: expected a decimal integer"},
+      {"plan " + job + " --shard 0/65537", "--shard: expected I/N with 0 <= I < N <= 65536"},
+      {"--results " + d.path + " submit " + job + " --shards 65537 --dry-run", "--shards: must lie in [1, 65536]"},
   };
   for (const Case& c : cases) {
     const auto r = run_nefbm(c.args);
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << "\nwant: " << c.says << "\ngot: " << r.err;
   }
+  // 010 is ten, as a job spec reads it (CLI11 alone reads 8): 10 samples a pixel.
+  const auto ten = run_nefbm("--results " + d.path + " render " + furnace + " --spp 010 --json" + out);
+  ASSERT_EQ(ten.status, 0) << ten.err;
+  EXPECT_EQ(json::parse(ten.out)["samples"], 10 * 64 * 64);
   const auto memory = std::system(("NEFBM_MAX_MEMORY_GB=abc " + std::string(NEFBM_BIN) +
                                    " tabulate --material 0221 --channel G --resolution 4x4x8 --no-cache >/dev/null 2>&1").c_str());
   EXPECT_EQ(memory >> 8, 2);

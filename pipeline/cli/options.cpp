@@ -1,9 +1,46 @@
+// What several subcommands share: the spectral and resolution options, the
+// shard counts, the run id and how integers are read.
+
+#include <algorithm>
 #include <cmath>
+#include <ctime>
 
 #include "commands.h"
 #include "util/error.h"
 
 namespace nefbm::cli {
+
+namespace {
+
+// A decimal integer with an optional sign, as a job spec reads it (a range
+// check then says what is allowed), with its + and leading zeros dropped:
+// CLI11 converts with base 0, which reads 010 as 8 and 0x10 as 16.
+std::string as_decimal_integer(std::string& text) {
+  if (text.size() > 1 && text[0] == '+' && text[1] >= '0' && text[1] <= '9') text.erase(0, 1);
+  const size_t first = text.rfind('-', 0) == 0 ? 1 : 0;
+  if (text.size() == first || text.find_first_not_of("0123456789", first) != std::string::npos)
+    return "expected a decimal integer, as in a job spec; got '" + text + "'";
+  const size_t zeros = std::min(text.find_first_not_of('0', first), text.size() - 1) - first;
+  text.erase(first, zeros);
+  return {};
+}
+
+}  // namespace
+
+void require_decimal_integers(CLI::App& app) {
+  for (CLI::Option* o : app.get_options()) {
+    const std::string type = o->get_type_name();
+    if (type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0) o->transform(CLI::Validator(as_decimal_integer, ""));
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_decimal_integers(*sub);
+}
+
+std::string timestamp_run_id() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::gmtime(&t));
+  return buf;
+}
 
 void SpectralOption::add_to(CLI::App& cmd) {
   auto* wl = cmd.add_option("--wavelength", wavelength_um, "Wavelength in micrometres (eq. 11)");
