@@ -40,9 +40,10 @@ struct GlobalOptions {
 // run has tile groups leaves some of them with nothing to render.
 inline constexpr int kMaxShards = 1 << 16;
 
-// Every integer option of app and its subcommands reads decimal digits only
-// (CLI11 alone reads 010 as 8 and 0x10 as 16); call once all are added.
-void require_decimal_integers(CLI::App& app);
+// Every number option of app and its subcommands reads decimal text as a job
+// spec does (CLI11 alone reads 010 as 8, 0x10 as 16 and 0x1p4 as 16.0); call
+// once all are added.
+void require_decimal_numbers(CLI::App& app);
 
 // A run's default id: the UTC time, YYYYMMDD-HHMMSS.
 std::string timestamp_run_id();

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "util/error.h"
+#include "util/number_text.h"
 
 namespace nefbm::cli {
 
@@ -25,14 +26,22 @@ std::string as_decimal_integer(std::string& text) {
   return {};
 }
 
+// A number as a job spec reads it (util/number_text.h): CLI11 alone also
+// takes C's hexadecimal floats, 0x1p4 for 16.
+std::string decimal_number(const std::string& text) {
+  if (parse_number(text)) return {};
+  return "expected a decimal number, as in a job spec; got '" + text + "'";
+}
+
 }  // namespace
 
-void require_decimal_integers(CLI::App& app) {
+void require_decimal_numbers(CLI::App& app) {
   for (CLI::Option* o : app.get_options()) {
     const std::string type = o->get_type_name();
     if (type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0) o->transform(CLI::Validator(as_decimal_integer, ""));
+    if (type.rfind("FLOAT", 0) == 0) o->check(decimal_number);
   }
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_decimal_integers(*sub);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_decimal_numbers(*sub);
 }
 
 std::string timestamp_run_id() {

@@ -227,6 +227,7 @@ TEST(Cli, MalformedOptionsAreRefusedNamingTheOption) {
       {"--results " + d.path + " render " + furnace + " --spp 1e2" + out, "--spp: expected a decimal integer"},
       {"--results " + d.path + " render " + furnace + " --spp 1 --seed 0b1" + out, "--seed: expected a decimal integer"},
       {"--results " + d.path + " run " + job + " --threads 0x2", "--threads: expected a decimal integer"},
+      {"eval --material 0221 --channel G --theta-i 0x1p4 --theta-r 0 --phi 0", "--theta-i: expected a decimal number"},
       {"plan " + job + " --shard 0/65537", "--shard: expected I/N with 0 <= I < N <= 65536"},
       {"--results " + d.path + " submit " + job + " --shards 65537 --dry-run", "--shards: must lie in [1, 65536]"},
   };
