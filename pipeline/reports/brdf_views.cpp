@@ -123,6 +123,7 @@ BrdfFigure lobe_figure(const std::string& dir, const std::string& file, const st
     p.radius_range = log_window(e.min_positive, e.max, kLobeDecades);
     scale_text = "radius log10 from " + num(p.radius_range->first) + " at the centre to " +
                  num(p.radius_range->second) + " on the rim";
+    if (e.min_positive < p.radius_range->first) scale_text += "; smaller values are drawn at the centre";
   }
   p.radius_label = std::string("BRDF x cos theta_r (1/sr), ") + (log_radius ? "log scale" : "linear scale");
   write_svg_plot(dir + "/" + file, p);

@@ -156,8 +156,9 @@ ReportSummary write_sweep_report(const ReportContext& ctx, const std::string& di
     if (p.series.empty()) continue;
     const std::string svg = "renders_" + scene + ".svg";
     write_svg_plot(dir + "/" + svg, p);
-    renders.figures.push_back({svg, scene + ": relMSE (dimensionless) of each render against the reference render, "
-                                    "against the table's cell count, one line per spp."});
+    renders.figures.push_back({svg, scene + ": relMSE (dimensionless) of each render against the reference render (" +
+                                    ref->point + "), against the table's cell count, one line per spp; the "
+                                    "reference itself has no point (its error against itself is 0)."});
   }
   write_table(dir, "sweep", csv, {"material", "channel", "resolution"});
   write_table(dir, "renders", rcsv, {"scene", "resolution", "reference"});
