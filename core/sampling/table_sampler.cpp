@@ -7,17 +7,76 @@
 
 #include <tbb/parallel_for.h>
 
+#include "numeric/quadrature.h"
+
 namespace nefbm {
+
+namespace {
+
+// What share of a cell's measure lookup() takes from the centres of the cell
+// below it, its own and the one above along one axis: it interpolates linearly
+// between centres, so over the cell's lower half the centre below weighs from
+// 1/2 at the edge down to 0 at the cell's centre. At the first and last cell
+// the outer half takes the cell's own centre (lookup() clamps there).
+struct Stencil {
+  double below = 0.0, own = 0.0, above = 0.0;
+};
+
+// theta_i: in projected solid angle over theta, integral of sin cos dtheta;
+// `whole` is each column's (sin^2 theta_1 - sin^2 theta_0) / 2.
+std::vector<Stencil> theta_stencils(int n, const std::vector<double>& whole) {
+  const double d = kPi / 2 / n;  // rad
+  const auto measure = [](double t) { return std::sin(t) * std::cos(t); };
+  std::vector<Stencil> s(n);
+  for (int j = 0; j < n; ++j) {
+    const double lo = j * d, mid = lo + d / 2, hi = lo + d;
+    const double below = j > 0 ? integrate([&](double t) { return (mid - t) / d * measure(t); }, lo, mid, 1e-14).value : 0.0;
+    const double above = j + 1 < n ? integrate([&](double t) { return (t - mid) / d * measure(t); }, mid, hi, 1e-14).value : 0.0;
+    s[j] = {below, whole[j] - below - above, above};
+  }
+  return s;
+}
+
+// |dphi|: uniform, so 1/8, 3/4 and 1/8 of the cell's width.
+std::vector<Stencil> phi_stencils(int r) {
+  std::vector<Stencil> s(r);
+  for (int k = 0; k < r; ++k) {
+    const double below = k > 0 ? 0.125 : 0.0, above = k + 1 < r ? 0.125 : 0.0;
+    s[k] = {below, 1.0 - below - above, above};
+  }
+  return s;
+}
+
+}  // namespace
 
 TableSampler::TableSampler(const BrdfTable& table) : table_(&table) {
   init_geometry();
   const Resolution& res = table.resolution();
+  std::vector<double> column_measure(res.n);
+  for (int j = 0; j < res.n; ++j) column_measure[j] = proj_area_[j] / d_phi_rad_;
+  const std::vector<Stencil> st = theta_stencils(res.n, column_measure), sp = phi_stencils(res.r);
   rows_.resize(res.m);
   try {
     tbb::parallel_for(0, res.m, [&](int i) {
+      // A cell's weight: the residual as lookup() interpolates it, integrated
+      // over the cell's projected solid angle. So every direction where the
+      // table's value exceeds its row's rho_d can be sampled, the edge of a
+      // lobe narrower than a cell too (a weight of the centre's residual alone
+      // would miss it: with rho_d = 0, a biased estimate).
       std::vector<double> w(static_cast<size_t>(res.n) * res.r);
       for (int j = 0; j < res.n; ++j)
-        for (int k = 0; k < res.r; ++k) w[j * res.r + k] = table.residual(i, j, k) * proj_area_[j];
+        for (int k = 0; k < res.r; ++k) {
+          double sum = 0.0;
+          for (int a = -1; a <= 1; ++a) {
+            const double wt = a < 0 ? st[j].below : a > 0 ? st[j].above : st[j].own;
+            if (wt == 0.0) continue;
+            for (int b = -1; b <= 1; ++b) {
+              const double wp = b < 0 ? sp[k].below : b > 0 ? sp[k].above : sp[k].own;
+              if (wp != 0.0) sum += wt * wp * table.residual(i, j + a, k + b);
+            }
+          }
+          w[j * res.r + k] = sum * d_phi_rad_;
+        }
       rows_[i] = AliasMap(w);
     });
   } catch (const std::invalid_argument& e) {  // weights whose sum overflows: no usable maps

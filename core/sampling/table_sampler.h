@@ -1,7 +1,11 @@
 #pragma once
 // Importance sampling of a table's specular residual, as the paper does: one
 // alias map per theta_r row over its N x R cells, weight = residual x the
-// cell's exact projected solid angle.
+// cell's exact projected solid angle. The residual is the one lookup()
+// returns: interpolated between cell centres, integrated over the cell (for a
+// residual that is constant around the cell, its centre's value x the cell's
+// projected solid angle). Weighing by the centre's value alone leaves the
+// edge of a lobe narrower than a cell unsampled where the lookup is > 0.
 //
 // Densities are per unit solid angle of wi (1/sr), cosine not included; a pdf
 // of 0 (or valid == false) means the strategy cannot produce that direction.

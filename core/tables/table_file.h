@@ -12,7 +12,9 @@
 namespace nefbm {
 
 inline constexpr uint32_t kTableFormatVersion = 1;
-inline constexpr uint32_t kAliasFormatVersion = 2;  // 2: one 64-bit word a bin, no pmf (it follows from the words)
+// 2: one 64-bit word a bin, no pmf (it follows from the words); 3: weights of
+// the interpolated residual (table_sampler.h), so maps of 2 are not these.
+inline constexpr uint32_t kAliasFormatVersion = 3;
 
 std::string serialize_table(const BrdfTable& t);
 std::optional<BrdfTable> parse_table(const std::string& payload);

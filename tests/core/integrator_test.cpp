@@ -1,5 +1,7 @@
 #include "render/integrator.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -51,9 +53,32 @@ struct FurnaceResult {
   double z() const { return rel_bias / rel_error; }
 };
 
+// f(theta) in degrees on [0, 62], from its values every 0.05 deg
+// interpolated linearly: the furnace's expected pixels need it at many angles.
+class Sampled {
+ public:
+  template <class F>
+  explicit Sampled(F&& f) {
+    for (int i = 0; i <= kSteps; ++i) v_.push_back(f(i * kStep));
+  }
+  double operator()(double deg) const {
+    const double x = std::clamp(deg / kStep, 0.0, double(kSteps));
+    const int i = std::min(static_cast<int>(x), kSteps - 1);
+    return v_[i] + (x - i) * (v_[i + 1] - v_[i]);
+  }
+
+ private:
+  static constexpr double kStep = 0.05;
+  static constexpr int kSteps = 62 * 20;
+  std::vector<double> v_;
+};
+
 // Rendered pixels against `expected(theta_r)` at pixels whose view angle is
 // below 60 deg, pooled: a single pixel's standard error is too noisy a
 // yardstick for the heavy-tailed estimators (cosine sampling of a narrow lobe).
+// A pixel's expected value is expected(theta_r) averaged over the pixel (3 x 3
+// Gauss points): at its centre alone it is off by the albedo's curvature
+// across the pixel, about 1e-3 here, which the brdf strategy resolves.
 template <class Expected>
 FurnaceResult run_furnace(const SurfaceMaterial& mat, Strategy strategy, int spp, Expected&& expected) {
   const SceneSpec spec = furnace(24);
@@ -67,15 +92,22 @@ FurnaceResult run_furnace(const SurfaceMaterial& mat, Strategy strategy, int spp
   const TileResult t = render_tile(scene, cam, s, {0, 0, 24, 24});
   FurnaceResult r;
   double bias = 0, var = 0;
+  const double node[3] = {0.5 - 0.5 * std::sqrt(0.6), 0.5, 0.5 + 0.5 * std::sqrt(0.6)};
+  const double weight[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
   for (int y = 0; y < 24; ++y)
     for (int x = 0; x < 24; ++x) {
-      const CameraRay ray = cam.ray(x, y, 0.5, 0.5, 0, 0);
-      const SurfaceHit h = scene.intersect(ray.origin, ray.direction);
-      if (!h.hit) continue;
-      const double theta = std::acos(std::clamp(-dot(ray.direction, h.ng), -1.0, 1.0)) * kDegPerRad;
-      if (theta > 60) continue;
+      double want = 0.0;
+      bool inside = true;  // every point of the pixel sees the sphere below 60 deg
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const CameraRay ray = cam.ray(x, y, node[a], node[b], 0, 0);
+          const SurfaceHit h = scene.intersect(ray.origin, ray.direction);
+          const double theta = h.hit ? std::acos(std::clamp(-dot(ray.direction, h.ng), -1.0, 1.0)) * kDegPerRad : 90.0;
+          inside = inside && theta <= 60;
+          want += weight[a] * weight[b] * expected(theta);
+        }
+      if (!inside) continue;
       const PixelStats& p = t.pixels[y * 24 + x];
-      const double want = expected(theta);
       bias += (p.mean[1] - want) / want;
       var += p.variance()[1] / p.count / (want * want);
       ++r.pixels;
@@ -97,14 +129,16 @@ TEST(Integrator, FurnaceMatchesTheAlbedoForEveryStrategy) {
     const ReferenceWeights w = m.weights_at(0.55);
     const double model30 = m.albedo(w, Degrees(30)).total();
     const double table_err = std::fabs(table_albedo(*t.table, 30) - model30) / model30;
+    const Sampled own_albedo([&](double th) { return table_albedo(*t.table, th); });
+    const Sampled model_albedo([&](double th) { return m.albedo(w, Degrees(th)).total(); });
     for (Strategy st : {Strategy::mis, Strategy::brdf, Strategy::light, Strategy::cosine}) {
       const int spp = needs_alias_maps(st) ? 64 : 256;
       // Against the tabulated BRDF's own albedo: only noise separates them.
-      const FurnaceResult own = run_furnace(*t.surface, st, spp, [&](double th) { return table_albedo(*t.table, th); });
+      const FurnaceResult own = run_furnace(*t.surface, st, spp, own_albedo);
       EXPECT_LT(std::fabs(own.z()), 4.0) << name << " " << strategy_name(st) << ": bias " << own.rel_bias << " +- " << own.rel_error;
       EXPECT_LT(own.rel_error, 0.05) << name << " " << strategy_name(st);
       // Against the model's analytic albedo: noise plus the table's own error.
-      const FurnaceResult model = run_furnace(*t.surface, st, spp, [&](double th) { return m.albedo(w, Degrees(th)).total(); });
+      const FurnaceResult model = run_furnace(*t.surface, st, spp, model_albedo);
       EXPECT_LT(std::fabs(model.rel_bias), 4 * model.rel_error + 2 * table_err + 2e-3)
           << name << " " << strategy_name(st) << ": table error " << table_err;
     }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "numeric/random.h"
+#include "sampling/albedo_estimate.h"
 #include "sampling/split_sampler.h"
 #include "support/chi2.h"
 #include "support/tabulated.h"
@@ -202,6 +203,36 @@ TEST(TableSampler, BytesForAResolutionAreWhatABuiltOneHolds) {
     for (const AliasMap& a : s.rows()) rows += a.bytes();
     EXPECT_EQ(s.bytes(), rows + (2 * static_cast<size_t>(res.n) + 1) * sizeof(double)) << res.str();
     EXPECT_EQ(t.bytes(), (t.values().size() + t.rho_d().size()) * sizeof(double)) << res.str();
+  }
+}
+
+// With rho_d = 0 nothing but the alias maps samples the table, so they must
+// reach every direction where its lookup is above 0: the edge of a lobe
+// narrower than a cell too, which the lookup interpolates into cells whose
+// centres hold 0 (weights of the centres' residual alone left a quarter of
+// this albedo at 60 deg unsampled). What stays out of reach is only what the
+// maps' 2^-40 resolution rounds to probability 0.
+TEST(TableSampler, WithoutRhoDEveryDirectionWithAValueCanBeSampled) {
+  const Material m = test::one_reference(FirstSurface::gaussian(0.5, 0.02), 20.0, 40.0, 0.0, 0.0);
+  const BrdfTable t = test::tabulate(m, {10, 10, 20});
+  for (int i = 0; i < 10; ++i) ASSERT_EQ(t.rho_d(i), 0.0) << i;
+  const TableSampler s(t);
+  const SplitSampler split(s);
+  Rng rng(7);
+  double valued = 0.0, missed = 0.0;  // sums of the value over cosine-distributed pairs
+  for (int n = 0; n < 400000; ++n) {
+    const Vec3 wr = sample_cosine(rng.uniform(), rng.uniform()), wi = sample_cosine(rng.uniform(), rng.uniform());
+    const double f = split.eval(wr, wi);
+    valued += f;
+    if (!(split.pdf(wr, wi) > 0.0)) missed += f;
+  }
+  ASSERT_GT(valued, 0.0);
+  EXPECT_LT(missed, 1e-9 * valued) << missed / valued;
+  // And so its sampled albedo is the table's, up to noise.
+  for (double theta : {30.0, 60.0, 80.0}) {
+    const MonteCarloEstimate e = estimate_albedo(split, theta, 400000, 11);
+    EXPECT_LT(std::fabs(e.mean - table_albedo(t, theta)), 4 * e.stderr_ + 1e-12)
+        << theta << " deg: sampled " << e.mean << " +- " << e.stderr_ << ", table " << table_albedo(t, theta);
   }
 }
 
