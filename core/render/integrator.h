@@ -24,6 +24,12 @@ enum class Strategy { mis, brdf, light, cosine };
 const char* strategy_name(Strategy s);
 bool parse_strategy(const std::string& text, Strategy& out);
 inline bool needs_alias_maps(Strategy s) { return s == Strategy::mis || s == Strategy::brdf; }
+// brdf and cosine reach lights only by hitting them, which a point light
+// (no area) never is: its light is missing from their image. How many of the
+// scene's lights that is for strategy s (0 for mis and light).
+int unreachable_lights(const SceneSpec& scene, Strategy s);
+// The warning for them, naming the scene and the strategy; "" when none.
+std::string unreachable_lights_warning(const SceneSpec& scene, Strategy s, const std::string& scene_name);
 
 // What job specs and the CLI accept for RenderSettings' max_depth and seed
 // (and every other seed they take).

@@ -70,8 +70,20 @@ void print_summary(const Plan& plan, const RunReport& r) {
     if (r.records[a.id].status == ArtifactStatus::failed) std::cerr << "  FAILED " << a.label << ": " << r.records[a.id].error << "\n";
 }
 
+// What a job's renders will lack that no check refuses: point lights under
+// brdf or cosine sampling. Once a scene file and strategy (for_each_material
+// renders one scene file many times).
+void warn_of_unreachable_lights(const JobSpec& j) {
+  std::set<std::string> said;
+  for (const SceneJob& sj : j.scenes) {
+    const std::string w = unreachable_lights_warning(sj.spec, sj.sampling, sj.spec.name);
+    if (!w.empty() && said.insert(w).second) std::cerr << "nefbm: warning: " << w << "\n";
+  }
+}
+
 void validate(const JobOptions& o, const GlobalOptions& g) {
   const CheckedJob c = check_job(o.job, g.catalog_dir, o.threads);
+  warn_of_unreachable_lights(c.job);
   const JobSpec& j = c.job;
   const Plan& p = c.plan;
   const ResourceEstimate& e = c.estimate;
@@ -129,6 +141,7 @@ int run(const JobOptions& o, const GlobalOptions& g) {
   ro.progress_bar = ::isatty(2);
   JobSpec j = load_job_spec(o.job, g.catalog_dir);
   check_job_files(j);
+  warn_of_unreachable_lights(j);
   // Everything the run writes is in its folder and the cache (io/path_rules.h).
   require_folder_path(g.results_dir, {"<command line>", 0, 0}, "--results");
   contained_path(g.results_dir, run_dir(ro, j), {"<command line>", 0, 0}, "--results");

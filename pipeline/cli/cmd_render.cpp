@@ -57,6 +57,8 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   const SceneSpec spec = load_scene_file(o.scene);
   std::set<std::string> checked;
   check_scene_files(spec, checked);  // a bad mesh or image before any table is built
+  if (const std::string w = unreachable_lights_warning(spec, strategy, spec.name); !w.empty())
+    std::cerr << "nefbm: warning: " << w << "\n";
   int tabulated = 0;
   for (const ObjectSpec& obj : spec.objects) tabulated += !obj.material.lambert;
   check_caps(estimate_render(spec, res, tabulated, o.spp, ao.alias_maps), ResourceCaps::from_environment(),

@@ -168,4 +168,24 @@ TEST(RenderCli, LightAndCosineBuildNoAliasMaps) {
   EXPECT_TRUE(std::filesystem::exists(d.path + "/cache/alias"));
 }
 
+// A point light is reached by next-event estimation only: brdf and cosine
+// renders of it are said to lack its light, by render and by a job's checks.
+TEST(RenderCli, PointLightsUnderBrdfOrCosineSamplingAreWarnedOf) {
+  TempDir d;
+  const std::string cornell = std::string(NEFBM_SOURCE_DIR) + "/configs/scenes/cornell.yaml";
+  for (const char* st : {"mis", "light", "brdf", "cosine"}) {
+    const auto r = run_nefbm("--results " + d.path + " render " + cornell + " --spp 1 --sampling " + st + " --out " +
+                             d.path + "/" + st + ".exr");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const bool warned = r.err.find("warning: cornell: 1 point light, which " + std::string(st) +
+                                   " sampling never reaches") != std::string::npos;
+    EXPECT_EQ(warned, std::string(st) == "brdf" || std::string(st) == "cosine") << st << ": " << r.err;
+  }
+  const std::string job = d.path + "/job.yaml";
+  std::ofstream(job) << "job: p\nscenes:\n  - scene: " << cornell << "\n    spp: 1\n    sampling: brdf\n";
+  const auto v = run_nefbm("validate " + job);
+  ASSERT_EQ(v.status, 0) << v.err;
+  EXPECT_NE(v.err.find("warning: cornell: 1 point light, which brdf sampling never reaches"), std::string::npos) << v.err;
+}
+
 }  // namespace nefbm
