@@ -112,8 +112,13 @@ double first_surface_parametric(const Reference& ref, const HalfVectorDomain& do
   const bool gaussian = f0.form() == FirstSurface::Form::gaussian;
   // u(r) and r(u), r = tan theta_h, such that the slope measure D cos dw_h is
   // 2 (1 - u) du dphi / (2 pi).
+  // Cauchy: 1 - s / h with h = hypot(s, r), written as (r / h) (r / (h + s))
+  // so that no digit is lost when r << s (1 - s / h is 0 from r < 1e-8 s on)
+  // and nothing overflows when r >> s.
   auto u_of_r = [&](double r) {
-    return gaussian ? -std::expm1(-r * r / (2.0 * s * s)) : 1.0 - s / std::hypot(s, r);
+    if (gaussian) return -std::expm1(-r * r / (2.0 * s * s));
+    const double h = std::hypot(s, r);
+    return std::isfinite(h) ? (r / h) * (r / (h + s)) : 1.0;
   };
   auto r_of_u = [&](double u) {
     return gaussian ? s * std::sqrt(-2.0 * std::log1p(-u)) : s * std::sqrt(u * (2.0 - u)) / (1.0 - u);

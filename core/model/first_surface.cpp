@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "numeric/denormal.h"
 #include "util/angle.h"
 
 namespace nefbm {
@@ -34,13 +35,15 @@ FirstSurface FirstSurface::table(std::vector<std::pair<double, double>> samples)
 double FirstSurface::slope_density(double cos2_n, double sin2_n) const {
   const double s2 = s_ * s_;
   if (form_ == Form::gaussian) {
-    // D = exp(-tan^2 / s^2) / (pi s^2 cos^4); exp underflows long before
-    // 1/cos^4 overflows, so test the exponent first.
+    // D = exp(-tan^2 / s^2) / (pi s^2 cos^4). Where exp(-x) alone would be
+    // denormal (x > 708) the factor goes into the exponent, so that a lobe
+    // of tiny s keeps every digit down to the smallest normal double.
     if (cos2_n <= 0.0) return 0.0;
     const double inv_c2 = 1.0 / cos2_n;
     const double x = sin2_n * inv_c2 / s2;
-    if (x > 745.0) return 0.0;
-    return std::exp(-x) / (kPi * s2) * inv_c2 * inv_c2;
+    if (x <= 708.0) return std::exp(-x) / (kPi * s2) * inv_c2 * inv_c2;
+    if (!std::isfinite(x)) return 0.0;  // cos^2 so small that 1 / cos^2 overflows
+    return flush_denormal(std::exp(std::log(1.0 / (kPi * s2)) + 2.0 * std::log(inv_c2) - x));
   }
   // D = s^2 / (pi cos^4 (s^2 + tan^2)^2) = s^2 / (pi (s^2 cos^2 + sin^2)^2).
   const double q = s2 * cos2_n + sin2_n;

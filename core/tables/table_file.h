@@ -11,7 +11,9 @@
 
 namespace nefbm {
 
-inline constexpr uint32_t kTableFormatVersion = 1;
+// 2: the model's Cauchy albedo for s >> tan theta and Gaussian lobes of tiny s
+// are exact (their last digits changed), so tables of 1 are not these.
+inline constexpr uint32_t kTableFormatVersion = 2;
 // 2: one 64-bit word a bin, no pmf (it follows from the words); 3: weights of
 // the interpolated residual (table_sampler.h), so maps of 2 are not these.
 inline constexpr uint32_t kAliasFormatVersion = 3;

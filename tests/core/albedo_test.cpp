@@ -100,6 +100,19 @@ TEST(Albedo, FirstSurfaceGrowsWithoutBoundAtGrazing) {
   EXPECT_EQ(directional_albedo(r, Degrees(90)).total(), 0.0);
 }
 
+// A Cauchy lobe far wider than any slope (s >> tan theta) is D ~ 1 / (pi s^2
+// cos^4): the first-surface albedo falls as 1 / s^2. It kept that law only
+// while 1 - s / hypot(s, r) kept digits: off by 1e-3 at s = 3e7, 0 at 1e8.
+TEST(Albedo, WideCauchyLobesFallAsOneOverSSquared) {
+  const auto scaled = [](double s) {
+    const Reference r = test::reference(FirstSurface::cauchy(0.5, s), 1.5, 0.0, 0.0, 0.0);
+    return directional_albedo(r, Degrees(10)).first_surface * s * s;
+  };
+  const double at_1e5 = scaled(1e5);
+  ASSERT_GT(at_1e5, 0.0);
+  for (double s : {3e7, 1e8, 1e12, 1e20}) EXPECT_NEAR(scaled(s) / at_1e5, 1.0, 1e-6) << "s = " << s;
+}
+
 TEST(Albedo, LimitCasesAreFinite) {
   const std::vector<Reference> refs{
       test::reference(FirstSurface::cauchy(0.1, 0.3), 1.0, 0.0),

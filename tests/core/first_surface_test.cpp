@@ -40,6 +40,28 @@ TEST(FirstSurface, ParametricFormsFollowTheSpec) {
   EXPECT_NEAR(FirstSurface::cauchy(b, s).f0(t, c2, s2), b * dc / (4 * c2), 1e-14);
 }
 
+// Where exp(-tan^2 / s^2) alone is denormal (exponent beyond -708) but the
+// density is not (s = 1e-25 puts 3e49 in front of it), every digit is kept:
+// against the same formula in long double, whose exponent reaches far lower.
+TEST(FirstSurface, TinyGaussianLobesKeepTheirDigitsWhereExpAloneIsDenormal) {
+  const double s = 1e-25;
+  const FirstSurface f = FirstSurface::gaussian(1.0, s);
+  const auto at = [&](double x) {  // cos^2 and sin^2 where tan^2 / s^2 = x
+    const double sin2 = x * s * s / (1.0 + x * s * s);
+    return std::pair{1.0 - sin2, sin2};
+  };
+  for (double x : {700.0, 708.5, 720.0, 745.5, 800.0, 815.0}) {
+    const auto [cos2, sin2] = at(x);
+    const long double want = std::exp(-static_cast<long double>(sin2) / cos2 / (static_cast<long double>(s) * s)) /
+                             (static_cast<long double>(kPi) * s * s * cos2 * cos2);
+    ASSERT_GT(want, 1e-306L) << x;  // a normal double
+    EXPECT_NEAR(f.slope_density(cos2, sin2) / static_cast<double>(want), 1.0, 1e-12) << "x = " << x;
+  }
+  // Below the smallest normal double: 0, not a denormal.
+  const auto [cos2, sin2] = at(850.0);
+  EXPECT_EQ(f.slope_density(cos2, sin2), 0.0);
+}
+
 TEST(FirstSurface, HorizonLimits) {
   EXPECT_EQ(FirstSurface::gaussian(1, 0.3).f0(90, 0.0, 1.0), 0.0);
   EXPECT_TRUE(std::isinf(FirstSurface::cauchy(1, 0.3).f0(90, 0.0, 1.0)));
