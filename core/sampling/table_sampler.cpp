@@ -63,20 +63,23 @@ TableSampler::TableSampler(const BrdfTable& table) : table_(&table) {
       // table's value exceeds its row's rho_d can be sampled, the edge of a
       // lobe narrower than a cell too (a weight of the centre's residual alone
       // would miss it: with rho_d = 0, a biased estimate).
-      std::vector<double> w(static_cast<size_t>(res.n) * res.r);
+      // The stencil is separable: along |dphi| first, then along theta_i. An
+      // edge's missing neighbour has weight 0 (its index is clamped, unread).
+      const size_t cells = static_cast<size_t>(res.n) * res.r;
+      std::vector<double> along_phi(cells), w(cells);
       for (int j = 0; j < res.n; ++j)
         for (int k = 0; k < res.r; ++k) {
-          double sum = 0.0;
-          for (int a = -1; a <= 1; ++a) {
-            const double wt = a < 0 ? st[j].below : a > 0 ? st[j].above : st[j].own;
-            if (wt == 0.0) continue;
-            for (int b = -1; b <= 1; ++b) {
-              const double wp = b < 0 ? sp[k].below : b > 0 ? sp[k].above : sp[k].own;
-              if (wp != 0.0) sum += wt * wp * table.residual(i, j + a, k + b);
-            }
-          }
-          w[j * res.r + k] = sum * d_phi_rad_;
+          const int below = std::max(k - 1, 0), above = std::min(k + 1, res.r - 1);
+          along_phi[j * res.r + k] = sp[k].below * table.residual(i, j, below) + sp[k].own * table.residual(i, j, k) +
+                                     sp[k].above * table.residual(i, j, above);
         }
+      for (int j = 0; j < res.n; ++j) {
+        const double* lo = &along_phi[std::max(j - 1, 0) * res.r];
+        const double* own = &along_phi[j * res.r];
+        const double* hi = &along_phi[std::min(j + 1, res.n - 1) * res.r];
+        for (int k = 0; k < res.r; ++k)
+          w[j * res.r + k] = (st[j].below * lo[k] + st[j].own * own[k] + st[j].above * hi[k]) * d_phi_rad_;
+      }
       rows_[i] = AliasMap(w);
     });
   } catch (const std::invalid_argument& e) {  // weights whose sum overflows: no usable maps
