@@ -1,6 +1,7 @@
 #include "model/first_surface.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <limits>
 
@@ -35,13 +36,17 @@ FirstSurface FirstSurface::table(std::vector<std::pair<double, double>> samples)
 double FirstSurface::slope_density(double cos2_n, double sin2_n) const {
   const double s2 = s_ * s_;
   if (form_ == Form::gaussian) {
-    // D = exp(-tan^2 / s^2) / (pi s^2 cos^4). Where exp(-x) alone would be
-    // denormal (x > 708) the factor goes into the exponent, so that a lobe
-    // of tiny s keeps every digit down to the smallest normal double.
+    // D = exp(-tan^2 / s^2) / (pi s^2 cos^4). Where exp(-x) / (pi s^2) would
+    // be denormal (x > 708 with a tiny s, or a wide lobe's 1 / s^2 below
+    // 1e-50), the factors go into the exponent instead, so that the density
+    // keeps every digit down to the smallest normal double.
     if (cos2_n <= 0.0) return 0.0;
     const double inv_c2 = 1.0 / cos2_n;
     const double x = sin2_n * inv_c2 / s2;
-    if (x <= 708.0) return std::exp(-x) / (kPi * s2) * inv_c2 * inv_c2;
+    if (x <= 708.0) {
+      const double q = std::exp(-x) / (kPi * s2);
+      if (q >= DBL_MIN) return q * inv_c2 * inv_c2;
+    }
     if (!std::isfinite(x)) return 0.0;  // cos^2 so small that 1 / cos^2 overflows
     return flush_denormal(std::exp(std::log(1.0 / (kPi * s2)) + 2.0 * std::log(inv_c2) - x));
   }

@@ -60,6 +60,17 @@ TEST(FirstSurface, TinyGaussianLobesKeepTheirDigitsWhereExpAloneIsDenormal) {
   // Below the smallest normal double: 0, not a denormal.
   const auto [cos2, sin2] = at(850.0);
   EXPECT_EQ(f.slope_density(cos2, sin2), 0.0);
+  // A lobe so wide that exp(-x) / (pi s^2) is denormal for x < 708, while
+  // 1 / cos^4 brings the density back above 1e-300 (it read 0 there).
+  const double wide = 1e10;
+  const FirstSurface g = FirstSurface::gaussian(1.0, wide);
+  for (double x : {650.0, 700.0, 708.01}) {
+    const double tan2 = x * wide * wide, cos2 = 1.0 / (1.0 + tan2), sin2 = tan2 / (1.0 + tan2);
+    const long double want = std::exp(-static_cast<long double>(sin2) / cos2 / (static_cast<long double>(wide) * wide)) /
+                             (static_cast<long double>(kPi) * wide * wide * cos2 * cos2);
+    ASSERT_GT(want, 1e-306L) << x;
+    EXPECT_NEAR(g.slope_density(cos2, sin2) / static_cast<double>(want), 1.0, 1e-12) << "wide, x = " << x;
+  }
 }
 
 TEST(FirstSurface, HorizonLimits) {
