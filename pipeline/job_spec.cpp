@@ -337,4 +337,9 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
   return j;
 }
 
+bool convergence_covers(const ReportSpec& r, const SceneJob& sj) {
+  if (r.scenes.empty()) return sj.material_override.empty();
+  return std::find(r.scenes.begin(), r.scenes.end(), sj.name) != r.scenes.end();
+}
+
 }  // namespace nefbm

@@ -77,6 +77,10 @@ struct ReportSpec {
   double max_theta_deg = 85.0;
 };
 
+// Whether a convergence report renders scene sj: the scenes it names, else
+// every scene that is not one of a for_each_material set.
+bool convergence_covers(const ReportSpec& r, const SceneJob& sj);
+
 struct JobSpec {
   std::string file;
   std::string job;  // output goes to <results>/<job>/<run-id>/

@@ -345,11 +345,8 @@ class Builder {
 
   std::vector<int> convergence_scenes(const ReportSpec& spec) const {
     std::vector<int> out;
-    for (size_t s = 0; s < job_.scenes.size(); ++s) {
-      const SceneJob& sj = job_.scenes[s];
-      const bool listed = std::find(spec.scenes.begin(), spec.scenes.end(), sj.name) != spec.scenes.end();
-      if (spec.scenes.empty() ? sj.material_override.empty() : listed) out.push_back(static_cast<int>(s));
-    }
+    for (size_t s = 0; s < job_.scenes.size(); ++s)
+      if (convergence_covers(spec, job_.scenes[s])) out.push_back(static_cast<int>(s));
     return out;
   }
 

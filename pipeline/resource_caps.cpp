@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "render/film.h"
+#include "util/number_text.h"
 #include "reports/convergence_report.h"
 #include "sampling/table_sampler.h"
 #include "tables/brdf_table.h"
@@ -20,9 +21,9 @@ namespace {
 double env_number(const char* name, double fallback) {
   const char* v = std::getenv(name);
   if (!v || !*v) return fallback;
-  char* end = nullptr;
-  const double x = std::strtod(v, &end);
-  if (!(end && *end == '\0' && x > 0.0 && std::isfinite(x)))
+  const std::optional<double> read = parse_number(v);  // as a job spec reads a number
+  const double x = read ? *read : 0.0;
+  if (!(x > 0.0 && std::isfinite(x)))
     throw InputError({"<environment>", 0, 0}, name, std::string("expected a number > 0, got '") + v + "'");
   return x;
 }

@@ -64,7 +64,7 @@ TableSampler::TableSampler(const BrdfTable& table) : table_(&table) {
       // lobe narrower than a cell too (a weight of the centre's residual alone
       // would miss it: with rho_d = 0, a biased estimate).
       // The stencil is separable: along |dphi| first, then along theta_i. An
-      // edge's missing neighbour has weight 0 (its index is clamped, unread).
+      // edge's missing neighbour has weight 0 (its index clamped to the edge).
       const size_t cells = static_cast<size_t>(res.n) * res.r;
       std::vector<double> along_phi(cells), w(cells);
       for (int j = 0; j < res.n; ++j)

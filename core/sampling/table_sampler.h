@@ -139,7 +139,7 @@ class TableSampler {
   double pdf(const Receiver& r, const Vec3& wi) const { return pdf(r, incident(r, wi)); }
   double pdf(const Vec3& wr, const Vec3& wi) const { return pdf(receiver(wr), wi); }
 
-  // The albedo of row i's piecewise-constant residual (what the map sums).
+  // The albedo of row i's residual as the lookup interpolates it (what the map sums).
   double row_residual_albedo(int i) const { return 2.0 * rows_[i].total(); }
   bool row_empty(int i) const { return rows_[i].empty(); }
   int empty_rows() const;

@@ -12,7 +12,10 @@ std::string shortest_text(double v) {
 }
 
 std::optional<double> parse_number(std::string_view token) {
-  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  if (!token.empty() && token.front() == '+') {
+    token.remove_prefix(1);
+    if (!token.empty() && token.front() == '-') return std::nullopt;  // +-5
+  }
   if (token.empty()) return std::nullopt;
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), v);

@@ -1,6 +1,5 @@
 // nefbm energy: directional albedo per term against theta_i.
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +13,7 @@
 #include "render/integrator.h"
 #include "table_cache.h"
 #include "util/error.h"
+#include "util/number_text.h"
 
 namespace nefbm::cli {
 
@@ -70,10 +70,10 @@ std::vector<double> parse_angles(const std::string& text) {
   for (;;) {
     const size_t end = std::min(text.find(',', start), text.size());
     const std::string item = text.substr(start, end - start);
-    double t = 0.0;
-    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), t);
-    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size())
+    const std::optional<double> read = parse_number(item);
+    if (!read)
       throw InputError({"<command line>", 0, 0}, "--theta-i", "expected angles in degrees, comma-separated; got '" + text + "'");
+    const double t = *read;
     if (!std::isfinite(t) || t < 0.0 || t > 90.0)
       throw InputError({"<command line>", 0, 0}, "--theta-i", "each angle must lie in [0, 90] deg");
     out.push_back(t);

@@ -71,14 +71,20 @@ void print_summary(const Plan& plan, const RunReport& r) {
 }
 
 // What a job's renders will lack that no check refuses: point lights under
-// brdf or cosine sampling. Once a scene file and strategy (for_each_material
-// renders one scene file many times).
+// brdf or cosine sampling, the scenes' own and a convergence report's. Once
+// a scene file and strategy (for_each_material renders one file many times).
 void warn_of_unreachable_lights(const JobSpec& j) {
   std::set<std::string> said;
-  for (const SceneJob& sj : j.scenes) {
-    const std::string w = unreachable_lights_warning(sj.spec, sj.sampling, sj.spec.name);
+  const auto warn = [&](const SceneJob& sj, Strategy st, const std::string& where) {
+    const std::string w = unreachable_lights_warning(sj.spec, st, sj.spec.name + where);
     if (!w.empty() && said.insert(w).second) std::cerr << "nefbm: warning: " << w << "\n";
-  }
+  };
+  for (const SceneJob& sj : j.scenes) warn(sj, sj.sampling, "");
+  for (const ReportSpec& r : j.reports)
+    if (r.kind == "convergence")
+      for (const SceneJob& sj : j.scenes)
+        if (convergence_covers(r, sj))
+          for (Strategy st : r.strategies) warn(sj, st, " (convergence report)");
 }
 
 void validate(const JobOptions& o, const GlobalOptions& g) {

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <ctime>
 
 #include "commands.h"
@@ -26,11 +28,19 @@ std::string as_decimal_integer(std::string& text) {
   return {};
 }
 
-// A number as a job spec reads it (util/number_text.h): CLI11 alone also
-// takes C's hexadecimal floats, 0x1p4 for 16.
-std::string decimal_number(const std::string& text) {
-  if (parse_number(text)) return {};
-  return "expected a decimal number, as in a job spec; got '" + text + "'";
+// A number as a job spec reads it (util/number_text.h), handed on to CLI11
+// as its exact hexadecimal text: CLI11 alone also takes C's hexadecimal
+// floats (0x1p4 for 16), and reads decimals through long double, which can
+// round twice and land an ulp away from the job spec's value.
+std::string as_decimal_number(std::string& text) {
+  const std::optional<double> v = parse_number(text);
+  if (!v) return "expected a decimal number, as in a job spec; got '" + text + "'";
+  if (std::isfinite(*v)) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%a", *v);
+    text = buf;
+  }
+  return {};
 }
 
 }  // namespace
@@ -39,7 +49,7 @@ void require_decimal_numbers(CLI::App& app) {
   for (CLI::Option* o : app.get_options()) {
     const std::string type = o->get_type_name();
     if (type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0) o->transform(CLI::Validator(as_decimal_integer, ""));
-    if (type.rfind("FLOAT", 0) == 0) o->check(decimal_number);
+    if (type.rfind("FLOAT", 0) == 0) o->transform(CLI::Validator(as_decimal_number, ""));
   }
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_decimal_numbers(*sub);
 }

@@ -240,9 +240,14 @@ TEST(Cli, MalformedOptionsAreRefusedNamingTheOption) {
   const auto ten = run_nefbm("--results " + d.path + " render " + furnace + " --spp 010 --json" + out);
   ASSERT_EQ(ten.status, 0) << ten.err;
   EXPECT_EQ(json::parse(ten.out)["samples"], 10 * 64 * 64);
-  const auto memory = std::system(("NEFBM_MAX_MEMORY_GB=abc " + std::string(NEFBM_BIN) +
-                                   " tabulate --material 0221 --channel G --resolution 4x4x8 --no-cache >/dev/null 2>&1").c_str());
-  EXPECT_EQ(memory >> 8, 2);
+  // The caps' environment numbers read as a job spec's: no C hexadecimal, no spaces.
+  for (const char* bad : {"abc", "0x1p4", "' 4'"}) {
+    const auto memory = std::system(("NEFBM_MAX_MEMORY_GB=" + std::string(bad) + " " + std::string(NEFBM_BIN) +
+                                     " tabulate --material 0221 --channel G --resolution 4x4x8 --no-cache >/dev/null 2>&1").c_str());
+    EXPECT_EQ(memory >> 8, 2) << bad;
+  }
+  // --theta-i reads a number as the other options do: a leading + is a sign.
+  EXPECT_EQ(run_nefbm("energy --material 0221 --channel G --theta-i +10 --json").status, 0);
 }
 
 TEST(Cli, RequestsOverTheResourceCapsAreRefusedUpFront) {

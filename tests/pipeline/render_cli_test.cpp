@@ -186,6 +186,14 @@ TEST(RenderCli, PointLightsUnderBrdfOrCosineSamplingAreWarnedOf) {
   const auto v = run_nefbm("validate " + job);
   ASSERT_EQ(v.status, 0) << v.err;
   EXPECT_NE(v.err.find("warning: cornell: 1 point light, which brdf sampling never reaches"), std::string::npos) << v.err;
+  // A convergence report's own renders, each strategy once.
+  std::ofstream(job) << "job: p\nscenes:\n  - scene: " << cornell << "\n    spp: 1\n"
+                     << "reports: [{kind: convergence, strategies: [mis, cosine], max_spp: 2}]\n";
+  const auto c = run_nefbm("validate " + job);
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.err.find("warning: cornell (convergence report): 1 point light, which cosine sampling never reaches"),
+            std::string::npos) << c.err;
+  EXPECT_EQ(c.err.find("mis sampling never"), std::string::npos) << c.err;
 }
 
 }  // namespace nefbm
