@@ -36,6 +36,13 @@ ChannelResolutions resolution_for(const JobSpec& job, const SweepPoint& p, const
 
 namespace {
 
+// Each file once, in order.
+std::vector<std::string> sorted_unique(std::vector<std::string> files) {
+  std::sort(files.begin(), files.end());
+  files.erase(std::unique(files.begin(), files.end()), files.end());
+  return files;
+}
+
 std::vector<SweepPoint> sweep_points(const JobSpec& job) {
   std::vector<SweepPoint> points;
   const std::vector<std::optional<Resolution>> rs = job.sweep_resolution.empty()
@@ -238,9 +245,7 @@ class Builder {
       else
         files.push_back(catalog().find(m.id, m.where, "materials.id").path);
     }
-    std::sort(files.begin(), files.end());
-    files.erase(std::unique(files.begin(), files.end()), files.end());
-    return files;
+    return sorted_unique(std::move(files));
   }
 
   std::vector<std::string> material_files_of(const SceneJob& sj) {
@@ -255,9 +260,7 @@ class Builder {
     std::vector<std::string> files;
     for (const SceneJob& sj : job_.scenes)
       for (const std::string& f : material_files_of(sj)) files.push_back(f);
-    std::sort(files.begin(), files.end());
-    files.erase(std::unique(files.begin(), files.end()), files.end());
-    return files;
+    return sorted_unique(std::move(files));
   }
 
   // What a report writes (its files, columns, flags and captions) changes with
@@ -314,8 +317,7 @@ class Builder {
     if (spec.kind == "sweep") {
       std::vector<std::string> swept = job_material_files(), rendered = scene_material_files();
       swept.insert(swept.end(), rendered.begin(), rendered.end());
-      std::sort(swept.begin(), swept.end());
-      swept.erase(std::unique(swept.begin(), swept.end()), swept.end());
+      swept = sorted_unique(std::move(swept));
       for (const SweepPoint& pt : plan_.points) tables_of(swept, false, pt);
       for (const auto& [sp, id] : merges_) r.deps.push_back(id);
     }

@@ -7,11 +7,11 @@
 #include <thread>
 
 #include "render/film.h"
-#include "util/number_text.h"
 #include "reports/convergence_report.h"
 #include "sampling/table_sampler.h"
 #include "tables/brdf_table.h"
 #include "util/error.h"
+#include "util/number_text.h"
 
 namespace nefbm {
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -24,6 +23,7 @@
 #include "scene_assembly.h"
 #include "tile_store.h"
 #include "util/hash.h"
+#include "util/number_text.h"
 
 namespace nefbm {
 
@@ -333,11 +333,7 @@ class Runner {
         {"nefbm.max_depth", std::to_string(s.max_depth)}, {"nefbm.samples", std::to_string(total.samples)},
         {"nefbm.nonfinite_rejected", std::to_string(total.nonfinite)}};
     // A clamped image is biased: it says so, and by how much it was allowed.
-    if (sj.clamp_luminance > 0.0) {
-      char clamp[32];  // W/(sr m^2), the shortest text that reads back as the value
-      const auto end = std::to_chars(clamp, clamp + sizeof clamp, sj.clamp_luminance).ptr;
-      header.push_back({"nefbm.clamp", std::string(clamp, end)});
-    }
+    if (sj.clamp_luminance > 0.0) header.push_back({"nefbm.clamp", shortest_text(sj.clamp_luminance)});  // W/(sr m^2)
     const size_t saturated = write_render_outputs(out, preview, film, std::move(header));
     // spp: a number, or null for an error-targeted render (each tile its own, up to max_spp).
     nlohmann::ordered_json fields = {{"scene", sj.name}, {"point", a.point}};

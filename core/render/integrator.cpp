@@ -8,14 +8,10 @@
 
 namespace nefbm {
 
-int unreachable_lights(const SceneSpec& scene, Strategy s) {
-  if (s == Strategy::mis || s == Strategy::light) return 0;
-  return static_cast<int>(std::count_if(scene.lights.begin(), scene.lights.end(),
-                                        [](const LightSpec& l) { return std::holds_alternative<PointLight>(l); }));
-}
-
 std::string unreachable_lights_warning(const SceneSpec& scene, Strategy s, const std::string& scene_name) {
-  const int n = unreachable_lights(scene, s);
+  if (s == Strategy::mis || s == Strategy::light) return "";
+  const auto n = std::count_if(scene.lights.begin(), scene.lights.end(),
+                               [](const LightSpec& l) { return std::holds_alternative<PointLight>(l); });
   if (n == 0) return "";
   return scene_name + ": " + std::to_string(n) + (n == 1 ? " point light, which " : " point lights, which ") +
          strategy_name(s) + " sampling never reaches: " + (n == 1 ? "its" : "their") +

@@ -52,7 +52,6 @@ void parse_shard(const std::optional<std::string>& given, RunOptions& ro) {
   ro.shard_count = n;
 }
 
-
 void print_summary(const Plan& plan, const RunReport& r) {
   std::map<std::string, std::map<std::string, int>> counts;
   std::map<std::string, double> seconds;

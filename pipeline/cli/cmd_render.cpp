@@ -130,8 +130,12 @@ void add_render_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glo
   cmd->add_option("scene", o->scene, "Scene file (configs/scenes/*.yaml)")->required();
   cmd->add_option("--spp", o->spp, "Samples per pixel, 1 to " + std::to_string(kMaxSpp))->required();
   cmd->add_option("--sampling", o->sampling, "mis, brdf, light or cosine")->capture_default_str();
-  cmd->add_option("--max-depth", o->max_depth, "Path length, 1 to " + std::to_string(kMaxPathDepth) + " (1: camera ray and direct light)")->capture_default_str();
-  cmd->add_option("--table", o->table, "Table resolution per channel, MxNxR, each extent 1 to " + std::to_string(kMaxResolutionExtent))->capture_default_str();
+  cmd->add_option("--max-depth", o->max_depth,
+                  "Path length, 1 to " + std::to_string(kMaxPathDepth) + " (1: camera ray and direct light)")
+      ->capture_default_str();
+  cmd->add_option("--table", o->table,
+                  "Table resolution per channel, MxNxR, each extent 1 to " + std::to_string(kMaxResolutionExtent))
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Random seed, 0 to 2147483647 as in a job spec")
       ->check(CLI::Range(uint64_t{0}, kMaxSeed))
       ->capture_default_str();

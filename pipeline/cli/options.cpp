@@ -1,11 +1,11 @@
 // What several subcommands share: the spectral and resolution options, the
-// shard counts, the run id and how integers are read.
+// shard counts, the run id and how numbers are read.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 #include <ctime>
+#include <optional>
 
 #include "commands.h"
 #include "util/error.h"

@@ -399,12 +399,10 @@ TEST(Reports, SweepRecommendsAResolutionThatMeetsItsTarget) {
 // says that its error does not fall, with the errors at both ends.
 TEST(Reports, SweepSaysWhenTheErrorDoesNotFallWithResolution) {
   const Dir d;
-  const std::string job = d.write("job.yaml", "job: s\nscenes:\n" + kFurnace + "    spp: 1\n    max_depth: 1\n"
-                                              "    for_each_material: [\"0901\"]\n"
-                                              "sweep: {resolution: [10x10x20, 20x20x40]}\nreports: [{kind: sweep}]\n");
-  const auto r = run_nefbm("--results " + d.path + "/out run " + job + " --run-id a");
-  ASSERT_EQ(r.status, 0) << r.err;
-  const json summary = json::parse(std::ifstream(d.path + "/out/s/a/reports/sweep/summary.json"));
+  const std::string run = run_job(d, "s", "scenes:\n" + kFurnace + "    spp: 1\n    max_depth: 1\n"
+                                          "    for_each_material: [\"0901\"]\n"
+                                          "sweep: {resolution: [10x10x20, 20x20x40]}\nreports: [{kind: sweep}]\n");
+  const json summary = json::parse(std::ifstream(run + "/reports/sweep/summary.json"));
   int flat = 0;
   for (const json& f : summary["flags"]) {
     const std::string t = f["text"];
@@ -421,19 +419,17 @@ TEST(Reports, SweepSaysWhenTheErrorDoesNotFallWithResolution) {
 // The sweep covers the job's materials: entries as well as the scenes'.
 TEST(Reports, SweepCoversTheJobsMaterialsAndTheScenes) {
   const Dir d;
-  const std::string job = d.write("job.yaml", "job: s\nmaterials:\n  - id: \"0901\"\n    resolution: 40x40x80\n"
-                                              "scenes:\n" + kFurnace + "    spp: 1\n    max_depth: 1\n"
-                                              "sweep: {resolution: [10x10x20, 20x20x40]}\nreports: [sweep]\n");
-  const auto r = run_nefbm("--results " + d.path + "/out run " + job + " --run-id a");
-  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string run = run_job(d, "s", "materials:\n  - id: \"0901\"\n    resolution: 40x40x80\n"
+                                          "scenes:\n" + kFurnace + "    spp: 1\n    max_depth: 1\n"
+                                          "sweep: {resolution: [10x10x20, 20x20x40]}\nreports: [sweep]\n");
   std::multiset<std::string> rows;
-  for (const auto& row : read_csv(d.path + "/out/s/a/reports/sweep/sweep.csv"))
+  for (const auto& row : read_csv(run + "/reports/sweep/sweep.csv"))
     if (row[0] != "material") rows.insert(row[0] + " " + row[2]);
   EXPECT_EQ(rows.count("0901 10x10x20"), 3u);
   EXPECT_EQ(rows.count("0901 20x20x40"), 3u);
   EXPECT_EQ(rows.count("0221 10x10x20"), 3u);  // the furnace's material
   EXPECT_EQ(rows.size(), 12u);
-  const json summary = json::parse(std::ifstream(d.path + "/out/s/a/reports/sweep/summary.json"));
+  const json summary = json::parse(std::ifstream(run + "/reports/sweep/summary.json"));
   EXPECT_EQ(summary["summary"][0], "2 materials swept over 2 resolutions; recommendations in recommended.json.");
 }
 
