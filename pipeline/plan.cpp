@@ -7,6 +7,7 @@
 #include "catalog.h"
 #include "render/scene_file.h"
 #include "table_cache.h"
+#include "tile_store.h"
 
 namespace nefbm {
 
@@ -219,7 +220,8 @@ class Builder {
       tile.rects = groups[t];
       tile.deps = {bvh_id};
       Hasher th;
-      th.add(std::string_view("tile")).add(plan_.nodes[bvh_id].key.lo).add(plan_.nodes[bvh_id].key.hi);
+      th.add(std::string_view("tile")).add(static_cast<uint64_t>(kRenderVersion));
+      th.add(plan_.nodes[bvh_id].key.lo).add(plan_.nodes[bvh_id].key.hi);
       th.add(static_cast<uint64_t>(spp)).add(static_cast<uint64_t>(sj.sampling)).add(static_cast<uint64_t>(sj.max_depth));
       th.add(job_.seed).add(sj.target_rel_error).add(static_cast<uint64_t>(sj.max_spp)).add(sj.clamp_luminance);
       for (const TileRect& r : groups[t])

@@ -14,11 +14,12 @@ constexpr size_t kMaxEntries = size_t{1} << 32;  // indices are uint32_t
 
 AliasMap::Layout::Layout(size_t n) {
   if (n > kMaxEntries) throw std::invalid_argument("alias map of more than 2^32 entries");
-  n_double_ = static_cast<double>(n);
-  last_ = n > 0 ? static_cast<uint32_t>(n - 1) : 0;
-  alias_bits_ = std::max(1, static_cast<int>(std::bit_width(n > 0 ? n - 1 : 0)));
-  // n 2^B units in all must fit in 63 bits: B = 40 up to 2^23 entries.
-  threshold_bits_ = std::min(40, 63 - alias_bits_);
+  n_ = n;
+  // n 2^B units in all must fit in 63 bits: B = 40 up to 2^23 entries. The
+  // alias takes the rest of the word, which always holds an index.
+  const int index_bits = std::max(1, static_cast<int>(std::bit_width(n > 0 ? n - 1 : 0)));
+  threshold_bits_ = std::min(40, 63 - index_bits);
+  alias_bits_ = 64 - threshold_bits_;
   alias_mask_ = (uint64_t{1} << alias_bits_) - 1;
   scale_ = std::ldexp(1.0, threshold_bits_);
 }
@@ -81,7 +82,7 @@ AliasMap AliasMap::from_parts(std::vector<uint64_t> bins, double total) {
   AliasMap a;
   a.layout_ = Layout(bins.size());
   for (uint64_t w : bins)
-    if (a.layout_.threshold(w) >= a.layout_.one() || a.layout_.alias(w) >= bins.size()) throw std::invalid_argument("alias map bin out of range");
+    if (a.layout_.alias(w) >= bins.size()) throw std::invalid_argument("alias map bin out of range");
   a.bins_ = std::move(bins);
   a.total_ = total;
   if (total > 0.0) a.recompute_pmf();

@@ -2,14 +2,17 @@
 // Walker's alias method with Vose's O(n) construction: draws index i with
 // probability pmf(i) in constant time from one uniform number.
 //
-// Each bin is one 64-bit word: the index of its alias in the low bits and,
-// above them, the threshold below which the bin keeps its own index, in units
-// of 2^-B of the bin (B = threshold_bits(), 40 for maps of up to 2^23
-// entries). pmf() is recomputed from those words, in integers, so it is the
+// Each bin is one 64-bit word: the threshold below which the bin keeps its
+// own index in the top B bits, in units of 2^-B of the bin (B =
+// threshold_bits(), 40 for maps of up to 2^23 entries), and the index of its
+// alias in the 64 - B bits below. So the word without its alias bits is the
+// threshold in units of 2^-64, which a slot's fraction is compared with as it
+// is. pmf() is recomputed from those words, in integers, so it is the
 // probability that pick() draws each index with, to rounding; it differs from
 // weights / sum(weights) by less than 2^-(B+1) (4.5e-13 at B = 40).
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -37,32 +40,35 @@ class AliasMap {
     double scale() const { return scale_; }  // one(), as a double
 
     // Where u, uniform on [0, 1), falls: its bin, and its fraction of the bin
-    // (in [0, 1); above 1 only when u n rounds up to n).
+    // in units of 2^-64. Both are exact, in integers: u is read in units of
+    // 2^-53 (Rng::uniform()'s, so exactly; finer bits of a smaller u are
+    // dropped), and bin:fraction is the 128-bit product of u 2^64 and n. The
+    // bin is below n for every u in [0, 1), so it needs no clamp.
     struct Slot {
       uint32_t bin;
-      double fraction;
+      uint64_t fraction;
     };
     Slot slot(double u) const {
-      // Through a signed integer: one conversion instruction (a size_t takes a
-      // branch for values above 2^63, which a map never has).
-      const double x = u * n_double_;
-      const uint32_t i = std::min(static_cast<uint32_t>(x), last_);
-      return {i, x - i};
+      // Through a signed integer: one conversion instruction (an unsigned one
+      // takes a branch for values above 2^63, which u 2^53 never reaches).
+      const uint64_t x = static_cast<uint64_t>(static_cast<int64_t>(u * 0x1p53)) << 11;
+      __extension__ using U128 = unsigned __int128;
+      const U128 p = static_cast<U128>(x) * n_;
+      return {static_cast<uint32_t>(p >> 64), static_cast<uint64_t>(p)};
     }
+    // Whether slot s keeps its own bin of word w: f 2^B < t, in units of
+    // 2^-64 (exact in integers).
+    bool keeps(Slot s, uint64_t w) const { return s.fraction < (w & ~alias_mask_); }
     // The index drawn at slot s from a map's words, without a branch on the
     // coin flip (which a branch predictor cannot learn).
     uint32_t pick(const uint64_t* words, Slot s) const {
-      // floor(f 2^B) < t exactly when f 2^B < t, t being an integer; the
-      // fraction's units are ready before the word arrives.
-      const int64_t f = static_cast<int64_t>(s.fraction * scale_);
       const uint64_t w = words[s.bin];
-      return select_bits(static_cast<uint64_t>(f) < threshold(w), s.bin, alias(w));
+      return select_bits(keeps(s, w), s.bin, alias(w));
     }
 
    private:
-    double n_double_;  // n
-    uint32_t last_;  // n - 1 (0 for an empty layout)
-    int alias_bits_, threshold_bits_;
+    uint64_t n_;
+    int alias_bits_, threshold_bits_;  // their sum is 64
     uint64_t alias_mask_;
     double scale_;
   };
@@ -92,10 +98,12 @@ class AliasMap {
   // u uniform on [0, 1).
   Pick sample(double u) const {
     const Layout::Slot s = layout_.slot(u);
-    const double f = s.fraction * layout_.scale();  // in threshold units, not truncated
+    // The fraction in threshold units, not truncated: exact, as the fraction's
+    // low 11 bits are 0 (see slot()).
+    const double f = std::ldexp(static_cast<double>(static_cast<int64_t>(s.fraction >> 11)), layout_.threshold_bits() - 53);
     const uint64_t w = bins_[s.bin];
     const double t = static_cast<double>(layout_.threshold(w));
-    if (f < t) return {s.bin, f / t};
+    if (layout_.keeps(s, w)) return {s.bin, f / t};
     return {layout_.alias(w), (f - t) / (layout_.scale() - t)};
   }
 

@@ -127,6 +127,7 @@ void TableSampler::init_geometry() {
   if (static_cast<uint64_t>(res.n) * res.r * res.r >= (uint64_t{1} << kReciprocalShift))
     throw SamplerCheckError("table too large for the sampler's cell indexing");
   r_reciprocal_ = (uint64_t{1} << kReciprocalShift) / res.r + 1;
+  r_ = res.r;
   d_theta_rad_ = kPi / 2 / res.n;
   rows_per_rad_ = res.m / (kPi / 2);
   theta_cells_per_rad_ = res.n / (kPi / 2);
@@ -192,7 +193,12 @@ TableSampler::Receiver TableSampler::receiver(const Orientation& o) const {
     mix.w1 /= sum;
   }
   // Every field written once, not zeroed first.
-  return Receiver{o, mix, 0.5 * mix.w0, mix.w0 + 0.5 * mix.w1, r0.bins().data(), r1.bins().data(), r0.pmf().data(),
+  return Receiver{o,
+                  mix,
+                  {0.5 * mix.w0, mix.w0 + 0.5 * mix.w1},
+                  {static_cast<uint32_t>(mix.i0), static_cast<uint32_t>(mix.i1)},
+                  {r0.bins().data(), r1.bins().data()},
+                  r0.pmf().data(),
                   r1.pmf().data()};
 }
 

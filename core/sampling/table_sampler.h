@@ -90,13 +90,15 @@ class TableSampler {
   // sample and the pdfs that weigh it) prepares it once for all of them.
   struct Receiver : Orientation {
     RowMix mix{0, 0, 0.0, 0.0, 0.0};
-    // Where u[0] picks the sign of dphi inside each row's share: positive
-    // below half0 (first row, [0, w0)) or below mid1 (second row, [w0, 1)).
-    double half0 = 0.0, mid1 = 0.0;
-    // The two rows' alias words and PMFs (of rows i0 and i1), so that a
-    // sample reaches them without going through the row index.
-    const uint64_t* words0 = nullptr;
-    const uint64_t* words1 = nullptr;
+    // Of the first and second row (i0, i1), indexed by which one u[0] picks:
+    // where the rest of u[0] picks the sign of dphi (positive below it: below
+    // w0 / 2 in the first row's share [0, w0), below w0 + w1 / 2 in the
+    // second's), the row, and its alias words, so that a sample reaches them
+    // without going through the row index or a select.
+    std::array<double, 2> sign_split{};
+    std::array<uint32_t, 2> row_of{};
+    std::array<const uint64_t*, 2> words{};
+    // The two rows' PMFs (of rows i0 and i1), which the mixture pdf reads both of.
     const double* pmf0 = nullptr;
     const double* pmf1 = nullptr;
   };
@@ -195,6 +197,7 @@ class TableSampler {
   // division: exact while n * r * r < 2^40, which init_geometry() checks.
   static constexpr int kReciprocalShift = 40;
   uint64_t r_reciprocal_;
+  int r_;  // |dphi| cells, the table's r
   bool small_theta_cells_;  // within small_asin's range
   // How sin and cos of an azimuth inside a cell are computed: by the shortest
   // series exact on the cell's width (small_angle.h), or the library's.
@@ -208,13 +211,11 @@ SampledDirection TableSampler::draw(const Receiver& rc, const std::array<double,
   if (!rc.valid || mix.w0 + mix.w1 <= 0.0) return s;
   // Row, then the sign of dphi from the rest of u[0] within the row's share,
   // without dividing and without a branch on either coin flip.
-  const bool first = u[0] < mix.w0;
-  const ChosenRow row{static_cast<int>(select_bits(first, static_cast<uint32_t>(mix.i0), static_cast<uint32_t>(mix.i1))),
-                      select_bits(first, rc.words0, rc.words1)};
-  const bool negative = !(u[0] < select_bits(first, rc.half0, rc.mid1));
-  const Resolution& res = table_->resolution();
+  const size_t second = !(u[0] < mix.w0);
+  const ChosenRow row{static_cast<int>(rc.row_of[second]), rc.words[second]};
+  const bool negative = !(u[0] < rc.sign_split[second]);
   const uint32_t cell = pick(row, u[1]);
-  const int j = static_cast<int>((cell * r_reciprocal_) >> kReciprocalShift), k = static_cast<int>(cell) - j * res.r;
+  const int j = static_cast<int>((cell * r_reciprocal_) >> kReciprocalShift), k = static_cast<int>(cell) - j * r_;
   const Column& col = columns_[j];
   // Uniform in projected solid angle inside the cell: sin^2 theta uniform
   // (and cos^2 theta with it, each from its own edge values so neither

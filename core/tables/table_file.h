@@ -15,8 +15,9 @@ namespace nefbm {
 // are exact (their last digits changed), so tables of 1 are not these.
 inline constexpr uint32_t kTableFormatVersion = 2;
 // 2: one 64-bit word a bin, no pmf (it follows from the words); 3: weights of
-// the interpolated residual (table_sampler.h), so maps of 2 are not these.
-inline constexpr uint32_t kAliasFormatVersion = 3;
+// the interpolated residual (table_sampler.h), so maps of 2 are not these;
+// 4: the threshold in a word's top bits (alias_map.h), so words of 3 are not these.
+inline constexpr uint32_t kAliasFormatVersion = 4;
 
 std::string serialize_table(const BrdfTable& t);
 std::optional<BrdfTable> parse_table(const std::string& payload);

@@ -99,13 +99,35 @@ TEST(AliasMap, PickDrawsWhatSampleDraws) {
   }
 }
 
+// A slot is u n split into its bin and the bin's fraction, exactly for u a
+// multiple of 2^-53 (as Rng::uniform()'s are), and u truncated to one below
+// that: checked against long double (64-bit mantissa) up to 2^32 bins, the
+// bin always below n.
+TEST(AliasMap, SlotSplitsUTimesNExactly) {
+  Rng rng(13);
+  for (uint64_t n : {uint64_t{1}, uint64_t{3}, uint64_t{80}, uint64_t{3200}, uint64_t{1} << 23, (uint64_t{1} << 32) - 5,
+                     uint64_t{1} << 32}) {
+    const AliasMap::Layout layout(n);
+    std::vector<double> us{0.0, 0x1p-53, 0.5, 1.0 - 0x1p-53, 1.0 / 3.0, 0x1p-60};
+    for (int i = 0; i < 2000; ++i) us.push_back(rng.uniform());
+    for (double u : us) {
+      const AliasMap::Layout::Slot s = layout.slot(u);
+      ASSERT_LT(s.bin, n) << "u " << u;
+      const double truncated = std::floor(u * 0x1p53) * 0x1p-53;  // exact
+      const long double exact = static_cast<long double>(truncated) * static_cast<long double>(n);
+      const long double got = static_cast<long double>(s.bin) + static_cast<long double>(s.fraction) * 0x1p-64L;
+      ASSERT_LE(std::fabs(got - exact), exact * 0x1p-63L + 0x1p-64L) << "n " << n << " u " << u;
+    }
+  }
+}
+
 TEST(AliasMap, FromPartsRejectsInconsistentParts) {
   const AliasMap a(std::vector<double>{1, 2, 3});
   auto bins = a.bins();
-  bins[0] = (bins[0] & ~uint64_t{3}) | 3;  // an alias past the end (the low two bits hold it for 3 entries)
+  bins[0] = (bins[0] & ~uint64_t{3}) | 3;  // an alias past the end
   EXPECT_THROW(AliasMap::from_parts(bins, a.total()), std::invalid_argument);
   bins = a.bins();
-  bins[1] = ~uint64_t{0} << 2;  // a threshold above the whole bin
+  bins[1] |= uint64_t{1} << 23;  // the alias field's top bit (24 bits below the 40 of the threshold)
   EXPECT_THROW(AliasMap::from_parts(bins, a.total()), std::invalid_argument);
   EXPECT_THROW(AliasMap::from_parts(a.bins(), -1.0), std::invalid_argument);
   auto ok = AliasMap::from_parts(a.bins(), a.total());
