@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 
+#include "numeric/double2.h"
 #include "numeric/vec3.h"
 #include "util/angle.h"
 
@@ -15,31 +16,44 @@ namespace nefbm {
 
 inline constexpr double kSmallAngleMax = kPi / 16;  // rad: the range the series below are exact on
 
-// sin and cos of 0 <= x <= kSmallAngleMax. Truncation below 1e-18 relative
-// (the first dropped terms are x^15 / 15! and x^16 / 16!).
-inline SinCos small_sincos(double x) {
-  const double y = x * x, y2 = y * y, y4 = y2 * y2;
-  // sin x = x (1 - y/3! + y^2/5! - ... - y^7/15!) up to the y^6 / 13! term
-  const double s01 = -1.0 / 6 + y * (1.0 / 120), s23 = -1.0 / 5040 + y * (1.0 / 362880),
-               s45 = -1.0 / 39916800 + y * (1.0 / 6227020800);
-  const double s = x + x * y * ((s01 + y2 * s23) + y4 * s45);
-  // cos x = 1 - y/2! + y^2/4! - ... up to the y^7 / 14! term
-  const double c01 = -1.0 / 2 + y * (1.0 / 24), c23 = -1.0 / 720 + y * (1.0 / 40320),
-               c45 = -1.0 / 3628800 + y * (1.0 / 479001600), c6 = -1.0 / 87178291200;
-  const double c = 1.0 + y * ((c01 + y2 * c23) + y4 * (c45 + y2 * c6));
-  return {s, c};
+// The rotation by |x| <= kSmallAngleMax, (cos x, sin x); odd in x exactly
+// (the sine's lane is -1 times its value at -x, bit for bit). Truncation below
+// 1e-18 relative (the first dropped terms are x^15 / 15! and x^16 / 16!).
+// Both series at once, lane by lane: cos x = 1 + y P0 and sin x = x + x y P1,
+// y = x^2, where sin's last coefficient pairs with a 0.
+inline Double2 small_turn(double x) {
+  const Double2 xx = splat(x), yy = xx * xx, y2 = yy * yy, y4 = y2 * y2;
+  // cos: 1 - y/2! + y^2/4! - ... up to y^7 / 14!; sin: x (1 - y/3! + y^2/5! - ...) up to x y^6 / 13!
+  const Double2 p01 = Double2{-1.0 / 2, -1.0 / 6} + yy * Double2{1.0 / 24, 1.0 / 120},
+                p23 = Double2{-1.0 / 720, -1.0 / 5040} + yy * Double2{1.0 / 40320, 1.0 / 362880},
+                p45 = Double2{-1.0 / 3628800, -1.0 / 39916800} + yy * Double2{1.0 / 479001600, 1.0 / 6227020800},
+                p6 = Double2{-1.0 / 87178291200, 0.0};
+  const Double2 p = (p01 + y2 * p23) + y4 * (p45 + y2 * p6);
+  const Double2 v{1.0, x};
+  return v + (yy * v) * p;  // (1 + y P0, x + y x P1)
 }
 
-inline constexpr double kTinyAngleMax = kPi / 64;  // rad: tiny_sincos's range
+inline SinCos small_sincos(double x) {
+  const Double2 t = small_turn(x);
+  return {t[1], t[0]};
+}
 
-// sin and cos of 0 <= x <= kTinyAngleMax (a table cell of 64 or more
-// azimuths) with half small_sincos's terms. Truncation below 1e-16 relative
+inline constexpr double kTinyAngleMax = kPi / 64;  // rad: tiny_turn's range
+
+// The rotation by |x| <= kTinyAngleMax (a table cell of 64 or more
+// azimuths), odd in x exactly as small_turn, with half small_turn's terms. Truncation below 1e-16 relative
 // (the first dropped terms are x^9 / 9! and x^10 / 10!: 4.4e-18 and 2.2e-20).
+inline Double2 tiny_turn(double x) {
+  const Double2 xx = splat(x), yy = xx * xx, y2 = yy * yy;
+  const Double2 p = (Double2{-1.0 / 2, -1.0 / 6} + yy * Double2{1.0 / 24, 1.0 / 120}) +
+                    y2 * (Double2{-1.0 / 720, -1.0 / 5040} + yy * Double2{1.0 / 40320, 0.0});
+  const Double2 v{1.0, x};
+  return v + (yy * v) * p;
+}
+
 inline SinCos tiny_sincos(double x) {
-  const double y = x * x, y2 = y * y;
-  const double s = x + x * y * ((-1.0 / 6 + y * (1.0 / 120)) + y2 * (-1.0 / 5040));
-  const double c = 1.0 + y * ((-1.0 / 2 + y * (1.0 / 24)) + y2 * (-1.0 / 720 + y * (1.0 / 40320)));
-  return {s, c};
+  const Double2 t = tiny_turn(x);
+  return {t[1], t[0]};
 }
 
 // asin of |x| <= sin(kSmallAngleMax / 2). Truncation below 1e-18 relative

@@ -21,6 +21,7 @@ AliasMap::Layout::Layout(size_t n) {
   threshold_bits_ = std::min(40, 63 - index_bits);
   alias_bits_ = 64 - threshold_bits_;
   alias_mask_ = (uint64_t{1} << alias_bits_) - 1;
+  threshold_mask_ = ~alias_mask_;
   scale_ = std::ldexp(1.0, threshold_bits_);
 }
 

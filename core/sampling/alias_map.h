@@ -58,18 +58,19 @@ class AliasMap {
     }
     // Whether slot s keeps its own bin of word w: f 2^B < t, in units of
     // 2^-64 (exact in integers).
-    bool keeps(Slot s, uint64_t w) const { return s.fraction < (w & ~alias_mask_); }
+    bool keeps(Slot s, uint64_t w) const { return s.fraction < threshold_units(w); }
+    uint64_t threshold_units(uint64_t w) const { return w & threshold_mask_; }  // t 2^(64 - B)
     // The index drawn at slot s from a map's words, without a branch on the
     // coin flip (which a branch predictor cannot learn).
     uint32_t pick(const uint64_t* words, Slot s) const {
       const uint64_t w = words[s.bin];
-      return select_bits(keeps(s, w), s.bin, alias(w));
+      return select_if_below(s.fraction, threshold_units(w), s.bin, alias(w));  // keeps(s, w)
     }
 
    private:
     uint64_t n_;
     int alias_bits_, threshold_bits_;  // their sum is 64
-    uint64_t alias_mask_;
+    uint64_t alias_mask_, threshold_mask_;  // the word's low alias_bits_ bits, and the rest
     double scale_;
   };
 

@@ -101,6 +101,7 @@ TableSampler::TableSampler(const BrdfTable& table, std::vector<AliasMap> rows)
 void TableSampler::init_geometry() {
   const Resolution& res = table_->resolution();
   d_phi_rad_ = kPi / res.r;
+  signed_d_phi_ = {-d_phi_rad_, d_phi_rad_};
   cells_ = AliasMap::Layout(static_cast<size_t>(res.n) * res.r);
   sin2_edges_.resize(res.n + 1);
   for (int j = 0; j <= res.n; ++j) {
@@ -108,8 +109,12 @@ void TableSampler::init_geometry() {
     sin2_edges_[j] = s * s;
   }
   sin2_edges_[res.n] = 1.0;
-  phi_edges_.resize(res.r);
-  for (int k = 0; k < res.r; ++k) phi_edges_[k] = sincos_deg(k * 180.0 / res.r);
+  phi_turns_.resize(2 * static_cast<size_t>(res.r));
+  for (int k = 0; k < res.r; ++k) {
+    const SinCos e = sincos_deg(k * 180.0 / res.r);
+    phi_turns_[2 * k] = {splat(e.cos), splat(-e.sin)};
+    phi_turns_[2 * k + 1] = {splat(e.cos), splat(e.sin)};
+  }
   theta_cells_ = IntervalIndex(sin2_edges_);
   std::vector<double> minus_cos(res.r + 1);  // -cos of |dphi| cell edges: increasing
   for (int k = 0; k <= res.r; ++k) minus_cos[k] = -cos_deg(k * 180.0 / res.r);
@@ -195,6 +200,8 @@ TableSampler::Receiver TableSampler::receiver(const Orientation& o) const {
   // Every field written once, not zeroed first.
   return Receiver{o,
                   mix,
+                  splat(o.cos_phi),
+                  splat(o.sin_phi),
                   {0.5 * mix.w0, mix.w0 + 0.5 * mix.w1},
                   {static_cast<uint32_t>(mix.i0), static_cast<uint32_t>(mix.i1)},
                   {r0.bins().data(), r1.bins().data()},

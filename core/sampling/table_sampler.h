@@ -17,7 +17,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "numeric/branchless.h"
+#include "numeric/double2.h"
 #include "numeric/interval_index.h"
 #include "numeric/small_angle.h"
 #include "sampling/alias_map.h"
@@ -90,6 +90,7 @@ class TableSampler {
   // sample and the pdfs that weigh it) prepares it once for all of them.
   struct Receiver : Orientation {
     RowMix mix{0, 0, 0.0, 0.0, 0.0};
+    Double2 cos_phi2{1.0, 1.0}, sin_phi2{0.0, 0.0};  // cos_phi and sin_phi, each in both lanes
     // Of the first and second row (i0, i1), indexed by which one u[0] picks:
     // where the rest of u[0] picks the sign of dphi (positive below it: below
     // w0 / 2 in the first row's share [0, w0), below w0 + w1 / 2 in the
@@ -187,7 +188,13 @@ class TableSampler {
   };
   std::vector<Column> columns_;               // n
   std::vector<double> sin2_edges_;            // sin^2 of theta_i cell edges, n + 1
-  std::vector<SinCos> phi_edges_;             // sin, cos of |dphi| cell edges, r
+  // The turn by -|dphi| and by +|dphi| at each cell's lower edge (at 2 k and
+  // 2 k + 1), its cosine and sine each in both lanes: 2 r.
+  struct EdgeTurn {
+    Double2 cos, sin;
+  };
+  std::vector<EdgeTurn> phi_turns_;
+  std::array<double, 2> signed_d_phi_;  // -d_phi_rad_, d_phi_rad_
   IntervalIndex theta_cells_;                 // theta_i cell of sin^2 theta_i
   IntervalIndex phi_cells_;                   // |dphi| cell of -cos dphi
   std::vector<double> proj_area_;             // A_cell for one sign of dphi, per theta_i cell
@@ -225,15 +232,18 @@ SampledDirection TableSampler::draw(const Receiver& rc, const std::array<double,
   // pdf below is 0 and the sample invalid: no early exit, so that both
   // square roots issue together.
   const double sin_t = std::sqrt(col.sin2_lo + step), cos_t = std::sqrt(std::max(0.0, col.cos2_lo - step));
-  // dphi = (k + u[3]) d_phi, its sin and cos by rotating the cell's edge.
-  const double in_cell = u[3] * d_phi_rad_;
-  const SinCos a = phi_series_ == PhiSeries::tiny    ? tiny_sincos(in_cell)
-                   : phi_series_ == PhiSeries::small ? small_sincos(in_cell)
-                                                     : SinCos{std::sin(in_cell), std::cos(in_cell)};
-  const SinCos p = phi_edges_[k];
-  const double cd = p.cos * a.cos - p.sin * a.sin, sd = negate_if(negative, p.sin * a.cos + p.cos * a.sin);
-  // phi_i = phi_r - sign * dphi.
-  s.wi = {sin_t * (rc.cos_phi * cd + rc.sin_phi * sd), sin_t * (rc.sin_phi * cd - rc.cos_phi * sd), cos_t};
+  // phi_i = phi_r - sign dphi, dphi = (k + u[3]) d_phi: the receiver's
+  // azimuth turned by the cell's edge, then by the angle inside the cell, each
+  // with the sign -sign (the edge's turn from phi_turns_, the angle's series
+  // odd in it, exactly).
+  const double in_cell = u[3] * signed_d_phi_[negative];  // rad
+  const Double2 a = phi_series_ == PhiSeries::tiny    ? tiny_turn(in_cell)
+                    : phi_series_ == PhiSeries::small ? small_turn(in_cell)
+                                                      : Double2{std::cos(in_cell), std::sin(in_cell)};
+  const EdgeTurn& edge = phi_turns_[2 * k + negative];
+  const Double2 turned = a * edge.cos + perp(a) * edge.sin;  // by -sign dphi
+  const Double2 xy = (turned * rc.cos_phi2 + perp(turned) * rc.sin_phi2) * splat(sin_t);
+  s.wi = {xy[0], xy[1], cos_t};
   s.pdf = cos_t * col.inv_two_area * (mix.w0 * rc.pmf0[cell] + mix.w1 * rc.pmf1[cell]);
   if constexpr (kCoords) {
     // theta_i's offset from the cell's lower edge, rad.
