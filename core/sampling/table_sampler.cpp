@@ -140,6 +140,13 @@ void TableSampler::init_geometry() {
   phi_series_ = d_phi_rad_ <= kTinyAngleMax ? PhiSeries::tiny : d_phi_rad_ <= kSmallAngleMax ? PhiSeries::small : PhiSeries::library;
 }
 
+size_t TableSampler::bytes() const {
+  size_t b = 0;
+  for (const AliasMap& a : rows_) b += a.bytes();
+  return b + columns_.size() * sizeof(Column) + (sin2_edges_.size() + proj_area_.size()) * sizeof(double) +
+         phi_turns_.size() * sizeof(EdgeTurn);
+}
+
 int TableSampler::empty_rows() const {
   return static_cast<int>(std::count_if(rows_.begin(), rows_.end(), [](const AliasMap& a) { return a.empty(); }));
 }
@@ -200,6 +207,7 @@ TableSampler::Receiver TableSampler::receiver(const Orientation& o) const {
   // Every field written once, not zeroed first.
   return Receiver{o,
                   mix,
+                  sum > 0.0,
                   splat(o.cos_phi),
                   splat(o.sin_phi),
                   {0.5 * mix.w0, mix.w0 + 0.5 * mix.w1},

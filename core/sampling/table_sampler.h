@@ -90,6 +90,7 @@ class TableSampler {
   // sample and the pdfs that weigh it) prepares it once for all of them.
   struct Receiver : Orientation {
     RowMix mix{0, 0, 0.0, 0.0, 0.0};
+    bool samplable = false;  // valid, and a row of the mix has residual mass
     Double2 cos_phi2{1.0, 1.0}, sin_phi2{0.0, 0.0};  // cos_phi and sin_phi, each in both lanes
     // Of the first and second row (i0, i1), indexed by which one u[0] picks:
     // where the rest of u[0] picks the sign of dphi (positive below it: below
@@ -152,11 +153,15 @@ class TableSampler {
     return mix.w0 * row_residual_albedo(mix.i0) + mix.w1 * row_residual_albedo(mix.i1);
   }
 
-  size_t bytes() const { return bytes_for(table_->resolution()); }
+  // What this sampler holds, from its arrays' sizes: bytes_for() before one is built.
+  size_t bytes() const;
   // What the sampler of a table of resolution r holds: its alias maps (a
-  // word and a PMF entry a cell) and the theta_i cell edges and areas.
+  // word and a PMF entry a cell), what it keeps of each theta_i column (its
+  // Column, cell edge and area) and of each |dphi| edge (its two turns).
   static size_t bytes_for(const Resolution& r) {
-    return r.cells() * (sizeof(uint64_t) + sizeof(double)) + (2 * static_cast<size_t>(r.n) + 1) * sizeof(double);
+    return r.cells() * (sizeof(uint64_t) + sizeof(double)) +
+           static_cast<size_t>(r.n) * (sizeof(Column) + 2 * sizeof(double)) + sizeof(double) +
+           2 * static_cast<size_t>(r.r) * sizeof(EdgeTurn);
   }
 
  private:
@@ -215,7 +220,7 @@ template <bool kCoords, class Pick>
 SampledDirection TableSampler::draw(const Receiver& rc, const std::array<double, 4>& u, Pick pick, TableCoords* at) const {
   SampledDirection s;
   const RowMix& mix = rc.mix;
-  if (!rc.valid || mix.w0 + mix.w1 <= 0.0) return s;
+  if (!rc.samplable) return s;
   // Row, then the sign of dphi from the rest of u[0] within the row's share,
   // without dividing and without a branch on either coin flip.
   const size_t second = !(u[0] < mix.w0);

@@ -201,7 +201,9 @@ TEST(TableSampler, BytesForAResolutionAreWhatABuiltOneHolds) {
     const TableSampler s(t);
     size_t rows = 0;
     for (const AliasMap& a : s.rows()) rows += a.bytes();
-    EXPECT_EQ(s.bytes(), rows + (2 * static_cast<size_t>(res.n) + 1) * sizeof(double)) << res.str();
+    EXPECT_EQ(s.bytes(), TableSampler::bytes_for(res)) << res.str();
+    EXPECT_GT(s.bytes(), rows) << res.str();  // the maps and the per-column and per-azimuth extras
+    EXPECT_EQ(rows, res.cells() * (sizeof(uint64_t) + sizeof(double))) << res.str();
     EXPECT_EQ(t.bytes(), (t.values().size() + t.rho_d().size()) * sizeof(double)) << res.str();
   }
 }
