@@ -41,8 +41,9 @@ inline SinCos small_sincos(double x) {
 inline constexpr double kTinyAngleMax = kPi / 64;  // rad: tiny_turn's range
 
 // The rotation by |x| <= kTinyAngleMax (a table cell of 64 or more
-// azimuths), odd in x exactly as small_turn, with half small_turn's terms. Truncation below 1e-16 relative
-// (the first dropped terms are x^9 / 9! and x^10 / 10!: 4.4e-18 and 2.2e-20).
+// azimuths), odd in x exactly as small_turn, with half its terms. Truncation
+// below 1e-16 relative (the first dropped terms are x^9 / 9! and x^10 / 10!:
+// 4.4e-18 and 2.2e-20).
 inline Double2 tiny_turn(double x) {
   const Double2 xx = splat(x), yy = xx * xx, y2 = yy * yy;
   const Double2 p = (Double2{-1.0 / 2, -1.0 / 6} + yy * Double2{1.0 / 24, 1.0 / 120}) +

@@ -12,7 +12,6 @@
 // weights / sum(weights) by less than 2^-(B+1) (4.5e-13 at B = 40).
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -99,13 +98,14 @@ class AliasMap {
   // u uniform on [0, 1).
   Pick sample(double u) const {
     const Layout::Slot s = layout_.slot(u);
-    // The fraction in threshold units, not truncated: exact, as the fraction's
-    // low 11 bits are 0 (see slot()).
-    const double f = std::ldexp(static_cast<double>(static_cast<int64_t>(s.fraction >> 11)), layout_.threshold_bits() - 53);
+    // The fraction and the threshold in units of 2^-53 of the bin, exact as
+    // doubles (the fraction's low 11 bits are 0, see slot(); t < 2^B): the
+    // remapped number with no rounding before its one division.
+    const double f = static_cast<double>(static_cast<int64_t>(s.fraction >> 11));
     const uint64_t w = bins_[s.bin];
-    const double t = static_cast<double>(layout_.threshold(w));
+    const double t = static_cast<double>(static_cast<int64_t>(layout_.threshold_units(w) >> 11));
     if (layout_.keeps(s, w)) return {s.bin, f / t};
-    return {layout_.alias(w), (f - t) / (layout_.scale() - t)};
+    return {layout_.alias(w), (f - t) / (0x1p53 - t)};
   }
 
   // sample(u).index without the remapped number and without a branch: for
