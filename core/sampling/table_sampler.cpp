@@ -112,8 +112,8 @@ void TableSampler::init_geometry() {
   phi_turns_.resize(2 * static_cast<size_t>(res.r));
   for (int k = 0; k < res.r; ++k) {
     const SinCos e = sincos_deg(k * 180.0 / res.r);
-    phi_turns_[2 * k] = {splat(e.cos), splat(-e.sin)};
-    phi_turns_[2 * k + 1] = {splat(e.cos), splat(e.sin)};
+    phi_turns_[2 * k] = {splat(e.cos), signed_sin(-e.sin)};
+    phi_turns_[2 * k + 1] = {splat(e.cos), signed_sin(e.sin)};
   }
   theta_cells_ = IntervalIndex(sin2_edges_);
   std::vector<double> minus_cos(res.r + 1);  // -cos of |dphi| cell edges: increasing
@@ -209,7 +209,7 @@ TableSampler::Receiver TableSampler::receiver(const Orientation& o) const {
                   mix,
                   sum > 0.0,
                   splat(o.cos_phi),
-                  splat(o.sin_phi),
+                  signed_sin(o.sin_phi),
                   {0.5 * mix.w0, mix.w0 + 0.5 * mix.w1},
                   {static_cast<uint32_t>(mix.i0), static_cast<uint32_t>(mix.i1)},
                   {r0.bins().data(), r1.bins().data()},

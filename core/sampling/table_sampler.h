@@ -91,7 +91,7 @@ class TableSampler {
   struct Receiver : Orientation {
     RowMix mix{0, 0, 0.0, 0.0, 0.0};
     bool samplable = false;  // valid, and a row of the mix has residual mass
-    Double2 cos_phi2{1.0, 1.0}, sin_phi2{0.0, 0.0};  // cos_phi and sin_phi, each in both lanes
+    Double2 cos_phi2{1.0, 1.0}, sin_phi2{-0.0, 0.0};  // splat(cos_phi) and signed_sin(sin_phi)
     // Of the first and second row (i0, i1), indexed by which one u[0] picks:
     // where the rest of u[0] picks the sign of dphi (positive below it: below
     // w0 / 2 in the first row's share [0, w0), below w0 + w1 / 2 in the
@@ -194,7 +194,7 @@ class TableSampler {
   std::vector<Column> columns_;               // n
   std::vector<double> sin2_edges_;            // sin^2 of theta_i cell edges, n + 1
   // The turn by -|dphi| and by +|dphi| at each cell's lower edge (at 2 k and
-  // 2 k + 1), its cosine and sine each in both lanes: 2 r.
+  // 2 k + 1): its splat(cos) and signed_sin(sin) (double2.h), 2 r of them.
   struct EdgeTurn {
     Double2 cos, sin;
   };
@@ -246,8 +246,8 @@ SampledDirection TableSampler::draw(const Receiver& rc, const std::array<double,
                     : phi_series_ == PhiSeries::small ? small_turn(in_cell)
                                                       : Double2{std::cos(in_cell), std::sin(in_cell)};
   const EdgeTurn& edge = phi_turns_[2 * k + negative];
-  const Double2 turned = a * edge.cos + perp(a) * edge.sin;  // by -sign dphi
-  const Double2 xy = (turned * rc.cos_phi2 + perp(turned) * rc.sin_phi2) * splat(sin_t);
+  const Double2 turned = a * edge.cos + swapped(a) * edge.sin;  // by -sign dphi
+  const Double2 xy = (turned * rc.cos_phi2 + swapped(turned) * rc.sin_phi2) * splat(sin_t);
   s.wi = {xy[0], xy[1], cos_t};
   s.pdf = cos_t * col.inv_two_area * (mix.w0 * rc.pmf0[cell] + mix.w1 * rc.pmf1[cell]);
   if constexpr (kCoords) {

@@ -1,5 +1,6 @@
 #include "sampling/alias_map.h"
 
+#include <array>
 #include <cfloat>
 
 #include <gtest/gtest.h>
@@ -117,6 +118,35 @@ TEST(AliasMap, SlotSplitsUTimesNExactly) {
       const long double exact = static_cast<long double>(truncated) * static_cast<long double>(n);
       const long double got = static_cast<long double>(s.bin) + static_cast<long double>(s.fraction) * 0x1p-64L;
       ASSERT_LE(std::fabs(got - exact), exact * 0x1p-63L + 0x1p-64L) << "n " << n << " u " << u;
+    }
+  }
+}
+
+// keeps() and pick() set the alias bits in the fraction instead of clearing
+// them in the word: the same answer as comparing the fraction with the
+// threshold alone, at and around every threshold and for every alias value.
+TEST(AliasMap, KeepsComparesTheFractionWithTheThresholdAlone) {
+  Rng rng(29);
+  const auto random_bits = [&] {  // 64 of them
+    return static_cast<uint64_t>(rng.uniform() * 0x1p53) << 11 ^ static_cast<uint64_t>(rng.uniform() * 0x1p11);
+  };
+  for (uint64_t n : {uint64_t{1}, uint64_t{2}, uint64_t{3200}, uint64_t{1} << 23, uint64_t{1} << 32}) {
+    const AliasMap::Layout layout(n);
+    const uint64_t alias_mask = (uint64_t{1} << layout.alias_bits()) - 1, top = layout.one() - 1;
+    for (int i = 0; i < 3000; ++i) {
+      const uint64_t t = i < 3 ? std::array<uint64_t, 3>{0, 1, top}[i] : random_bits() >> layout.alias_bits();
+      for (uint64_t a : {uint64_t{0}, alias_mask, random_bits() & alias_mask}) {
+        const uint64_t w = t << layout.alias_bits() | a, units = layout.threshold_units(w);
+        ASSERT_EQ(units, t << layout.alias_bits());
+        ASSERT_EQ(layout.alias(w), static_cast<uint32_t>(a));
+        for (uint64_t f : {units - 1, units, units + 1, units + alias_mask, units + alias_mask + 1, uint64_t{0},
+                           ~uint64_t{0}, random_bits()}) {
+          const AliasMap::Layout::Slot s{0, f};
+          ASSERT_EQ(layout.keeps(s, w), f < units) << "n " << n << " t " << t << " a " << a << " f " << f;
+          const uint64_t words[1] = {w};
+          ASSERT_EQ(layout.pick(words, s), f < units ? 0u : static_cast<uint32_t>(a));
+        }
+      }
     }
   }
 }
