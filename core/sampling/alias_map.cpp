@@ -14,7 +14,7 @@ constexpr size_t kMaxEntries = size_t{1} << 32;  // indices are uint32_t
 
 AliasMap::Layout::Layout(size_t n) {
   if (n > kMaxEntries) throw std::invalid_argument("alias map of more than 2^32 entries");
-  n_2_11_ = static_cast<uint64_t>(n) << 11;
+  n_ = n;
   // n 2^B units in all must fit in 63 bits: B = 40 up to 2^23 entries. The
   // alias takes the rest of the word, which always holds an index.
   const int index_bits = std::max(1, static_cast<int>(std::bit_width(n > 0 ? n - 1 : 0)));

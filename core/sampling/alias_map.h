@@ -7,9 +7,10 @@
 // threshold_bits(), 40 for maps of up to 2^23 entries), and the index of its
 // alias in the 64 - B bits below. So the word without its alias bits is the
 // threshold in units of 2^-64, the units of a slot's fraction: the two are
-// compared with no shift (see keeps()). pmf() is recomputed from those words, in integers, so it is the
-// probability that pick() draws each index with, to rounding; it differs from
-// weights / sum(weights) by less than 2^-(B+1) (4.5e-13 at B = 40).
+// compared with no shift (see keeps()). pmf() is recomputed from those words,
+// in integers, so it is the probability that pick() draws each index with, to
+// rounding; it differs from weights / sum(weights) by less than 2^-(B+1)
+// (4.5e-13 at B = 40).
 
 #include <algorithm>
 #include <cstdint>
@@ -41,9 +42,11 @@ class AliasMap {
     // Where u, uniform on [0, 1), falls: its bin, and its fraction of the bin
     // in units of 2^-64. Both are exact, in integers: u is read in units of
     // 2^-53 (Rng::uniform()'s, so exactly; finer bits of a smaller u are
-    // dropped), and bin:fraction is the 128-bit product of u 2^53 and
-    // n 2^11, which is u 2^64 n. The bin is below n for every u in [0, 1), so
-    // it needs no clamp.
+    // dropped), and bin:fraction is the 128-bit product of u 2^64 and n. The
+    // bin is below n for every u in [0, 1), so it needs no clamp; and below
+    // n for any other u too (1.0, or below 0), as the product of n with any
+    // 64-bit integer has a high word below n: a u out of range picks a wrong
+    // bin, never one past the end.
     struct Slot {
       uint32_t bin;
       uint64_t fraction;
@@ -51,9 +54,9 @@ class AliasMap {
     Slot slot(double u) const {
       // Through a signed integer: one conversion instruction (an unsigned one
       // takes a branch for values above 2^63, which u 2^53 never reaches).
-      const uint64_t x = static_cast<uint64_t>(static_cast<int64_t>(u * 0x1p53));
+      const uint64_t x = static_cast<uint64_t>(static_cast<int64_t>(u * 0x1p53)) << 11;
       __extension__ using U128 = unsigned __int128;
-      const U128 p = static_cast<U128>(x) * n_2_11_;
+      const U128 p = static_cast<U128>(x) * n_;
       return {static_cast<uint32_t>(p >> 64), static_cast<uint64_t>(p)};
     }
     // Whether slot s keeps its own bin of word w: f 2^B < t, in units of
@@ -71,7 +74,7 @@ class AliasMap {
     }
 
    private:
-    uint64_t n_2_11_;  // n 2^11
+    uint64_t n_;
     int alias_bits_, threshold_bits_;  // their sum is 64
     uint64_t alias_mask_, threshold_mask_;  // the word's low alias_bits_ bits, and the rest
     double scale_;

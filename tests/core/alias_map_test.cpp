@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cfloat>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -120,6 +121,14 @@ TEST(AliasMap, SlotSplitsUTimesNExactly) {
       ASSERT_LE(std::fabs(got - exact), exact * 0x1p-63L + 0x1p-64L) << "n " << n << " u " << u;
     }
   }
+}
+
+// A u outside [0, 1) (a caller's 1 - u at u = 0, a negative rounding) is out
+// of contract, but still lands in a bin of the map: never one past its end.
+TEST(AliasMap, SlotOfAUOutOfRangeStaysInsideTheMap) {
+  for (uint64_t n : {uint64_t{1}, uint64_t{3}, uint64_t{3200}, uint64_t{1} << 32})
+    for (double u : {1.0, std::nextafter(1.0, 2.0), 1.5, 1023.0, -0x1p-53, -0.5, -1023.0})
+      EXPECT_LT(AliasMap::Layout(n).slot(u).bin, n) << "n " << n << " u " << u;
 }
 
 // keeps() and pick() set the alias bits in the fraction instead of clearing
