@@ -17,7 +17,8 @@ namespace nefbm {
 inline constexpr double kSmallAngleMax = kPi / 16;  // rad: the range the series below are exact on
 
 // The rotation by |x| <= kSmallAngleMax, (cos x, sin x); odd in x exactly
-// (the sine's lane is -1 times its value at -x, bit for bit). Truncation below
+// (the sine's lane is -1 times its value at -x, bit for bit, except that
+// both x = +0 and x = -0 give a sine of +0). Truncation below
 // 1e-18 relative (the first dropped terms are x^15 / 15! and x^16 / 16!).
 // Both series at once, lane by lane: cos x = 1 + y P0 and sin x = x + x y P1,
 // y = x^2, where sin's last coefficient pairs with a 0.
@@ -33,6 +34,7 @@ inline Double2 small_turn(double x) {
   return v + (yy * v) * p;  // (1 + y P0, x + y x P1)
 }
 
+// small_turn as (sin x, cos x), for turn_sincos.
 inline SinCos small_sincos(double x) {
   const Double2 t = small_turn(x);
   return {t[1], t[0]};
@@ -50,11 +52,6 @@ inline Double2 tiny_turn(double x) {
                     y2 * (Double2{-1.0 / 720, -1.0 / 5040} + yy * Double2{1.0 / 40320, 0.0});
   const Double2 v{1.0, x};
   return v + (yy * v) * p;
-}
-
-inline SinCos tiny_sincos(double x) {
-  const Double2 t = tiny_turn(x);
-  return {t[1], t[0]};
 }
 
 // asin of |x| <= sin(kSmallAngleMax / 2). Truncation below 1e-18 relative

@@ -223,9 +223,8 @@ TableSampler::Cell TableSampler::cell_of(const Incident& wi) const {
 }
 
 double TableSampler::pdf(const Receiver& rc, const Incident& wi) const {
-  if (!rc.valid || !(wi.wi.z > 0.0)) return 0.0;
+  if (!rc.samplable || !(wi.wi.z > 0.0)) return 0.0;
   const RowMix& mix = rc.mix;
-  if (mix.w0 + mix.w1 <= 0.0) return 0.0;
   const Cell c = cell_of(wi);
   return wi.wi.z * columns_[c.j].inv_two_area * (mix.w0 * rc.pmf0[c.index] + mix.w1 * rc.pmf1[c.index]);
 }

@@ -14,27 +14,34 @@
 
 namespace nefbm {
 
-// The largest error relative to the library's sin and cos over [0, max].
-template <class SinCosFn>
-double worst_relative_error(SinCosFn fn, double max) {
+// The largest error of a turn (cos x, sin x) relative to the library's cos
+// and sin over [-max, max]; each turn must also be odd in x exactly (the
+// sampler turns by -x through it for the negative sign of dphi).
+template <class TurnFn>
+double worst_relative_error(TurnFn fn, double max) {
   double worst = 0.0;
-  for (int i = 0; i <= 100000; ++i) {
+  for (int i = -100000; i <= 100000; ++i) {
     const double x = max * i / 100000.0;
-    const SinCos sc = fn(x);
-    if (x > 0.0) worst = std::max(worst, std::fabs(sc.sin - std::sin(x)) / std::sin(x));
-    worst = std::max(worst, std::fabs(sc.cos - std::cos(x)) / std::cos(x));
+    const Double2 t = fn(x), mirrored = fn(-x);
+    EXPECT_EQ(mirrored[0], t[0]) << "x " << x;
+    EXPECT_EQ(mirrored[1], -t[1]) << "x " << x;  // (at x = 0 both are +0: -0 == +0)
+    if (x != 0.0) worst = std::max(worst, std::fabs(t[1] - std::sin(x)) / std::fabs(std::sin(x)));
+    worst = std::max(worst, std::fabs(t[0] - std::cos(x)) / std::cos(x));
   }
   return worst;
 }
 
 // Within 2 ulp of the correctly rounded value over the whole range the sampler uses.
-TEST(SmallAngle, SinCosAgreeWithLibmOverTheirRanges) {
-  EXPECT_LT(worst_relative_error(small_sincos, kSmallAngleMax), 4.5e-16);
-  EXPECT_LT(worst_relative_error(tiny_sincos, kTinyAngleMax), 4.5e-16);
-  for (auto fn : {small_sincos, tiny_sincos}) {
-    EXPECT_EQ(fn(0.0).sin, 0.0);
-    EXPECT_EQ(fn(0.0).cos, 1.0);
+TEST(SmallAngle, TurnsAgreeWithLibmOverTheirRanges) {
+  EXPECT_LT(worst_relative_error(small_turn, kSmallAngleMax), 4.5e-16);
+  EXPECT_LT(worst_relative_error(tiny_turn, kTinyAngleMax), 4.5e-16);
+  for (auto fn : {small_turn, tiny_turn}) {
+    EXPECT_EQ(fn(0.0)[1], 0.0);
+    EXPECT_EQ(fn(0.0)[0], 1.0);
   }
+  const SinCos sc = small_sincos(0.3);  // small_turn's lanes, named
+  EXPECT_EQ(sc.cos, small_turn(0.3)[0]);
+  EXPECT_EQ(sc.sin, small_turn(0.3)[1]);
 }
 
 TEST(SmallAngle, AsinAgreesWithLibmOverItsRange) {
