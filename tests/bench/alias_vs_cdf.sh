@@ -21,6 +21,7 @@ set -euo pipefail
 
 ROUNDS=${1:-21}
 [[ $ROUNDS =~ ^[1-9][0-9]*$ ]] || { echo "usage: $0 [ROUNDS] (a positive integer)" >&2; exit 2; }
+command -v python3 > /dev/null || { echo "alias_vs_cdf.sh: needs python3 (apt-get install python3)" >&2; exit 1; }
 cd "$(dirname "$0")/../.."
 BENCH=build/release/tests/nefbm_table_bench
 [[ -x $BENCH ]] || { ./nefbm --help > /dev/null; }
