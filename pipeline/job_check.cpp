@@ -1,5 +1,6 @@
 #include "job_check.h"
 
+#include <algorithm>
 #include <set>
 
 #include "scene_assembly.h"
@@ -10,6 +11,16 @@ namespace nefbm {
 void check_job_files(const JobSpec& job) {
   std::set<std::string> checked;
   for (const SceneJob& s : job.scenes) check_scene_files(s.spec, checked);
+}
+
+std::string unreachable_lights_warning(const SceneSpec& scene, Strategy s, const std::string& scene_name) {
+  if (s == Strategy::mis || s == Strategy::light) return "";
+  const auto n = std::count_if(scene.lights.begin(), scene.lights.end(),
+                               [](const LightSpec& l) { return std::holds_alternative<PointLight>(l); });
+  if (n == 0) return "";
+  return scene_name + ": " + std::to_string(n) + (n == 1 ? " point light, which " : " point lights, which ") +
+         strategy_name(s) + " sampling never reaches: " + (n == 1 ? "its" : "their") +
+         " light is missing from the image (mis and light sample point lights)";
 }
 
 CheckedJob check_job(const std::string& path, const std::string& catalog_dir, int threads) {

@@ -23,6 +23,12 @@ struct CheckedJob {
 // any work, not a failed branch after the tables are built.
 void check_job_files(const JobSpec& job);
 
+// brdf and cosine reach lights only by hitting them, which a point light (no
+// area) never is: its light is missing from their image. The warning for the
+// scene's point lights under strategy s, naming the scene and the strategy;
+// "" when there are none or s is mis or light.
+std::string unreachable_lights_warning(const SceneSpec& scene, Strategy s, const std::string& scene_name);
+
 // threads: as the run will use them (0: all cores), for the estimate.
 CheckedJob check_job(const std::string& path, const std::string& catalog_dir, int threads);
 

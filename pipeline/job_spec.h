@@ -24,6 +24,8 @@ using ChannelResolutions = std::array<Resolution, 3>;  // R, G, B
 // Limits a job spec and the render command share.
 inline constexpr int kMaxSpp = 1 << 24;   // samples a pixel, of a scene, sweep point or reference
 inline constexpr int kMaxTile = 4096;     // tile size in pixels
+inline constexpr int kMaxPathDepth = 64;  // RenderSettings::max_depth
+inline constexpr uint64_t kMaxSeed = 2147483647;  // every seed a job or the CLI takes
 
 struct MaterialSelection {
   std::string id;    // a catalog id; empty with all = true

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "io/checked_file.h"
+#include "sampling/alias_file.h"
 #include "tables/table_file.h"
 
 namespace nefbm {

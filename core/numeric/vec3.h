@@ -19,5 +19,7 @@ inline Vec3 cross(Vec3 a, Vec3 b) {
 }
 inline double length(Vec3 a) { return std::sqrt(dot(a, a)); }
 inline Vec3 normalize(Vec3 a) { return (1.0 / length(a)) * a; }
+// The angle between a and +z, rad.
+inline double polar_angle(Vec3 a) { return std::atan2(std::sqrt(a.x * a.x + a.y * a.y), a.z); }
 
 }  // namespace nefbm

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "numeric/small_angle.h"
+#include "numeric/warp.h"
 
 namespace nefbm {
 
@@ -29,7 +29,7 @@ CameraRay Camera::ray(int x, int y, double jx, double jy, double u0, double u1) 
   if (aperture_ <= 0.0) return {origin_, normalize(d)};
   // Thin lens: the ray through the lens point that meets the pinhole ray at the focus distance.
   const double r = aperture_ * std::sqrt(u0);
-  const SinCos phi = turn_sincos(u1);
+  const SinCos phi = turn(u1);
   const Vec3 lens = origin_ + (r * phi.cos) * right_ + (r * phi.sin) * up_;
   const Vec3 focus_point = origin_ + focus_ * d;
   return {lens, normalize(focus_point - lens)};

@@ -8,16 +8,6 @@
 
 namespace nefbm {
 
-std::string unreachable_lights_warning(const SceneSpec& scene, Strategy s, const std::string& scene_name) {
-  if (s == Strategy::mis || s == Strategy::light) return "";
-  const auto n = std::count_if(scene.lights.begin(), scene.lights.end(),
-                               [](const LightSpec& l) { return std::holds_alternative<PointLight>(l); });
-  if (n == 0) return "";
-  return scene_name + ": " + std::to_string(n) + (n == 1 ? " point light, which " : " point lights, which ") +
-         strategy_name(s) + " sampling never reaches: " + (n == 1 ? "its" : "their") +
-         " light is missing from the image (mis and light sample point lights)";
-}
-
 const char* strategy_name(Strategy s) {
   switch (s) {
     case Strategy::mis: return "mis";
@@ -84,27 +74,32 @@ struct PathTracer {
     return power_heuristic(pdf_dir, light_select_pdf * pdf_light);
   }
 
+  // The material a path is continued through: its own sampler under brdf
+  // and mis, the cosine otherwise (and for a material without a sampler).
+  const SurfaceMaterial& sampled(const SurfaceMaterial& m, const CosineSampled& cosine) const {
+    return samples_brdf() && m.has_sampler() ? m : cosine;
+  }
+
   Rgb radiance(const CameraRay& ray, Rng& rng, Rgb& first_albedo, Vec3& first_normal, double& first_depth, bool& first_hit) {
     Rgb l{0, 0, 0}, beta{1, 1, 1};
     Vec3 o = ray.origin, d = ray.direction;
     double prev_pdf = 0.0;  // density of the direction d, when it was scattered
-    Vec3 prev_p = o;
     for (int depth = 1;; ++depth) {
       const bool camera_ray = depth == 1;
       const SurfaceHit h = scene.intersect(o, d);
       if (!h.hit) {
         for (const Light& light : scene.lights())
-          if (light.is_distant()) add_scaled(l, beta, light.distant_radiance(d), hit_weight(camera_ray, prev_pdf, light.distant_pdf(d)));
+          if (light.is_distant()) add_scaled(l, beta, light.radiance(o, d), hit_weight(camera_ray, prev_pdf, light.pdf(o, d)));
         break;
       }
       if (h.info->light >= 0) {
         const Light& light = scene.lights()[h.info->light];
-        const Rgb le = light.area_radiance(h.ng, -1.0 * d);
-        add_scaled(l, beta, le, hit_weight(camera_ray, prev_pdf, light.area_pdf(prev_p, h.p)));
+        add_scaled(l, beta, light.radiance(o, d), hit_weight(camera_ray, prev_pdf, light.pdf(o, d)));
         break;
       }
       if (depth > s.max_depth) break;  // that ray only closed the last vertex's direct light
-      const SurfaceMaterial& mat = scene.material(h.info->material);
+      const CosineSampled cosine(scene.material(h.info->material));
+      const SurfaceMaterial& mat = sampled(scene.material(h.info->material), cosine);
       const Frame frame(h.ns);
       const Vec3 wo = frame.to_local(-1.0 * d);
       if (camera_ray) {
@@ -144,23 +139,12 @@ struct PathTracer {
       ++energy.vertices;
       energy.arriving += luminance(beta);
       const double v0 = rng.uniform(), v1 = rng.uniform(), v2 = rng.uniform(), v3 = rng.uniform();
-      Vec3 wi;
-      Rgb f;
-      double pdf;
-      if (samples_brdf() && mat.has_sampler()) {
-        const SurfaceSample ss = mat.sample(wo, {v0, v1, v2, v3}, h.texture);
-        if (!ss.valid) break;  // nothing to sample (a zero BRDF): the vertex absorbs
-        wi = ss.wi, f = ss.f, pdf = ss.pdf;
-      } else {
-        wi = sample_cosine(v0, v1);
-        pdf = cosine_pdf(wi);
-        f = mat.eval(wo, wi, h.texture);
-        if (!(pdf > 0.0)) break;
-      }
-      const Vec3 wi_world = frame.to_world(wi);
+      const SurfaceSample ss = mat.sample(wo, {v0, v1, v2, v3}, h.texture);
+      if (!ss.valid) break;  // nothing to sample (a zero BRDF): the vertex absorbs
+      const Vec3 wi_world = frame.to_world(ss.wi);
       if (!(dot(wi_world, h.ng) > 0.0)) break;  // below the geometric surface: absorbed
-      const double cos_over_pdf = wi.z / pdf;  // one division for the three channels
-      for (int c = 0; c < 3; ++c) beta[c] *= f[c] * cos_over_pdf;
+      const double cos_over_pdf = ss.wi.z / ss.pdf;
+      for (int c = 0; c < 3; ++c) beta[c] *= ss.f[c] * cos_over_pdf;
       energy.sent += luminance(beta);
       if (depth >= s.roulette_depth) {
         const double q = std::min(0.95, std::max({beta[0], beta[1], beta[2]}));
@@ -170,8 +154,7 @@ struct PathTracer {
       }
       if (!(beta[0] > 0.0 || beta[1] > 0.0 || beta[2] > 0.0)) break;
       ++counters.extension_rays;
-      prev_pdf = pdf;
-      prev_p = p;
+      prev_pdf = ss.pdf;
       o = p;
       d = wi_world;
     }

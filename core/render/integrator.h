@@ -24,16 +24,6 @@ enum class Strategy { mis, brdf, light, cosine };
 const char* strategy_name(Strategy s);
 bool parse_strategy(const std::string& text, Strategy& out);
 inline bool needs_alias_maps(Strategy s) { return s == Strategy::mis || s == Strategy::brdf; }
-// brdf and cosine reach lights only by hitting them, which a point light
-// (no area) never is: its light is missing from their image. The warning for
-// the scene's point lights under strategy s, naming the scene and the
-// strategy; "" when there are none or s is mis or light.
-std::string unreachable_lights_warning(const SceneSpec& scene, Strategy s, const std::string& scene_name);
-
-// What job specs and the CLI accept for RenderSettings' max_depth and seed
-// (and every other seed they take).
-constexpr int kMaxPathDepth = 64;
-constexpr uint64_t kMaxSeed = 2147483647;
 
 struct RenderSettings {
   Strategy strategy = Strategy::mis;

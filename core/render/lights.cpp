@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "numeric/small_angle.h"
+#include "numeric/warp.h"
 #include "render/frame.h"
 #include "util/angle.h"
 
@@ -13,17 +13,9 @@ namespace nefbm {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Uniform direction in the cone of half-angle acos(cos_max) about +z.
-Vec3 sample_cone(double cos_max, double u0, double u1) {
-  const double c = 1.0 - u0 * (1.0 - cos_max);
-  const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-  const SinCos phi = turn_sincos(u1);
-  return {s * phi.cos, s * phi.sin, c};
-}
-
 // Lat-long mapping: +z up; u along azimuth, v from the zenith (row 0) down.
 Vec3 latlong_direction(double u, double v) {
-  const SinCos phi = turn_sincos(u);
+  const SinCos phi = turn(u);
   const double theta = kPi * v, sin_t = std::sin(theta);
   return {sin_t * phi.cos, sin_t * phi.sin, std::cos(theta)};
 }
@@ -32,9 +24,9 @@ Vec3 latlong_direction(double u, double v) {
 Light::Light(const LightSpec& spec, std::shared_ptr<const Image> env_map) : spec_(spec), map_(std::move(env_map)) {
   if (const auto* q = std::get_if<QuadLight>(&spec)) {
     kind_ = Kind::quad;
-    const Vec3 n = cross(q->edge_u, q->edge_v);
-    area_ = length(n);
-    normal_ = (1.0 / area_) * n;
+    cross_ = cross(q->edge_u, q->edge_v);
+    area_ = length(cross_);
+    normal_ = (1.0 / area_) * cross_;
   } else if (std::holds_alternative<SphereLight>(spec)) {
     kind_ = Kind::sphere;
   } else if (const auto* s = std::get_if<SunLight>(&spec)) {
@@ -120,17 +112,15 @@ LightSample Light::sample(const Vec3& p, double u0, double u1) const {
     }
     case Kind::environment: {
       if (map_) {
-        const AliasMap::Pick pk = map_pixels_.sample(u0);
+        const AliasMap::Sample pk = map_pixels_.sample(u0);
         const int x = static_cast<int>(pk.index) % map_->width, y = static_cast<int>(pk.index) / map_->width;
         s.wi = latlong_direction((x + pk.remapped) / map_->width, (y + u1) / map_->height);
       } else {
-        const double z = 1.0 - 2.0 * u0, r = std::sqrt(std::max(0.0, 1.0 - z * z));
-        const SinCos phi = turn_sincos(u1);
-        s.wi = {r * phi.cos, r * phi.sin, z};
+        s.wi = sample_sphere(u0, u1);
       }
       s.distance = kInf;
-      s.radiance = distant_radiance(s.wi);
-      s.pdf = distant_pdf(s.wi);
+      s.radiance = radiance(p, s.wi);
+      s.pdf = pdf(p, s.wi);
       break;
     }
   }
@@ -138,60 +128,71 @@ LightSample Light::sample(const Vec3& p, double u0, double u1) const {
   return s;
 }
 
-Rgb Light::distant_radiance(const Vec3& w) const {
-  if (kind_ == Kind::sun) return dot(w, sun_dir_) >= cos_half_ ? sun_radiance_ : Rgb{0, 0, 0};
-  if (kind_ != Kind::environment) return {0, 0, 0};
+Rgb Light::radiance(const Vec3& p, const Vec3& wi) const {
+  switch (kind_) {
+    case Kind::quad: return dot(wi, normal_) < 0.0 ? std::get<QuadLight>(spec_).radiance : Rgb{0, 0, 0};
+    case Kind::sphere: {
+      const SphereLight& sp = std::get<SphereLight>(spec_);
+      return length(sp.center - p) > sp.radius ? sp.radiance : Rgb{0, 0, 0};  // its outside emits
+    }
+    case Kind::sun: return dot(wi, sun_dir_) >= cos_half_ ? sun_radiance_ : Rgb{0, 0, 0};
+    case Kind::point: return {0, 0, 0};
+    case Kind::environment: break;
+  }
   const Rgb& base = std::get<EnvironmentLight>(spec_).radiance;
   if (!map_) return base;
-  const double phi = std::atan2(w.y, w.x);
-  const double u = (phi < 0 ? phi + 2 * kPi : phi) / (2 * kPi);
-  const double v = std::acos(std::clamp(w.z, -1.0, 1.0)) / kPi;
-  const int x = std::min(map_->width - 1, static_cast<int>(u * map_->width));
-  const int y = std::min(map_->height - 1, static_cast<int>(v * map_->height));
-  const float* px = &map_->rgb[3 * (static_cast<size_t>(y) * map_->width + x)];
-  return {base[0] * px[0], base[1] * px[1], base[2] * px[2]};
+  const Pixel px = map_pixel(wi);
+  const float* v = &map_->rgb[3 * (static_cast<size_t>(px.y) * map_->width + px.x)];
+  return {base[0] * v[0], base[1] * v[1], base[2] * v[2]};
 }
 
-double Light::distant_pdf(const Vec3& w) const {
-  if (kind_ == Kind::sun) return dot(w, sun_dir_) >= cos_half_ ? sun_pdf_ : 0.0;
-  if (kind_ != Kind::environment) return 0.0;
+double Light::pdf(const Vec3& p, const Vec3& wi) const {
+  switch (kind_) {
+    case Kind::quad: {
+      // Where the ray p + t wi meets the quad's plane, and whether inside it:
+      // q - corner = a edge_u + b edge_v with a and b in [0, 1].
+      const QuadLight& q = std::get<QuadLight>(spec_);
+      const double cos_l = -dot(wi, normal_);
+      if (!(cos_l > 0.0)) return 0.0;
+      const double t = dot(p - q.corner, normal_) / cos_l;
+      if (!(t > 0.0)) return 0.0;
+      const Vec3 d = p + t * wi - q.corner;
+      const double n2 = area_ * area_;
+      const double a = dot(cross(d, q.edge_v), cross_) / n2, b = dot(cross(q.edge_u, d), cross_) / n2;
+      if (!(a >= 0.0 && a <= 1.0 && b >= 0.0 && b <= 1.0)) return 0.0;
+      return t * t / (cos_l * area_);
+    }
+    case Kind::sphere: {
+      const SphereLight& sp = std::get<SphereLight>(spec_);
+      const Vec3 to_c = sp.center - p;
+      const double dc = length(to_c);
+      if (!(dc > sp.radius)) return 0.0;
+      const double sin_max = sp.radius / dc;
+      const double cos_max = std::sqrt(std::max(0.0, 1.0 - sin_max * sin_max));
+      if (dot(wi, to_c) < cos_max * dc) return 0.0;
+      return 1.0 / (2.0 * kPi * (1.0 - cos_max));
+    }
+    case Kind::sun: return dot(wi, sun_dir_) >= cos_half_ ? sun_pdf_ : 0.0;
+    case Kind::point: return 0.0;
+    case Kind::environment: break;
+  }
   if (!map_) return 1.0 / (4.0 * kPi);
   if (map_pixels_.empty()) return 0.0;
+  // A pixel spans d_phi x d_theta; its solid angle is sin(theta) d_phi d_theta
+  // with sin taken at wi (samples are uniform inside the pixel in (phi, theta)).
+  const Pixel px = map_pixel(wi);
+  const double sin_t = std::sin(px.theta);
+  if (!(sin_t > 0.0)) return 0.0;
+  const double pixel_angle = (2 * kPi / map_->width) * (kPi / map_->height) * sin_t;
+  return map_pixels_.pmf(static_cast<size_t>(px.y) * map_->width + px.x) / pixel_angle;
+}
+
+Light::Pixel Light::map_pixel(const Vec3& w) const {
   const double phi = std::atan2(w.y, w.x);
   const double u = (phi < 0 ? phi + 2 * kPi : phi) / (2 * kPi);
   const double theta = std::acos(std::clamp(w.z, -1.0, 1.0));
-  const int x = std::min(map_->width - 1, static_cast<int>(u * map_->width));
-  const int y = std::min(map_->height - 1, static_cast<int>(theta / kPi * map_->height));
-  // A pixel spans d_phi x d_theta; its solid angle is sin(theta) d_phi d_theta
-  // with sin taken at the sampled point (uniform inside the pixel in (phi, theta)).
-  const double sin_t = std::sin(theta);
-  if (!(sin_t > 0.0)) return 0.0;
-  const double pixel_angle = (2 * kPi / map_->width) * (kPi / map_->height) * sin_t;
-  return map_pixels_.pmf(static_cast<size_t>(y) * map_->width + x) / pixel_angle;
-}
-
-Rgb Light::area_radiance(const Vec3& ng, const Vec3& toward_p) const {
-  if (kind_ == Kind::quad) return dot(toward_p, normal_) > 0.0 ? std::get<QuadLight>(spec_).radiance : Rgb{0, 0, 0};
-  if (kind_ == Kind::sphere) return dot(toward_p, ng) > 0.0 ? std::get<SphereLight>(spec_).radiance : Rgb{0, 0, 0};
-  return {0, 0, 0};
-}
-
-double Light::area_pdf(const Vec3& p, const Vec3& q) const {
-  if (kind_ == Kind::quad) {
-    const Vec3 d = q - p;
-    const double d2 = dot(d, d);
-    const double cos_l = -dot(d, normal_) / std::sqrt(d2);
-    return cos_l > 0.0 ? d2 / (cos_l * area_) : 0.0;
-  }
-  if (kind_ == Kind::sphere) {
-    const SphereLight& sp = std::get<SphereLight>(spec_);
-    const double dc = length(sp.center - p);
-    if (!(dc > sp.radius)) return 0.0;
-    const double sin_max = sp.radius / dc;
-    const double cos_max = std::sqrt(std::max(0.0, 1.0 - sin_max * sin_max));
-    return 1.0 / (2.0 * kPi * (1.0 - cos_max));
-  }
-  return 0.0;
+  return {std::min(map_->width - 1, static_cast<int>(u * map_->width)),
+          std::min(map_->height - 1, static_cast<int>(theta / kPi * map_->height)), theta};
 }
 
 }  // namespace nefbm

@@ -27,19 +27,17 @@ class Light {
   // env_map: the lat-long image for an environment light with a map, or null.
   Light(const LightSpec& spec, std::shared_ptr<const Image> env_map);
 
+  // A direction toward the light from p, from two uniform numbers.
   LightSample sample(const Vec3& p, double u0, double u1) const;
+  // The density sample() has for direction wi (unit) from p, 1/sr: 0 for a
+  // direction that misses the light, and for a point light (a delta).
+  double pdf(const Vec3& p, const Vec3& wi) const;
+  // The radiance arriving at p along -wi from this light, for a wi that
+  // reaches it (W / (sr m^2)): 0 from the back of a one-sided emitter.
+  Rgb radiance(const Vec3& p, const Vec3& wi) const;
 
+  // Environment and sun: reached by rays that leave the scene.
   bool is_distant() const { return kind_ == Kind::environment || kind_ == Kind::sun; }
-
-  // Distant lights: radiance arriving from direction w (toward the light) and
-  // the density sample() has for it.
-  Rgb distant_radiance(const Vec3& w) const;
-  double distant_pdf(const Vec3& w) const;
-
-  // Area lights hit with outward geometric normal ng: the radiance emitted
-  // along toward_p, and sample()'s density at p for the hit point q.
-  Rgb area_radiance(const Vec3& ng, const Vec3& toward_p) const;
-  double area_pdf(const Vec3& p, const Vec3& q) const;
 
   const LightSpec& spec() const { return spec_; }
 
@@ -47,13 +45,19 @@ class Light {
   enum class Kind { environment, quad, sphere, sun, point };
   Kind kind_;
   LightSpec spec_;
-  // Quad
-  Vec3 normal_;
+  // Quad: unit normal (the emitting side), cross(edge_u, edge_v) and its area.
+  Vec3 normal_, cross_;
   double area_ = 0.0;
   // Sun
   Vec3 sun_dir_;
   double cos_half_ = 1.0, sun_pdf_ = 0.0;
   Rgb sun_radiance_{0, 0, 0};
+  // The environment map's pixel that direction w falls in, and w's polar angle (rad).
+  struct Pixel {
+    int x, y;
+    double theta;
+  };
+  Pixel map_pixel(const Vec3& w) const;
   // Environment map: one alias map over pixels, weight luminance x sin(theta).
   std::shared_ptr<const Image> map_;
   AliasMap map_pixels_;

@@ -2,25 +2,32 @@
 
 #include <algorithm>
 
-#include "numeric/small_angle.h"
+#include "numeric/warp.h"
 
 namespace nefbm {
+
+double CosineSampled::pdf(const Vec3& wo, const Vec3& wi) const { return wo.z > 0.0 ? cosine_pdf(wi) : 0.0; }
+
+SurfaceSample CosineSampled::sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& t) const {
+  SurfaceSample s;
+  if (!(wo.z > 0.0)) return s;
+  s.wi = sample_cosine(u[0], u[1]);
+  s.pdf = cosine_pdf(s.wi);
+  s.f = base_.eval(wo, s.wi, t);
+  s.valid = s.pdf > 0.0;
+  return s;
+}
 
 Rgb LambertMaterial::eval(const Vec3& wo, const Vec3& wi, const Rgb& t) const {
   if (!(wo.z > 0.0) || !(wi.z > 0.0)) return {0, 0, 0};
   return {brdf_[0] * t[0], brdf_[1] * t[1], brdf_[2] * t[2]};
 }
 
-double LambertMaterial::pdf(const Vec3& wo, const Vec3& wi) const { return wo.z > 0.0 ? cosine_pdf(wi) : 0.0; }
+// The cosine is a Lambertian BRDF's own sampler.
+double LambertMaterial::pdf(const Vec3& wo, const Vec3& wi) const { return CosineSampled(*this).pdf(wo, wi); }
 
 SurfaceSample LambertMaterial::sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& t) const {
-  SurfaceSample s;
-  if (!(wo.z > 0.0)) return s;
-  s.wi = sample_cosine(u[0], u[1]);
-  s.pdf = cosine_pdf(s.wi);
-  s.f = eval(wo, s.wi, t);
-  s.valid = s.pdf > 0.0;
-  return s;
+  return CosineSampled(*this).sample(wo, u, t);
 }
 
 Rgb LambertMaterial::diffuse_albedo(const Vec3&, const Rgb& t) const {
@@ -40,37 +47,33 @@ Rgb TabulatedMaterial::eval(const Vec3& wo, const Vec3& wi, const Rgb& t) const 
   for (int c = 0; c < 3; ++c) {
     const BrdfTable& table = *channels_[c].table;
     const TableCoords k = BrdfTable::coords(angles, table.resolution());
-    const double value = table.lookup(k);
     // The texture scales the diffuse part rho_d(theta_r) only.
-    f[c] = std::max(0.0, value - (1.0 - t[c]) * table.rho_d_at(k.row));
+    f[c] = std::max(0.0, table.lookup(k) - (1.0 - t[c]) * table.rho_d_at(k.row));
   }
   return f;
 }
 
 double TabulatedMaterial::pdf(const Vec3& wo, const Vec3& wi) const {
   if (!has_sampler_) return 0.0;
-  // wo's and wi's angles once for the three channels' tables.
-  const TableSampler::Orientation o = TableSampler::orientation(wo);
-  const TableSampler::Incident in = TableSampler::incident(o, wi);
+  return pdf(TableSampler::orientation(wo), wi);
+}
+
+double TabulatedMaterial::pdf(const TableSampler::Orientation& o, const Vec3& wi) const {
   double pdf = 0.0;
-  for (int c = 0; c < 3; ++c) pdf += split_[c]->pdf(split_[c]->receiver(o), in);
+  for (int c = 0; c < 3; ++c) pdf += split_[c]->pdf(split_[c]->receiver(o), wi);
   return pdf / 3.0;
 }
 
 SurfaceSample TabulatedMaterial::sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& t) const {
   SurfaceSample s;
   if (!has_sampler_ || !(wo.z > 0.0)) return s;
+  // u[0] picks the channel; what is left of it goes on to that channel's split.
   const int c = std::min(2, static_cast<int>(u[0] * 3.0));
-  const double u0 = u[0] * 3.0 - c;
   const TableSampler::Orientation o = TableSampler::orientation(wo);
-  const SampledDirection d = split_[c]->sample_direction(split_[c]->receiver(o), {u0, u[1], u[2], u[3]});
+  const SampledDirection d = split_[c]->sample(split_[c]->receiver(o), {u[0] * 3.0 - c, u[1], u[2], u[3]});
   if (!d.valid) return s;
   s.wi = d.wi;
-  const TableSampler::Incident in = TableSampler::incident(o, d.wi);
-  double pdf = d.pdf;
-  for (int k = 0; k < 3; ++k)
-    if (k != c) pdf += split_[k]->pdf(split_[k]->receiver(o), in);
-  s.pdf = pdf / 3.0;
+  s.pdf = pdf(o, d.wi);
   s.f = eval(wo, d.wi, t);
   s.valid = s.pdf > 0.0;
   return s;

@@ -1,9 +1,11 @@
 #pragma once
-// What a surface is made of, behind one sampling interface (sample, eval, pdf)
-// that the integrator uses for every strategy. All in the local shading frame
-// (+z the shading normal): wo toward the viewer (the tables' receiver wr), wi
-// toward the light. BRDF values in 1/sr, cosine not included; pdf per unit
-// solid angle of wi; a sample with valid == false carries nothing.
+// What a surface is made of, behind the one sampling interface the integrator
+// uses for every material and strategy. All in the local shading frame (+z
+// the shading normal): wo toward the viewer (the tables' receiver wr), wi
+// toward the light. BRDF values f are in 1/sr with the cosine not included;
+// pdf is per unit solid angle of wi (1/sr); a sample with valid == false
+// carries nothing. texture: a per-channel factor on the diffuse part (1 is
+// untextured).
 
 #include <array>
 #include <memory>
@@ -15,8 +17,8 @@ namespace nefbm {
 
 struct SurfaceSample {
   Vec3 wi;
-  Rgb f{0, 0, 0};
-  double pdf = 0.0;
+  Rgb f{0, 0, 0};    // the BRDF at (wo, wi), 1/sr
+  double pdf = 0.0;  // 1/sr
   bool valid = false;
 };
 
@@ -24,16 +26,30 @@ class SurfaceMaterial {
  public:
   virtual ~SurfaceMaterial() = default;
 
-  // texture: per-channel factor on the diffuse part (1 = untextured).
   virtual Rgb eval(const Vec3& wo, const Vec3& wi, const Rgb& texture) const = 0;
-  // The density of sample(); only meaningful when has_sampler().
+  // The density sample() draws wi with.
   virtual double pdf(const Vec3& wo, const Vec3& wi) const = 0;
   virtual SurfaceSample sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& texture) const = 0;
   // False when built without importance sampling data (strategies light and
-  // cosine need none): the integrator then samples the cosine.
+  // cosine need none): such a material is sampled through CosineSampled.
   virtual bool has_sampler() const = 0;
   // The diffuse albedo seen from wo (pi rho_d per channel), for the albedo layer.
   virtual Rgb diffuse_albedo(const Vec3& wo, const Rgb& texture) const = 0;
+};
+
+// Another material's BRDF, sampled by the cosine: the cosine strategy, and
+// any material without a sampler of its own.
+class CosineSampled final : public SurfaceMaterial {
+ public:
+  explicit CosineSampled(const SurfaceMaterial& base) : base_(base) {}
+  Rgb eval(const Vec3& wo, const Vec3& wi, const Rgb& texture) const override { return base_.eval(wo, wi, texture); }
+  double pdf(const Vec3& wo, const Vec3& wi) const override;
+  SurfaceSample sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& texture) const override;
+  bool has_sampler() const override { return true; }
+  Rgb diffuse_albedo(const Vec3& wo, const Rgb& texture) const override { return base_.diffuse_albedo(wo, texture); }
+
+ private:
+  const SurfaceMaterial& base_;
 };
 
 class LambertMaterial final : public SurfaceMaterial {
@@ -48,7 +64,7 @@ class LambertMaterial final : public SurfaceMaterial {
 
  private:
   Rgb albedo_;
-  Rgb brdf_;  // albedo / pi, 1/sr: eval multiplies, it does not divide
+  Rgb brdf_;  // albedo / pi, 1/sr
 };
 
 // A tabulated NEF material: one table per RGB channel (resolutions may
@@ -70,6 +86,8 @@ class TabulatedMaterial final : public SurfaceMaterial {
   Rgb diffuse_albedo(const Vec3& wo, const Rgb& texture) const override;
 
  private:
+  double pdf(const TableSampler::Orientation& o, const Vec3& wi) const;
+
   std::array<Channel, 3> channels_;
   std::array<std::unique_ptr<SplitSampler>, 3> split_;
   bool has_sampler_;

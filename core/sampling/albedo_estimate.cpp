@@ -13,11 +13,12 @@ MonteCarloEstimate estimate_albedo(const SplitSampler& s, double theta_r_deg, in
   Rng rng(seed, static_cast<uint64_t>(theta_r_deg * 1e6));
   // Welford's running mean and variance.
   double mean = 0.0, m2 = 0.0;
+  const SplitSampler::Receiver r = s.receiver(wr);
   for (int n = 1; n <= samples; ++n) {
-    const DirectionSample d = s.sample(wr, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
+    const SampledDirection d = s.sample(r, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
     double x = 0.0;
     if (d.valid)
-      x = d.value * d.wi.z / d.pdf;
+      x = s.eval(wr, d.wi) * d.wi.z / d.pdf;
     else
       ++e.invalid;
     const double delta = x - mean;

@@ -1,6 +1,6 @@
 #include "sampling/alias_map.h"
 
-#include <bit>
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <stdexcept>
@@ -10,54 +10,36 @@ namespace nefbm {
 
 namespace {
 constexpr size_t kMaxEntries = size_t{1} << 32;  // indices are uint32_t
+constexpr double kOneMinusEpsilon = 0x1.fffffffffffffp-1;  // the largest double below 1
 }  // namespace
 
-AliasMap::Layout::Layout(size_t n) {
-  if (n > kMaxEntries) throw std::invalid_argument("alias map of more than 2^32 entries");
-  n_ = n;
-  // n 2^B units in all must fit in 63 bits: B = 40 up to 2^23 entries. The
-  // alias takes the rest of the word, which always holds an index.
-  const int index_bits = std::max(1, static_cast<int>(std::bit_width(n > 0 ? n - 1 : 0)));
-  threshold_bits_ = std::min(40, 63 - index_bits);
-  alias_bits_ = 64 - threshold_bits_;
-  alias_mask_ = (uint64_t{1} << alias_bits_) - 1;
-  threshold_mask_ = ~alias_mask_;
-  scale_ = std::ldexp(1.0, threshold_bits_);
-}
-
-AliasMap::AliasMap(std::span<const double> weights)
-    : layout_(weights.size()), bins_(weights.size()), pmf_(weights.size(), 0.0) {
+AliasMap::AliasMap(std::span<const double> weights) : bins_(weights.size()) {
   const size_t n = weights.size();
-  const int alias_bits = layout_.alias_bits();
-  const uint64_t one = layout_.one();
-  const double scale = layout_.scale();
+  if (n > kMaxEntries) throw std::invalid_argument("alias map of more than 2^32 entries");
   for (size_t i = 0; i < n; ++i) {
     if (!std::isfinite(weights[i]) || weights[i] < 0.0)
       throw std::invalid_argument("alias map weight " + std::to_string(i) + " is negative or not finite");
     total_ += weights[i];
   }
   if (!std::isfinite(total_)) throw std::invalid_argument("alias map weights overflow");
-  // Every bin starts as its own alias: a full bin (and an empty map's bins).
-  for (size_t i = 0; i < n; ++i) bins_[i] = ((one - 1) << alias_bits) | i;
-  if (total_ == 0.0) return;
+  for (size_t i = 0; i < n; ++i) bins_[i].alias = static_cast<uint32_t>(i);  // full bins
+  if (total_ == 0.0) {
+    pmf_.assign(n, 0.0);
+    return;
+  }
+  // Vose: pair each bin below the mean (small) with one above it (large).
   std::vector<double> q(n);
   std::vector<uint32_t> small, large;
-  small.reserve(n);
-  large.reserve(n);
   for (size_t i = 0; i < n; ++i) {
     const double p = weights[i] / total_;
     q[i] = p < DBL_MIN ? 0.0 : p * static_cast<double>(n);  // no denormals
     (q[i] < 1.0 ? small : large).push_back(static_cast<uint32_t>(i));
   }
   while (!small.empty() && !large.empty()) {
-    const uint32_t l = small.back();
+    const uint32_t l = small.back(), g = large.back();
     small.pop_back();
-    const uint32_t g = large.back();
     large.pop_back();
-    // The kept share rounded to the threshold's units (half a unit at most,
-    // moved between l and g); pmf_ below counts what the rounded words draw.
-    const double units = std::nearbyint(std::clamp(q[l], 0.0, 1.0) * scale);
-    if (units < scale) bins_[l] = (static_cast<uint64_t>(units) << alias_bits) | g;  // else l stays full
+    bins_[l] = {std::clamp(q[l], 0.0, 1.0), g};
     q[g] = (q[g] + q[l]) - 1.0;  // Vose's order of operations keeps the error small
     (q[g] < 1.0 ? small : large).push_back(g);
   }
@@ -65,25 +47,13 @@ AliasMap::AliasMap(std::span<const double> weights)
   recompute_pmf();
 }
 
-void AliasMap::recompute_pmf() {
-  const size_t n = bins_.size();
-  std::vector<uint64_t> units(n, 0);  // in all n * one() < 2^63
-  for (size_t i = 0; i < n; ++i) {
-    const uint64_t t = layout_.threshold(bins_[i]);
-    units[i] += t;
-    units[layout_.alias(bins_[i])] += layout_.one() - t;
-  }
-  const double all = static_cast<double>(n) * layout_.scale();  // exact: n < 2^33
-  pmf_.resize(n);
-  for (size_t i = 0; i < n; ++i) pmf_[i] = static_cast<double>(units[i]) / all;
-}
-
-AliasMap AliasMap::from_parts(std::vector<uint64_t> bins, double total) {
+AliasMap AliasMap::from_parts(std::vector<Bin> bins, double total) {
   if (!std::isfinite(total) || total < 0.0) throw std::invalid_argument("alias map total out of range");
+  if (bins.size() > kMaxEntries) throw std::invalid_argument("alias map of more than 2^32 entries");
+  for (const Bin& b : bins)
+    if (!(b.q >= 0.0 && b.q <= 1.0) || b.alias >= bins.size())
+      throw std::invalid_argument("alias map bin out of range");
   AliasMap a;
-  a.layout_ = Layout(bins.size());
-  for (uint64_t w : bins)
-    if (a.layout_.alias(w) >= bins.size()) throw std::invalid_argument("alias map bin out of range");
   a.bins_ = std::move(bins);
   a.total_ = total;
   if (total > 0.0) a.recompute_pmf();
@@ -91,17 +61,25 @@ AliasMap AliasMap::from_parts(std::vector<uint64_t> bins, double total) {
   return a;
 }
 
-std::vector<double> AliasMap::reconstruct() const {
+void AliasMap::recompute_pmf() {
   const size_t n = bins_.size();
-  std::vector<double> p(n, 0.0);
-  if (empty()) return p;
-  const double inv = 1.0 / static_cast<double>(n);
+  pmf_.assign(n, 0.0);
+  const double inv_n = 1.0 / static_cast<double>(n);
   for (size_t i = 0; i < n; ++i) {
-    const double kept = static_cast<double>(layout_.threshold(bins_[i])) / layout_.scale();  // exact
-    p[i] += kept * inv;
-    p[layout_.alias(bins_[i])] += (1.0 - kept) * inv;
+    pmf_[i] += bins_[i].q * inv_n;
+    pmf_[bins_[i].alias] += (1.0 - bins_[i].q) * inv_n;
   }
-  return p;
+}
+
+AliasMap::Sample AliasMap::sample(double u) const {
+  // A u outside [0, 1) (or NaN) is taken as the nearest end, never as a bin past the map.
+  const double v = u > 0.0 ? std::min(u, kOneMinusEpsilon) : 0.0;
+  const double n = static_cast<double>(bins_.size());
+  const size_t offset = std::min(static_cast<size_t>(v * n), bins_.size() - 1);
+  const double up = std::min(v * n - static_cast<double>(offset), kOneMinusEpsilon);
+  const Bin& b = bins_[offset];
+  if (up < b.q) return {static_cast<uint32_t>(offset), pmf_[offset], std::min(up / b.q, kOneMinusEpsilon)};
+  return {b.alias, pmf_[b.alias], std::min((up - b.q) / (1.0 - b.q), kOneMinusEpsilon)};
 }
 
 }  // namespace nefbm

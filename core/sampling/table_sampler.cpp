@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "numeric/quadrature.h"
+#include "util/angle.h"
 
 namespace nefbm {
 
@@ -47,13 +48,23 @@ std::vector<Stencil> phi_stencils(int r) {
   return s;
 }
 
+// The map draws each cell with its weight's share, to 1e-12.
+void check_reconstruction(const AliasMap& a, const std::vector<double>& w, int row) {
+  if (a.empty()) return;
+  double worst = 0.0;
+  for (size_t c = 0; c < w.size(); ++c) worst = std::max(worst, std::fabs(a.pmf(c) - w[c] / a.total()));
+  if (!(worst <= 1e-12))
+    throw SamplerCheckError("alias map of row " + std::to_string(row) + " reconstructs its PMF only to " +
+                            std::to_string(worst));
+}
+
 }  // namespace
 
 TableSampler::TableSampler(const BrdfTable& table) : table_(&table) {
   init_geometry();
   const Resolution& res = table.resolution();
   std::vector<double> column_measure(res.n);
-  for (int j = 0; j < res.n; ++j) column_measure[j] = proj_area_[j] / d_phi_rad_;
+  for (int j = 0; j < res.n; ++j) column_measure[j] = 0.5 * columns_[j].sin2_width;
   const std::vector<Stencil> st = theta_stencils(res.n, column_measure), sp = phi_stencils(res.r);
   rows_.resize(res.m);
   try {
@@ -81,6 +92,7 @@ TableSampler::TableSampler(const BrdfTable& table) : table_(&table) {
           w[j * res.r + k] = (st[j].below * lo[k] + st[j].own * own[k] + st[j].above * hi[k]) * d_phi_rad_;
       }
       rows_[i] = AliasMap(w);
+      check_reconstruction(rows_[i], w, i);
     });
   } catch (const std::invalid_argument& e) {  // weights whose sum overflows: no usable maps
     throw SamplerCheckError(std::string("alias maps: ") + e.what());
@@ -101,50 +113,31 @@ TableSampler::TableSampler(const BrdfTable& table, std::vector<AliasMap> rows)
 void TableSampler::init_geometry() {
   const Resolution& res = table_->resolution();
   d_phi_rad_ = kPi / res.r;
-  signed_d_phi_ = {-d_phi_rad_, d_phi_rad_};
-  cells_ = AliasMap::Layout(static_cast<size_t>(res.n) * res.r);
-  sin2_edges_.resize(res.n + 1);
+  rows_per_rad_ = res.m / (kPi / 2);
+  std::vector<double> sin2_edges(res.n + 1);
   for (int j = 0; j <= res.n; ++j) {
     const double s = sin_deg(j * 90.0 / res.n);
-    sin2_edges_[j] = s * s;
+    sin2_edges[j] = s * s;
   }
-  sin2_edges_[res.n] = 1.0;
-  phi_turns_.resize(2 * static_cast<size_t>(res.r));
-  for (int k = 0; k < res.r; ++k) {
-    const SinCos e = sincos_deg(k * 180.0 / res.r);
-    phi_turns_[2 * k] = {splat(e.cos), signed_sin(-e.sin)};
-    phi_turns_[2 * k + 1] = {splat(e.cos), signed_sin(e.sin)};
-  }
-  theta_cells_ = IntervalIndex(sin2_edges_);
-  std::vector<double> minus_cos(res.r + 1);  // -cos of |dphi| cell edges: increasing
-  for (int k = 0; k <= res.r; ++k) minus_cos[k] = -cos_deg(k * 180.0 / res.r);
-  phi_cells_ = IntervalIndex(std::move(minus_cos));
-  // Integral of cos sin d theta d phi over a cell: (sin^2 t1 - sin^2 t0)/2 * d phi.
-  proj_area_.resize(res.n);
-  for (int j = 0; j < res.n; ++j) proj_area_[j] = 0.5 * (sin2_edges_[j + 1] - sin2_edges_[j]) * d_phi_rad_;
-  // pdf / cos theta in a cell is its probability over 2 A (both signs of dphi).
+  sin2_edges[res.n] = 1.0;
   columns_.resize(res.n);
   for (int j = 0; j < res.n; ++j) {
-    const SinCos lower = sincos_deg(j * 90.0 / res.n);
-    columns_[j] = {sin2_edges_[j], sin2_edges_[j + 1] - sin2_edges_[j], lower.cos * lower.cos, lower, 0.5 / proj_area_[j]};
+    const double c = cos_deg(j * 90.0 / res.n);
+    // A cell's projected solid angle: the integral of cos sin dtheta dphi,
+    // (sin^2 theta_1 - sin^2 theta_0) / 2 * dphi.
+    const double area = 0.5 * (sin2_edges[j + 1] - sin2_edges[j]) * d_phi_rad_;
+    columns_[j] = {sin2_edges[j], sin2_edges[j + 1] - sin2_edges[j], c * c, 0.5 / area};
   }
-  // Exact for every cell index below n * r: see kReciprocalShift.
-  if (static_cast<uint64_t>(res.n) * res.r * res.r >= (uint64_t{1} << kReciprocalShift))
-    throw SamplerCheckError("table too large for the sampler's cell indexing");
-  r_reciprocal_ = (uint64_t{1} << kReciprocalShift) / res.r + 1;
-  r_ = res.r;
-  d_theta_rad_ = kPi / 2 / res.n;
-  rows_per_rad_ = res.m / (kPi / 2);
-  theta_cells_per_rad_ = res.n / (kPi / 2);
-  small_theta_cells_ = d_theta_rad_ <= kSmallAngleMax / 2;
-  phi_series_ = d_phi_rad_ <= kTinyAngleMax ? PhiSeries::tiny : d_phi_rad_ <= kSmallAngleMax ? PhiSeries::small : PhiSeries::library;
+  theta_cells_ = IntervalIndex(std::move(sin2_edges));
+  std::vector<double> minus_cos(res.r + 1);  // -cos of the |dphi| cell edges: increasing
+  for (int k = 0; k <= res.r; ++k) minus_cos[k] = -cos_deg(k * 180.0 / res.r);
+  phi_cells_ = IntervalIndex(std::move(minus_cos));
 }
 
 size_t TableSampler::bytes() const {
-  size_t b = 0;
+  size_t b = columns_.size() * sizeof(Column);
   for (const AliasMap& a : rows_) b += a.bytes();
-  return b + columns_.size() * sizeof(Column) + (sin2_edges_.size() + proj_area_.size()) * sizeof(double) +
-         phi_turns_.size() * sizeof(EdgeTurn);
+  return b;
 }
 
 int TableSampler::empty_rows() const {
@@ -156,39 +149,24 @@ TableSampler::Orientation TableSampler::orientation(const Vec3& wr) {
   o.wr = wr;
   if (!(wr.z > 0.0)) return o;
   o.valid = true;
-  const double sr = std::sqrt(wr.x * wr.x + wr.y * wr.y);
-  if (sr > 0.0) {
-    const double inv = 1.0 / sr;
-    o.cos_phi = wr.x * inv, o.sin_phi = wr.y * inv;
-  }
-  o.theta_r = polar_angle(wr, sr);
+  const double sxy = std::sqrt(wr.x * wr.x + wr.y * wr.y);
+  if (sxy > 0.0) o.cos_phi = wr.x / sxy, o.sin_phi = wr.y / sxy;
+  o.theta_r = std::atan2(sxy, wr.z);
   return o;
 }
 
-TableSampler::Incident TableSampler::incident(const Orientation& o, const Vec3& wi) {
-  Incident in;
-  in.wi = wi;
-  in.sin2_theta = wi.x * wi.x + wi.y * wi.y;
-  // |dphi| by its cosine, compared with the cells' edge cosines: no atan2,
-  // and the same cell as sample() up to rounding on an edge.
-  const double sxy = std::sqrt(in.sin2_theta);
-  in.minus_cos_dphi = sxy > 0.0 ? -(o.cos_phi * wi.x + o.sin_phi * wi.y) / sxy : -1.0;
-  return in;
-}
-
-TableSampler::Receiver TableSampler::receiver(const Vec3& wr) const { return receiver(orientation(wr)); }
-
 TableSampler::Receiver TableSampler::receiver(const Orientation& o) const {
-  if (!o.valid) return Receiver{o};
+  Receiver r{o, {}, false};
+  if (!o.valid) return r;
   const int m = table_->resolution().m;
-  RowMix mix;
+  RowMix& mix = r.mix;
   mix.row = o.theta_r * rows_per_rad_ - 0.5;
   if (!(mix.row > 0.0)) {
     mix.i0 = mix.i1 = 0;
-    mix.w0 = 1.0, mix.w1 = 0.0;
+    mix.w0 = 1.0;
   } else if (mix.row >= m - 1) {
     mix.i0 = mix.i1 = m - 1;
-    mix.w0 = 1.0, mix.w1 = 0.0;
+    mix.w0 = 1.0;
   } else {
     mix.i0 = static_cast<int>(mix.row);
     mix.i1 = mix.i0 + 1;
@@ -196,69 +174,72 @@ TableSampler::Receiver TableSampler::receiver(const Orientation& o) const {
     mix.w0 = 1.0 - mix.w1;
   }
   // A row without residual mass cannot be sampled: the other row takes its share.
-  const AliasMap &r0 = rows_[mix.i0], &r1 = rows_[mix.i1];
-  if (r0.empty()) mix.w0 = 0.0;
-  if (r1.empty()) mix.w1 = 0.0;
+  if (rows_[mix.i0].empty()) mix.w0 = 0.0;
+  if (rows_[mix.i1].empty()) mix.w1 = 0.0;
   const double sum = mix.w0 + mix.w1;
-  if (sum > 0.0 && sum != 1.0) {  // (x / 1 is x: no division in the common case)
-    mix.w0 /= sum;
-    mix.w1 /= sum;
-  }
-  // Every field written once, not zeroed first.
-  return Receiver{o,
-                  mix,
-                  sum > 0.0,
-                  splat(o.cos_phi),
-                  signed_sin(o.sin_phi),
-                  {0.5 * mix.w0, mix.w0 + 0.5 * mix.w1},
-                  {static_cast<uint32_t>(mix.i0), static_cast<uint32_t>(mix.i1)},
-                  {r0.bins().data(), r1.bins().data()},
-                  r0.pmf().data(),
-                  r1.pmf().data()};
+  if (!(sum > 0.0)) return r;
+  mix.w0 /= sum;
+  mix.w1 /= sum;
+  r.samplable = true;
+  return r;
 }
 
-TableSampler::Cell TableSampler::cell_of(const Incident& wi) const {
-  const int j = theta_cells_.find(wi.sin2_theta);
-  return {j, j * table_->resolution().r + phi_cells_.find(wi.minus_cos_dphi)};
+SampledDirection TableSampler::sample(const Receiver& r, const std::array<double, 4>& u) const {
+  SampledDirection s;
+  if (!r.samplable) return s;
+  const RowMix& mix = r.mix;
+  // The row, then the sign of dphi from where u[0] falls in that row's share.
+  const bool second = !(u[0] < mix.w0);
+  const double start = second ? mix.w0 : 0.0, share = second ? mix.w1 : mix.w0;
+  const bool negative = u[0] - start >= 0.5 * share;
+  const AliasMap::Sample cell = rows_[second ? mix.i1 : mix.i0].sample(u[1]);
+  const int res_r = table_->resolution().r;
+  const int j = static_cast<int>(cell.index) / res_r, k = static_cast<int>(cell.index) % res_r;
+  const Column& col = columns_[j];
+  // Uniform in projected solid angle inside the cell: sin^2 theta_i uniform.
+  const double step = u[2] * col.sin2_width;
+  const double sin_t = std::sqrt(col.sin2_lo + step), cos_t = std::sqrt(std::max(0.0, col.cos2_lo - step));
+  // phi_i = phi_r - dphi for the positive sign, phi_r + dphi for the negative.
+  const double dphi = (k + u[3]) * d_phi_rad_;
+  const double c = std::cos(dphi), sn = negative ? std::sin(dphi) : -std::sin(dphi);
+  const Orientation& o = r.o;
+  s.wi = {sin_t * (o.cos_phi * c - o.sin_phi * sn), sin_t * (o.sin_phi * c + o.cos_phi * sn), cos_t};
+  s.pdf = cos_t * col.inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell.index) + mix.w1 * rows_[mix.i1].pmf(cell.index));
+  s.valid = s.pdf > 0.0;  // cos_t is 0 only on the horizon
+  return s;
 }
 
-double TableSampler::pdf(const Receiver& rc, const Incident& wi) const {
-  if (!rc.samplable || !(wi.wi.z > 0.0)) return 0.0;
-  const RowMix& mix = rc.mix;
-  const Cell c = cell_of(wi);
-  return wi.wi.z * columns_[c.j].inv_two_area * (mix.w0 * rc.pmf0[c.index] + mix.w1 * rc.pmf1[c.index]);
+double TableSampler::pdf(const Receiver& r, const Vec3& wi) const {
+  if (!r.samplable || !(wi.z > 0.0)) return 0.0;
+  const RowMix& mix = r.mix;
+  // The cell by sin^2 theta_i and by the cosine of |dphi|, compared with the
+  // cells' edges: the same cell as sample() drew, up to rounding on an edge.
+  const double sin2 = wi.x * wi.x + wi.y * wi.y, sxy = std::sqrt(sin2);
+  const double minus_cos_dphi = sxy > 0.0 ? -(r.o.cos_phi * wi.x + r.o.sin_phi * wi.y) / sxy : -1.0;
+  const int j = theta_cells_.find(sin2);
+  const size_t cell = static_cast<size_t>(j) * table_->resolution().r + phi_cells_.find(minus_cos_dphi);
+  return wi.z * columns_[j].inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell) + mix.w1 * rows_[mix.i1].pmf(cell));
 }
 
 void TableSampler::self_check() const {
+  // The pdf at each cell centre, for wr at each row centre, integrated over
+  // the hemisphere with each cell's exact measure (pdf / cos theta_i is
+  // constant inside a cell, whose integral of cos theta_i is 2 A_cell).
   const Resolution& res = table_->resolution();
-  for (int i = 0; i < res.m; ++i) {
-    if (rows_[i].empty()) continue;
-    const std::vector<double> got = rows_[i].reconstruct();
-    double worst = 0.0;
-    for (size_t c = 0; c < got.size(); ++c) worst = std::max(worst, std::fabs(got[c] - rows_[i].pmf(c)));
-    if (!(worst <= 1e-12))
-      throw SamplerCheckError("alias map of row " + std::to_string(i) + " reconstructs its PMF only to " +
-                              std::to_string(worst));
-  }
-  // The pdf, read back through pdf() at each cell centre for wr at each row
-  // centre, integrated over the hemisphere with each cell's exact measure
-  // (pdf / cos theta is constant inside a cell; the cell's integral of cos is 2 A).
-  std::vector<double> integral(res.m, 0.0);
-  std::vector<SinCos> theta_mid(res.n), phi_mid(res.r);
-  for (int j = 0; j < res.n; ++j) {
-    const double st = std::sqrt(0.5 * (sin2_edges_[j] + sin2_edges_[j + 1]));
-    theta_mid[j] = {st, std::sqrt(1.0 - st * st)};
-  }
+  std::vector<SinCos> phi_mid(res.r);
   for (int k = 0; k < res.r; ++k) phi_mid[k] = {std::sin((k + 0.5) * d_phi_rad_), std::cos((k + 0.5) * d_phi_rad_)};
+  std::vector<double> integral(res.m, 0.0);
   tbb::parallel_for(0, res.m, [&](int i) {
     if (rows_[i].empty()) return;
     const Receiver rc = receiver(direction(Degrees((i + 0.5) * 90.0 / res.m), Degrees(0.0)));
     double sum = 0.0;
-    for (int j = 0; j < res.n; ++j)
+    for (int j = 0; j < res.n; ++j) {
+      const double st = std::sqrt(columns_[j].sin2_lo + 0.5 * columns_[j].sin2_width), ct = std::sqrt(1.0 - st * st);
       for (int k = 0; k < res.r; ++k) {
-        const Vec3 wi{theta_mid[j].sin * phi_mid[k].cos, theta_mid[j].sin * phi_mid[k].sin, theta_mid[j].cos};
-        sum += pdf(rc, wi) / wi.z * 2.0 * proj_area_[j];
+        const Vec3 wi{st * phi_mid[k].cos, st * phi_mid[k].sin, ct};
+        sum += pdf(rc, wi) / wi.z / columns_[j].inv_two_area;
       }
+    }
     integral[i] = sum;
   });
   for (int i = 0; i < res.m; ++i) {

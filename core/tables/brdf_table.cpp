@@ -7,7 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "numeric/denormal.h"
-#include "numeric/small_angle.h"
+#include "numeric/vec3.h"
 
 namespace nefbm {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "numeric/random.h"
-#include "sampling/split_sampler.h"
+#include "numeric/warp.h"
 
 namespace nefbm {
 

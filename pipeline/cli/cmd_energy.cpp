@@ -10,6 +10,7 @@
 #include "catalog.h"
 #include "commands.h"
 #include "sampling/albedo_estimate.h"
+#include "job_spec.h"
 #include "render/integrator.h"
 #include "table_cache.h"
 #include "util/error.h"

@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "io/path_rules.h"
+#include "job_check.h"
 #include "render/integrator.h"
 #include "render/scene_file.h"
 #include "render_output.h"

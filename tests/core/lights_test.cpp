@@ -16,7 +16,7 @@ double integrate_pdf(const Light& l, int n = 400) {
     for (int j = 0; j < 2 * n; ++j) {
       const double phi = (j + 0.5) * kPi / n;
       const Vec3 w{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
-      sum += l.distant_pdf(w) * std::sin(theta) * (kPi / n) * (kPi / n);
+      sum += l.pdf({0, 0, 0}, w) * std::sin(theta) * (kPi / n) * (kPi / n);
     }
   }
   return sum;
@@ -43,7 +43,7 @@ TEST(Lights, EnvironmentMapPdfIsNormalizedAndMatchesItsSamples) {
   for (int i = 0; i < n; ++i) {
     const LightSample s = env.sample(p, rng.uniform(), rng.uniform());
     ASSERT_TRUE(s.valid);
-    EXPECT_NEAR(s.pdf, env.distant_pdf(s.wi), 1e-9 * s.pdf);
+    EXPECT_NEAR(s.pdf, env.pdf(p, s.wi), 1e-9 * s.pdf);
     // E[L / pdf] over the sphere is the integral of L: compare with the grid below.
     mean_ratio += s.radiance[0] / s.pdf / n;
   }
@@ -54,7 +54,7 @@ TEST(Lights, EnvironmentMapPdfIsNormalizedAndMatchesItsSamples) {
     for (int j = 0; j < 2 * g; ++j) {
       const double phi = (j + 0.5) * kPi / g;
       const Vec3 w{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
-      integral += env.distant_radiance(w)[0] * std::sin(theta) * (kPi / g) * (kPi / g);
+      integral += env.radiance(p, w)[0] * std::sin(theta) * (kPi / g) * (kPi / g);
     }
   }
   // L / pdf varies inside a pixel only by sin(theta) against its centre value: low variance.
@@ -82,9 +82,32 @@ TEST(Lights, QuadLightEmitsOnOneSideOnly) {
   EXPECT_TRUE(below.valid);
   EXPECT_NEAR(below.pdf, 4.0 / (1.0 * 4.0), 1e-12);  // d^2 / (cos A) at the centre
   EXPECT_FALSE(quad.sample({0, 0, 4}, 0.5, 0.5).valid);
-  EXPECT_EQ(quad.area_radiance({0, 0, -1}, {0, 0, -1})[0], 3.0);
-  EXPECT_EQ(quad.area_radiance({0, 0, -1}, {0, 0, 1})[0], 0.0);
-  EXPECT_NEAR(quad.area_pdf({0, 0, 0}, {0, 0, 2}), below.pdf, 1e-12);
+  EXPECT_EQ(quad.radiance({0, 0, 0}, {0, 0, 1})[0], 3.0);
+  EXPECT_EQ(quad.radiance({0, 0, 4}, {0, 0, -1})[0], 0.0);
+  EXPECT_NEAR(quad.pdf({0, 0, 0}, {0, 0, 1}), below.pdf, 1e-12);
+  EXPECT_EQ(quad.pdf({0, 0, 4}, {0, 0, -1}), 0.0);               // from behind
+  EXPECT_EQ(quad.pdf({0, 0, 0}, normalize({3, 0, 1})), 0.0);     // past its edge
+  EXPECT_EQ(quad.pdf({0, 0, 0}, {0, 0, -1}), 0.0);               // away from it
+}
+
+// pdf(p, wi) is the density sample() drew wi with, for every light with an
+// area or a direction: the MIS weights of rays that hit a light read it.
+TEST(Lights, PdfOfADirectionIsTheDensityItWasSampledWith) {
+  const std::vector<Light> lights{
+      Light(QuadLight{{-1, -0.5, 2}, {0, 1.5, 0.3}, {2, 0, 0}, {1, 1, 1}}, nullptr),
+      Light(SphereLight{{0.5, -0.2, 3}, 0.7, {1, 1, 1}}, nullptr),
+      Light(SunLight{{0.3, 0.2, 1.0}, {1, 1, 1}, 5.0}, nullptr),
+      Light(EnvironmentLight{{1, 1, 1}, "map.exr"}, gradient_map()),
+  };
+  Rng rng(21);
+  for (size_t k = 0; k < lights.size(); ++k)
+    for (int i = 0; i < 2000; ++i) {
+      const Vec3 p{0.4 * rng.uniform(), -0.3 * rng.uniform(), 0.2 * rng.uniform()};
+      const LightSample s = lights[k].sample(p, rng.uniform(), rng.uniform());
+      ASSERT_TRUE(s.valid) << k;
+      ASSERT_NEAR(lights[k].pdf(p, s.wi), s.pdf, 1e-9 * s.pdf) << "light " << k << " sample " << i;
+      ASSERT_EQ(lights[k].radiance(p, s.wi), s.radiance) << k;
+    }
 }
 
 }  // namespace nefbm

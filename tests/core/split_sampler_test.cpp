@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "numeric/random.h"
+#include "numeric/warp.h"
 #include "sampling/albedo_estimate.h"
 #include "support/tabulated.h"
 
@@ -27,14 +28,15 @@ TEST(SplitSampler, PdfIsTheExactMixture) {
   const SplitSampler s(spec);
   Rng rng(6);
   const Vec3 wr = direction(Degrees(52.0), Degrees(10.0));
-  const double pd = s.diffuse_probability(spec.row_mix(wr));
+  const SplitSampler::Receiver r = s.receiver(wr);
+  const double pd = r.diffuse;
   EXPECT_GT(pd, 0.0);
   EXPECT_LT(pd, 1.0);
   for (int i = 0; i < 2000; ++i) {
-    const DirectionSample d = s.sample(wr, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
+    const SampledDirection d = s.sample(r, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
     ASSERT_TRUE(d.valid);
-    EXPECT_NEAR(d.pdf, s.pdf(wr, d.wi), 1e-9 * d.pdf);
-    EXPECT_NEAR(d.pdf, pd * cosine_pdf(d.wi) + (1 - pd) * spec.pdf(wr, d.wi), 1e-12 * d.pdf);
+    EXPECT_NEAR(d.pdf, s.pdf(r, d.wi), 1e-9 * d.pdf);
+    EXPECT_NEAR(d.pdf, pd * cosine_pdf(d.wi) + (1 - pd) * spec.pdf(spec.receiver(wr), d.wi), 1e-12 * d.pdf);
   }
 }
 

@@ -1,3 +1,4 @@
+#include "sampling/alias_file.h"
 #include "tables/table_file.h"
 
 #include <cstring>
@@ -20,7 +21,7 @@ TEST(TableFile, TableAndAliasMapsRoundTrip) {
   ASSERT_TRUE(rows.has_value());
   const TableSampler s2(*t2, std::move(*rows));
   const Vec3 wr = direction(Degrees(20), Degrees(0)), wi = direction(Degrees(35), Degrees(160));
-  EXPECT_EQ(s2.pdf(wr, wi), s.pdf(wr, wi));
+  EXPECT_EQ(s2.pdf(s2.receiver(wr), wi), s.pdf(s.receiver(wr), wi));
 }
 
 TEST(TableFile, RefusesPayloadsThatDoNotFit) {

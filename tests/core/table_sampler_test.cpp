@@ -4,6 +4,7 @@
 
 #include "numeric/random.h"
 #include "sampling/albedo_estimate.h"
+#include "numeric/warp.h"
 #include "sampling/split_sampler.h"
 #include "support/chi2.h"
 #include "support/tabulated.h"
@@ -92,12 +93,12 @@ TEST(TableSampler, ChiSquareAgainstItsOwnPdf) {
       const int n = 1000000;
       std::vector<double> obs(bins.size(), 0.0);
       for (int i = 0; i < n; ++i) {
-        const DirectionSample d = s.sample(wr, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
+        const SampledDirection d = s.sample(s.receiver(wr), {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
         ASSERT_TRUE(d.valid);
-        ASSERT_NEAR(d.pdf, s.pdf(wr, d.wi), 1e-9 * d.pdf) << c.name;
+        ASSERT_NEAR(d.pdf, s.pdf(s.receiver(wr), d.wi), 1e-9 * d.pdf) << c.name;
         obs[bins.bin(wr, d.wi)] += 1;
       }
-      std::vector<double> exp = bins.expected(wr, [&](const Vec3& wi) { return s.pdf(wr, wi); });
+      std::vector<double> exp = bins.expected(wr, [&](const Vec3& wi) { return s.pdf(s.receiver(wr), wi); });
       double total = 0;
       for (double& e : exp) total += e, e *= n;
       EXPECT_NEAR(total, 1.0, 1e-9) << c.name;
@@ -119,7 +120,7 @@ TEST(TableSampler, ChiSquareDetectsAWrongPdf) {
   Rng rng(1);
   std::vector<double> obs(bins.size(), 0.0);
   for (int i = 0; i < 200000; ++i)
-    obs[bins.bin(wr, s.sample(wr, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()}).wi)] += 1;
+    obs[bins.bin(wr, s.sample(s.receiver(wr), {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()}).wi)] += 1;
   std::vector<double> exp = bins.expected(wr, [](const Vec3& wi) { return cosine_pdf(wi); });
   for (double& e : exp) e *= 200000;
   EXPECT_LT(test::chi2_test(obs, exp).p_value, 1e-12);
@@ -133,29 +134,15 @@ TEST(TableSampler, PdfIntegratesToOneEverywhere) {
     for (double theta_r : {0.0, 0.3, 12.0, 37.3, 45.0, 89.0, 89.99}) {
       const Vec3 wr = direction(Degrees(theta_r), Degrees(-70.0));
       double total = 0;
-      for (double p : bins.expected(wr, [&](const Vec3& wi) { return s.pdf(wr, wi); })) total += p;
+      for (double p : bins.expected(wr, [&](const Vec3& wi) { return s.pdf(s.receiver(wr), wi); })) total += p;
       EXPECT_NEAR(total, 1.0, 1e-10) << c.name << " theta_r=" << theta_r;
     }
   }
 }
 
-TEST(TableSampler, SampleReportsTheTablesValue) {
-  const Case c = cases()[0];
-  const BrdfTable t = test::tabulate(c.material, c.res);
-  const TableSampler s(t);
-  Rng rng(2);
-  const Vec3 wr = direction(Degrees(41.0), Degrees(130.0));
-  for (int i = 0; i < 1000; ++i) {
-    const DirectionSample d = s.sample(wr, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
-    ASSERT_TRUE(d.valid);
-    EXPECT_NEAR(length(d.wi), 1.0, 1e-14);
-    EXPECT_NEAR(d.value, t.lookup(BrdfTable::coords(wr, d.wi, c.res)), 1e-10 * d.value);
-  }
-}
-
 // sample() reports the density pdf() gives its direction (the same cell,
-// found from the direction alone) and the lookup's value there, for grids
-// whose cells are inside and outside the small-angle series' ranges.
+// found from the direction alone), and draws only where the table has a
+// value, on coarse and fine grids.
 TEST(TableSampler, SampleAgreesWithPdfAndLookupOnEveryGrid) {
   const Material m = test::one_reference(FirstSurface::cauchy(0.05, 0.2));
   for (const Resolution res : {Resolution{6, 6, 12}, Resolution{12, 12, 24}, Resolution{16, 16, 32}, Resolution{40, 40, 80}}) {
@@ -166,11 +153,11 @@ TEST(TableSampler, SampleAgreesWithPdfAndLookupOnEveryGrid) {
       const Vec3 wr = direction(Degrees(theta_r), Degrees(200.0));
       const TableSampler::Receiver rc = s.receiver(wr);
       for (int i = 0; i < 5000; ++i) {
-        const DirectionSample d = s.sample(rc, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
+        const SampledDirection d = s.sample(rc, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
         ASSERT_TRUE(d.valid) << res.str();
         ASSERT_NEAR(length(d.wi), 1.0, 1e-14);
         ASSERT_NEAR(d.pdf, s.pdf(rc, d.wi), 1e-12 * d.pdf) << res.str() << " theta_r " << theta_r << " sample " << i;
-        ASSERT_NEAR(d.value, t.lookup(BrdfTable::coords(wr, d.wi, res)), 1e-12 * d.value) << res.str();
+        ASSERT_GT(t.lookup(BrdfTable::coords(wr, d.wi, res)), 0.0) << res.str();
       }
     }
   }
@@ -183,11 +170,11 @@ TEST(TableSampler, EmptyRowsAreFlaggedAndSkipped) {
   const TableSampler s(t);
   EXPECT_EQ(s.empty_rows(), 6);
   const Vec3 wr = direction(Degrees(30.0), Degrees(0.0));
-  EXPECT_FALSE(s.sample(wr, {0.5, 0.5, 0.5, 0.5}).valid);
-  EXPECT_EQ(s.pdf(wr, direction(Degrees(30.0), Degrees(180.0))), 0.0);
+  EXPECT_FALSE(s.sample(s.receiver(wr), {0.5, 0.5, 0.5, 0.5}).valid);
+  EXPECT_EQ(s.pdf(s.receiver(wr), direction(Degrees(30.0), Degrees(180.0))), 0.0);
   // The split sampler then samples only the cosine, with the full weight.
   const SplitSampler split(s);
-  const DirectionSample d = split.sample(wr, {0.7, 0.3, 0.6, 0.1});
+  const SampledDirection d = split.sample(split.receiver(wr), {0.7, 0.3, 0.6, 0.1});
   ASSERT_TRUE(d.valid);
   EXPECT_NEAR(d.pdf, cosine_pdf(d.wi), 1e-15);
 }
@@ -203,7 +190,7 @@ TEST(TableSampler, BytesForAResolutionAreWhatABuiltOneHolds) {
     for (const AliasMap& a : s.rows()) rows += a.bytes();
     EXPECT_EQ(s.bytes(), TableSampler::bytes_for(res)) << res.str();
     EXPECT_GT(s.bytes(), rows) << res.str();  // the maps and the per-column and per-azimuth extras
-    EXPECT_EQ(rows, res.cells() * (sizeof(uint64_t) + sizeof(double))) << res.str();
+    EXPECT_EQ(rows, res.cells() * (sizeof(AliasMap::Bin) + sizeof(double))) << res.str();
     EXPECT_EQ(t.bytes(), (t.values().size() + t.rho_d().size()) * sizeof(double)) << res.str();
   }
 }
@@ -212,8 +199,7 @@ TEST(TableSampler, BytesForAResolutionAreWhatABuiltOneHolds) {
 // reach every direction where its lookup is above 0: the edge of a lobe
 // narrower than a cell too, which the lookup interpolates into cells whose
 // centres hold 0 (weights of the centres' residual alone left a quarter of
-// this albedo at 60 deg unsampled). What stays out of reach is only what the
-// maps' 2^-40 resolution rounds to probability 0.
+// this albedo at 60 deg unsampled).
 TEST(TableSampler, WithoutRhoDEveryDirectionWithAValueCanBeSampled) {
   const Material m = test::one_reference(FirstSurface::gaussian(0.5, 0.02), 20.0, 40.0, 0.0, 0.0);
   const BrdfTable t = test::tabulate(m, {10, 10, 20});
@@ -226,7 +212,7 @@ TEST(TableSampler, WithoutRhoDEveryDirectionWithAValueCanBeSampled) {
     const Vec3 wr = sample_cosine(rng.uniform(), rng.uniform()), wi = sample_cosine(rng.uniform(), rng.uniform());
     const double f = split.eval(wr, wi);
     valued += f;
-    if (!(split.pdf(wr, wi) > 0.0)) missed += f;
+    if (!(split.pdf(split.receiver(wr), wi) > 0.0)) missed += f;
   }
   ASSERT_GT(valued, 0.0);
   EXPECT_LT(missed, 1e-9 * valued) << missed / valued;
@@ -256,10 +242,11 @@ TEST(TableSampler, StiffCasesKeepTheirMass) {
     double sum = 0;
     const int n = 200000;
     for (int i = 0; i < n; ++i) {
-      const DirectionSample d = split.sample(wr, {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
+      const SampledDirection d = split.sample(split.receiver(wr), {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
       ASSERT_TRUE(d.valid);
-      ASSERT_TRUE(std::isfinite(d.pdf) && std::isfinite(d.value));
-      sum += d.value * d.wi.z / d.pdf;
+      const double f = split.eval(wr, d.wi);
+      ASSERT_TRUE(std::isfinite(d.pdf) && std::isfinite(f));
+      sum += f * d.wi.z / d.pdf;
     }
     EXPECT_NEAR(sum / n, table_albedo(t, 40.0), 0.01 * table_albedo(t, 40.0));
   }

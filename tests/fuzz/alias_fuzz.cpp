@@ -8,8 +8,7 @@
 
 #include "fuzz_support.h"
 #include "fuzz_table.h"
-#include "sampling/table_sampler.h"
-#include "tables/table_file.h"
+#include "sampling/alias_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 3) return 0;
@@ -22,9 +21,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       const nefbm::TableSampler s(table, std::move(*rows));
       for (const nefbm::Vec3 wr : {nefbm::Vec3{0, 0, 1}, nefbm::Vec3{0.6, 0, 0.8}, nefbm::Vec3{0.7, 0.7, 0.14}})
         for (const double u : {0.0, 0.3, 0.999999}) {
-          const nefbm::DirectionSample d = s.sample(wr, {u, 1 - u, u, 0.5});
-          if (d.valid && !(std::isfinite(d.pdf) && std::isfinite(d.value) && s.pdf(wr, d.wi) >= 0.0)) {
-            std::fprintf(stderr, "nefbm-fuzz: sampler gave value %g pdf %g\n", d.value, d.pdf);
+          const nefbm::TableSampler::Receiver r = s.receiver(wr);
+          const nefbm::SampledDirection d = s.sample(r, {u, 1 - u, u, 0.5});
+          if (d.valid && !(std::isfinite(d.pdf) && s.pdf(r, d.wi) >= 0.0)) {
+            std::fprintf(stderr, "nefbm-fuzz: sampler gave pdf %g\n", d.pdf);
             std::abort();
           }
         }

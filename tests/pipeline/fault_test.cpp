@@ -33,6 +33,7 @@
 #include "io/checked_file.h"
 #include "support/child_process.h"
 #include "support/temp_files.h"
+#include "sampling/alias_file.h"
 #include "tables/table_file.h"
 #include "tile_store.h"
 

@@ -47,7 +47,7 @@ TEST(TableCache, SecondRequestComesFromTheCache) {
   EXPECT_EQ(second.build_seconds, 0.0);
   EXPECT_EQ(first.table->values(), second.table->values());
   const Vec3 wr = direction(Degrees(20), Degrees(0)), wi = direction(Degrees(25), Degrees(175));
-  EXPECT_EQ(first.sampler->pdf(wr, wi), second.sampler->pdf(wr, wi));
+  EXPECT_EQ(first.sampler->pdf(first.sampler->receiver(wr), wi), second.sampler->pdf(second.sampler->receiver(wr), wi));
 }
 
 TEST(TableCache, CorruptEntriesAreRebuiltNotTrusted) {
