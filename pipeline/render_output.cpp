@@ -9,6 +9,7 @@
 #include "image/exr_file.h"
 #include "io/atomic_file.h"
 #include "image/png_file.h"
+#include "util/number_text.h"
 
 namespace nefbm {
 
@@ -30,6 +31,24 @@ struct Saturating {
 };
 
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> exr_header(const ImageProvenance& p) {
+  const RenderSettings& s = p.settings;
+  std::vector<std::pair<std::string, std::string>> h;
+  if (!p.job.empty()) h.emplace_back("nefbm.job", p.job);
+  h.emplace_back("nefbm.scene", p.scene_file);
+  h.emplace_back("nefbm.materials", p.materials);
+  h.emplace_back("nefbm.spp", p.target ? "adaptive, at most " + std::to_string(p.target->max_spp) : std::to_string(s.spp));
+  h.emplace_back("nefbm.seed", std::to_string(s.seed));
+  h.emplace_back("nefbm.sampling", strategy_name(s.strategy));
+  h.emplace_back("nefbm.max_depth", std::to_string(s.max_depth));
+  if (!p.table.empty()) h.emplace_back("nefbm.table", p.table);
+  h.emplace_back("nefbm.samples", std::to_string(p.counters.samples));
+  h.emplace_back("nefbm.nonfinite_rejected", std::to_string(p.counters.nonfinite));
+  if (s.clamp_luminance > 0.0) h.emplace_back("nefbm.clamp", shortest_text(s.clamp_luminance));
+  if (p.seconds) h.emplace_back("nefbm.seconds", std::to_string(*p.seconds));
+  return h;
+}
 
 size_t write_render_outputs(const std::string& exr_path, const std::string& png_path, const Film& film,
                             std::vector<std::pair<std::string, std::string>> metadata) {

@@ -7,12 +7,31 @@
 #include <utility>
 #include <vector>
 
+#include <optional>
+
 #include <nlohmann/json_fwd.hpp>
 
 #include "render/film.h"
 #include "render/integrator.h"
+#include "render/tile_renderer.h"
 
 namespace nefbm {
+
+// How an image was made, as its EXR header tells it in nefbm.* attributes:
+// the job's images and `nefbm render`'s are described by this one builder.
+struct ImageProvenance {
+  std::string job;          // nefbm.job; "" outside a job (left out)
+  std::string scene_file;   // nefbm.scene
+  std::string materials;    // nefbm.materials (materials_header)
+  // nefbm.spp, nefbm.seed, nefbm.sampling, nefbm.max_depth, and nefbm.clamp
+  // (W/(sr m^2)) only for a clamped, hence biased, image.
+  RenderSettings settings;
+  std::optional<ErrorTarget> target;  // error-targeted: nefbm.spp is "adaptive, at most <max_spp>"
+  std::string table;        // nefbm.table, every table's resolution; "" (left out) where each material has its own
+  RenderCounters counters;  // nefbm.samples, nefbm.nonfinite_rejected
+  std::optional<double> seconds;  // nefbm.seconds, the command's wall-clock time
+};
+std::vector<std::pair<std::string, std::string>> exr_header(const ImageProvenance& p);
 
 // The EXR's values are floats: a film value beyond float range (a valid but
 // extreme scene: emission near the input bounds, an albedo above 1 over many

@@ -13,12 +13,11 @@
 #include <iostream>
 #include <iterator>
 
-#include <tbb/parallel_for.h>
-
 #include "io/atomic_file.h"
 #include "io/yaml_field.h"
 #include "plan.h"
 #include "render/scene_file.h"
+#include "render/tile_renderer.h"
 #include "scene_assembly.h"
 #include "util/error.h"
 #include "util/hash.h"
@@ -43,7 +42,7 @@ double seconds_per_spp(const SceneJob& sj, const BudgetOptions& o, const JobSpec
   s.seed = job.seed;
   const std::vector<TileRect> tiles = make_tiles(a.spec.image.width, a.spec.image.height, sj.tile);
   const auto t0 = std::chrono::steady_clock::now();
-  tbb::parallel_for(size_t{0}, tiles.size(), [&](size_t i) { render_tile(*a.scene, camera, s, tiles[i]); });
+  TileRenderer(*a.scene, camera, s).render(tiles, [](RenderedTile&&) {});
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

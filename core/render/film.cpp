@@ -20,6 +20,13 @@ bool PixelStats::add(const Rgb& l) {
 
 void PixelStats::merge(const PixelStats& o) {
   if (o.count == 0 && o.hits == 0) return;
+  // The update below would give o's mean as (mean x count) / count, which can
+  // differ from it in the last bit: an image rendered into a fresh film then
+  // would not be the tiles' own pixels.
+  if (count == 0 && hits == 0) {
+    *this = o;
+    return;
+  }
   const double n = count, m = o.count, total = n + m;
   if (o.count > 0) {
     for (int c = 0; c < 3; ++c) {
@@ -68,6 +75,11 @@ void Film::put(const TileRect& r, const std::vector<PixelStats>& tile_pixels) {
   for (int y = r.y0; y < r.y1; ++y)
     std::copy_n(tile_pixels.begin() + static_cast<size_t>(y - r.y0) * r.width(), r.width(),
                 pixels_.begin() + static_cast<size_t>(y) * width_ + r.x0);
+}
+
+void Film::add(const TileRect& r, const std::vector<PixelStats>& tile_pixels) {
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) at(x, y).merge(tile_pixels[static_cast<size_t>(y - r.y0) * r.width() + (x - r.x0)]);
 }
 
 }  // namespace nefbm

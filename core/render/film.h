@@ -25,7 +25,8 @@ struct PixelStats {
   void add_aux(const Rgb& a, const Vec3& n, double d);
   Rgb variance() const;  // sample variance, 0 with fewer than 2 samples
   // Adds another disjoint set of samples of the same pixel (Chan et al.'s
-  // pairwise update), as if they had been added one by one.
+  // pairwise update), as if they had been added one by one. Into a pixel with
+  // no samples yet, `o` is copied exactly.
   void merge(const PixelStats& o);
   // One sample carries more than half of the pixel's luminance: a firefly.
   bool firefly() const;
@@ -50,6 +51,9 @@ class Film {
   const PixelStats& at(int x, int y) const { return pixels_[static_cast<size_t>(y) * width_ + x]; }
   // Copy a tile's pixels in (tiles own disjoint pixels, so order does not matter).
   void put(const TileRect& r, const std::vector<PixelStats>& tile_pixels);
+  // Adds a tile's samples to what its pixels hold (PixelStats::merge).
+  void add(const TileRect& r, const std::vector<PixelStats>& tile_pixels);
+  const std::vector<PixelStats>& pixels() const { return pixels_; }  // row-major
 
  private:
   int width_, height_;

@@ -8,12 +8,12 @@
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 
 #include "commands.h"
 #include "io/path_rules.h"
 #include "render/integrator.h"
 #include "render/scene_file.h"
+#include "render/tile_renderer.h"
 #include "render_output.h"
 #include "resource_caps.h"
 #include "scene_assembly.h"
@@ -75,28 +75,19 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   s.seed = o.seed;
   const Camera camera(a.spec.camera, a.spec.image);
   Film film(a.spec.image.width, a.spec.image.height);
-  const std::vector<TileRect> tiles = make_tiles(film.width(), film.height(), o.tile);
-  std::vector<RenderCounters> counters(tiles.size());
-  tbb::parallel_for(size_t{0}, tiles.size(), [&](size_t i) {
-    TileResult r = render_tile(*a.scene, camera, s, tiles[i]);
-    film.put(r.rect, r.pixels);
-    counters[i] = r.counters;
-  });
-  RenderCounters total;
-  for (const RenderCounters& c : counters) total += c;
+  const RenderCounters total = TileRenderer(*a.scene, camera, s).render(film, o.tile);
   const auto t_done = std::chrono::steady_clock::now();
   const double render_s = std::chrono::duration<double>(t_done - t_ready).count();
   const double seconds = std::chrono::duration<double>(t_done - t0).count();
-  const std::string materials = materials_header(a.material_names);
-  const size_t saturated = write_render_outputs(
-      o.out, std::filesystem::path(o.out).replace_extension(".png").string(), film,
-      // As a job's image says them: the scene absolute, the samples traced.
-      {{"nefbm.scene", std::filesystem::absolute(a.spec.file).lexically_normal().string()},
-       {"nefbm.materials", materials}, {"nefbm.spp", std::to_string(o.spp)},
-       {"nefbm.seed", std::to_string(o.seed)}, {"nefbm.sampling", o.sampling},
-       {"nefbm.max_depth", std::to_string(o.max_depth)}, {"nefbm.table", o.table},
-       {"nefbm.samples", std::to_string(total.samples)}, {"nefbm.nonfinite_rejected", std::to_string(total.nonfinite)},
-       {"nefbm.seconds", std::to_string(seconds)}});
+  ImageProvenance about;
+  about.scene_file = std::filesystem::absolute(a.spec.file).lexically_normal().string();  // as a job's image says it
+  about.materials = materials_header(a.material_names);
+  about.settings = s;
+  about.table = o.table;
+  about.counters = total;
+  about.seconds = seconds;
+  const size_t saturated =
+      write_render_outputs(o.out, std::filesystem::path(o.out).replace_extension(".png").string(), film, exr_header(about));
   if (saturated > 0)
     std::cerr << "nefbm: warning: " << saturated << " image values lie beyond float range and are written as +-FLT_MAX\n";
   nlohmann::ordered_json j = {{"seconds", seconds},

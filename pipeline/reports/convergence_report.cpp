@@ -12,6 +12,7 @@
 #include "io/atomic_file.h"
 #include "render/camera.h"
 #include "render/integrator.h"
+#include "render/tile_renderer.h"
 #include "reports/svg_plot.h"
 #include "tables/brdf_table.h"
 #include "tile_store.h"
@@ -55,22 +56,14 @@ std::vector<float> means(const std::vector<PixelStats>& px) {
   return out;
 }
 
-// Renders samples [first, first + spp) of every pixel into `film` (whole
-// image, tiles in parallel), adding them to what it holds.
-void render_more(const SceneInput& in, const RenderSettings& base, int first, int spp, std::vector<PixelStats>& film) {
-  const RenderScene& scene = *in.scene->scene;
+// Renders samples [first, first + spp) of every pixel, adding them to what
+// `film` holds.
+void render_more(const SceneInput& in, const RenderSettings& base, int first, int spp, Film& film) {
   const Camera camera(in.scene->spec.camera, in.scene->spec.image);
-  const int w = in.scene->spec.image.width, h = in.scene->spec.image.height;
-  const std::vector<TileRect> tiles = make_tiles(w, h, 16);
   RenderSettings s = base;
   s.first_sample = first;
   s.spp = spp;
-  tbb::parallel_for(size_t(0), tiles.size(), [&](size_t t) {
-    const TileResult r = render_tile(scene, camera, s, tiles[t]);
-    for (int y = r.rect.y0; y < r.rect.y1; ++y)
-      for (int x = r.rect.x0; x < r.rect.x1; ++x)
-        film[static_cast<size_t>(y) * w + x].merge(r.pixels[static_cast<size_t>(y - r.rect.y0) * r.rect.width() + (x - r.rect.x0)]);
-  });
+  TileRenderer(*in.scene->scene, camera, s).render(film, 16);
 }
 
 struct ImageReference {
@@ -154,21 +147,21 @@ ImageReference rendered_reference(const ReportContext& ctx, const SceneInput& in
   const std::string path = ctx.cache_dir + "/reference/" + k.digest().hex() + ".tile";
   const int w = in.scene->spec.image.width, h = in.scene->spec.image.height;
   const std::vector<TileRect> whole{{0, 0, w, h}};
-  std::vector<PixelStats> px;
+  Film film(w, h);
   if (auto cached = read_tiles(path, whole)) {
-    px = std::move((*cached)[0].pixels);
+    film.put(whole[0], (*cached)[0].pixels);
   } else {
-    px.assign(static_cast<size_t>(w) * h, PixelStats{});
     RenderSettings s;
     s.strategy = Strategy::mis;
     s.max_depth = sj.max_depth;
     s.seed = ctx.job->seed ^ kReferenceSeedMix;
-    render_more(in, s, 0, spp, px);
+    render_more(in, s, 0, spp, film);
     TileResult t;
     t.rect = whole[0];
-    t.pixels = px;
+    t.pixels = film.pixels();
     write_tiles(path, {t});
   }
+  const std::vector<PixelStats>& px = film.pixels();
   ImageReference r;
   r.kind = "mis render at " + std::to_string(spp) + " spp";
   r.rgb = means(px);
@@ -199,8 +192,7 @@ std::string slope_label(const std::optional<double>& s) { return s ? format("slo
 
 Curve measure(const ReportContext& ctx, const SceneInput& in, Strategy st, const ImageReference& ref) {
   Curve c{st, {}, std::nullopt, std::nullopt};
-  const int w = in.scene->spec.image.width, h = in.scene->spec.image.height;
-  std::vector<PixelStats> px(static_cast<size_t>(w) * h);
+  Film film(in.scene->spec.image.width, in.scene->spec.image.height);
   RenderSettings s;
   s.strategy = st;
   s.max_depth = in.job->max_depth;
@@ -208,10 +200,10 @@ Curve measure(const ReportContext& ctx, const SceneInput& in, Strategy st, const
   double seconds = 0.0;
   for (int spp = 1, done = 0; spp <= ctx.spec->max_spp; spp *= 2) {
     const auto t0 = std::chrono::steady_clock::now();
-    render_more(in, s, done, spp - done, px);
+    render_more(in, s, done, spp - done, film);
     seconds += seconds_since(t0);
     done = spp;
-    const std::vector<float> x = means(px);
+    const std::vector<float> x = means(film.pixels());
     double se = 0.0;
     for (size_t i = 0; i < x.size(); ++i) se += (x[i] - ref.rgb[i]) * static_cast<double>(x[i] - ref.rgb[i]);
     c.levels.push_back({spp, seconds, relative_mse(x, ref.rgb), std::sqrt(se / x.size())});

@@ -4,36 +4,22 @@
 
 #include <gtest/gtest.h>
 
+#include "support/lit_sphere.h"
 #include "support/tabulated.h"
 
 namespace nefbm {
 
 namespace {
 
-// A glossy sphere under a uniform sky and a quad light: noisy enough that
-// the error falls with spp.
-struct LitSphere {
-  Material material = test::one_reference(FirstSurface::cauchy(0.05, 0.35));
-  std::shared_ptr<const BrdfTable> table = std::make_shared<const BrdfTable>(test::tabulate(material, {16, 16, 32}));
-  std::shared_ptr<const TableSampler> sampler = std::make_shared<const TableSampler>(*table);
-  SceneSpec spec;
-  std::unique_ptr<RenderScene> scene;
-  std::unique_ptr<Camera> camera;
-  LitSphere() {
-    spec.camera.position = {0, -4, 0};
-    spec.camera.look_at = {0, 0, 0};
-    spec.camera.fov_deg = 30;
-    spec.image = {16, 16};
-    spec.lights.push_back(EnvironmentLight{});
-    spec.lights.push_back(QuadLight{{-1, -3, 2}, {2, 0, 0}, {0, 1, -0.2}, {5, 5, 5}});
-    ObjectSpec o;
-    o.shape = SphereObject{{0, 0, 0}, 1.0};
-    spec.objects.push_back(o);
-    auto surface = std::make_shared<const TabulatedMaterial>(
+// A glossy sphere under a uniform sky and a quad light, 16 x 16 pixels.
+struct LitSphere : test::LitSphere {
+  LitSphere() : test::LitSphere(glossy(), {16, 16}) {}
+  static std::shared_ptr<const SurfaceMaterial> glossy() {
+    const Material material = test::one_reference(FirstSurface::cauchy(0.05, 0.35));
+    const auto table = std::make_shared<const BrdfTable>(test::tabulate(material, {16, 16, 32}));
+    const auto sampler = std::make_shared<const TableSampler>(*table);
+    return std::make_shared<const TabulatedMaterial>(
         std::array<TabulatedMaterial::Channel, 3>{{{table, sampler}, {table, sampler}, {table, sampler}}});
-    scene = std::make_unique<RenderScene>(spec, std::vector<std::shared_ptr<const SurfaceMaterial>>{surface},
-                                          std::vector<std::shared_ptr<const Image>>{nullptr}, nullptr);
-    camera = std::make_unique<Camera>(spec.camera, spec.image);
   }
 };
 

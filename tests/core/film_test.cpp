@@ -76,3 +76,45 @@ TEST(PixelStats, AFireflyIsOneSampleCarryingMostOfThePixel) {
 }
 
 }  // namespace nefbm
+
+namespace nefbm {
+
+// Chan's update would give the mean as (mean x n) / n, off in the last bit
+// for about one value in ten.
+TEST(PixelStats, MergeIntoAnEmptyPixelCopiesIt) {
+  for (int n = 1; n <= 40; ++n) {
+    PixelStats p;
+    for (int i = 0; i < n; ++i) p.add({0.1 * (i + 1) / 3.0, 1.0 / (i + 7), 0.3 + i * 0.017});
+    p.add_aux({0.2, 0.3, 0.4}, {0, 0, 1}, 2.5);
+    PixelStats empty;
+    empty.merge(p);
+    ASSERT_EQ(empty.count, p.count);
+    ASSERT_EQ(empty.hits, p.hits);
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_EQ(empty.mean[c], p.mean[c]) << n;
+      ASSERT_EQ(empty.m2[c], p.m2[c]) << n;
+    }
+  }
+}
+
+TEST(Film, AddMergesATilesSamplesIntoItsPixels) {
+  Film film(4, 3);
+  PixelStats one, two, both;
+  one.add({1, 2, 3});
+  two.add({3, 2, 1});
+  both.add({1, 2, 3});
+  both.add({3, 2, 1});
+  const TileRect r{1, 1, 3, 3};
+  film.add(r, std::vector<PixelStats>(4, one));
+  film.add(r, std::vector<PixelStats>(4, two));
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) {
+      const bool inside = x >= 1 && x < 3 && y >= 1;
+      EXPECT_EQ(film.at(x, y).count, inside ? 2u : 0u) << x << " " << y;
+      if (inside) {
+        EXPECT_EQ(film.at(x, y).mean[0], both.mean[0]);
+      }
+    }
+}
+
+}  // namespace nefbm
