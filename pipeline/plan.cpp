@@ -4,10 +4,13 @@
 #include <cmath>
 #include <map>
 
+#include <nlohmann/json.hpp>
+
 #include "catalog.h"
 #include "render/scene_file.h"
 #include "table_cache.h"
 #include "tile_store.h"
+#include "util/overloaded.h"
 
 namespace nefbm {
 
@@ -110,7 +113,7 @@ class Builder {
   }
 
   int add(Artifact a) {
-    const std::string k = std::string(kind_name(a.kind)) + a.key.hex();
+    const std::string k = std::string(kind_name(a.kind())) + a.key.hex();
     if (auto it = by_key_.find(k); it != by_key_.end()) return it->second;
     a.id = static_cast<int>(plan_.nodes.size());
     by_key_[k] = a.id;
@@ -124,22 +127,17 @@ class Builder {
     for (int c = 0; c < 3; ++c) {
       const Channel& ch = default_channels()[c];
       Artifact t;
-      t.kind = ArtifactKind::table;
       t.key = TableCache::table_key(m.loaded.material, ch, res[c]);
-      t.material = m.id;
-      t.material_file = m.file;
-      t.channel = ch.name;
-      t.channel_index = c;
-      t.resolution = res[c].str();
-      t.label = "table " + m.id + " " + ch.name + " " + t.resolution;
+      t.label = "table " + m.id + " " + ch.name + " " + res[c].str();
+      t.payload = Artifact::Table{m.id, m.file, c, res[c]};
       const int tid = add(t);
       ids.push_back(tid);
       if (alias) {
-        Artifact a = plan_.nodes[tid];
-        a.kind = ArtifactKind::alias;
+        Artifact a;
         a.key = TableCache::alias_key(plan_.nodes[tid].key);
-        a.label = "alias " + m.id + " " + ch.name + " " + a.resolution;
+        a.label = "alias " + m.id + " " + ch.name + " " + res[c].str();
         a.deps = {tid};
+        a.payload = Artifact::Alias{*plan_.nodes[tid].as<Artifact::Table>()};  // the table as first planned
         ids.push_back(add(a));
       }
     }
@@ -152,11 +150,7 @@ class Builder {
     const SceneJob& sj = job_.scenes[s];
     const SweepPoint& pt = plan_.points[p];
     Artifact bvh;
-    bvh.kind = ArtifactKind::bvh;
-    bvh.scene = sj.name;
-    bvh.scene_index = s;
-    bvh.point_index = p;
-    bvh.alias = alias;
+    bvh.payload = Artifact::Bvh{s, p, alias};
     Hasher h;
     // The bytes of the scene file and of its meshes, textures and environment
     // map: a scene rendered from a changed file (or two equal scene files whose
@@ -197,15 +191,8 @@ class Builder {
     const int bvh_id = geometry(s, p, needs_alias_maps(sj.sampling));
     const int spp = pt.spp > 0 ? pt.spp : sj.spp;
     const std::string where = sj.name + (pt.name.empty() ? "" : "/" + pt.name);
-    // What a merge and its tiles share: the scene, the sweep point, the geometry.
-    Artifact about;
-    about.scene = sj.name;
-    about.point = pt.name;
-    about.scene_index = s;
-    about.point_index = p;
-    about.bvh = bvh_id;
-    Artifact merge = about;
-    merge.kind = ArtifactKind::merge;
+    Artifact merge;
+    merge.payload = Artifact::Merge{s, p};
     merge.label = "merge " + where;
     Hasher mh;
     // Where it writes, too: two scenes of equal content share their tiles,
@@ -214,10 +201,8 @@ class Builder {
     const std::vector<TileRect> tiles = make_tiles(sj.spec.image.width, sj.spec.image.height, sj.tile);
     const std::vector<std::vector<TileRect>> groups = group_tiles(tiles, spp);
     for (size_t t = 0; t < groups.size(); ++t, ++tile_counter) {
-      Artifact tile = about;
-      tile.kind = ArtifactKind::tile;
-      tile.tile_index = static_cast<int>(t);
-      tile.rects = groups[t];
+      Artifact tile;
+      tile.payload = Artifact::TileGroup{s, p, bvh_id, static_cast<int>(t), groups[t]};
       tile.deps = {bvh_id};
       Hasher th;
       th.add(std::string_view("tile")).add(static_cast<uint64_t>(kRenderVersion));
@@ -287,10 +272,9 @@ class Builder {
   void add_report(const ReportSpec& spec, int index) {
     if (o_.shard_count != 1) return;
     Artifact r;
-    r.kind = ArtifactKind::report;
+    Artifact::Report report;
+    report.report_index = index;
     r.label = "report " + spec.kind;
-    r.scene = spec.kind;
-    r.report_index = index;
     Hasher h;
     h.add(std::string_view("report")).add(kReportFormatVersion).add(std::string_view(spec.kind)).add(report_options(spec));
     const SweepPoint none;
@@ -302,7 +286,8 @@ class Builder {
         // tabulate lists R, G, B, each table followed by its alias map when asked.
         const size_t step = alias ? 2 : 1, last = alias ? 1 : 0;
         const std::array<int, 3> set{ids[last], ids[step + last], ids[2 * step + last]};
-        if (std::find(r.table_sets.begin(), r.table_sets.end(), set) == r.table_sets.end()) r.table_sets.push_back(set);
+        if (std::find(report.table_sets.begin(), report.table_sets.end(), set) == report.table_sets.end())
+          report.table_sets.push_back(set);
       }
     };
     std::vector<std::string> materials = job_material_files();
@@ -334,7 +319,7 @@ class Builder {
         const SceneJob& sj = job_.scenes[s];
         const int bvh = geometry(s, 0, true);
         r.deps.push_back(bvh);
-        r.report_scenes.emplace_back(s, bvh);
+        report.scenes.emplace_back(s, bvh);
         h.add(std::string_view(sj.name)).add(static_cast<uint64_t>(sj.max_depth));
         h.add(static_cast<uint64_t>(sj.reference_spp ? *sj.reference_spp : 0));
         tables_of(material_files_of(sj), false, plan_.points[0]);  // a furnace's analytic answer
@@ -344,6 +329,7 @@ class Builder {
     r.deps.erase(std::unique(r.deps.begin(), r.deps.end()), r.deps.end());
     for (int d : r.deps) h.add(plan_.nodes[d].key.lo).add(plan_.nodes[d].key.hi);
     r.key = h.digest();
+    r.payload = std::move(report);
     add(r);
   }
 
@@ -378,5 +364,34 @@ class Builder {
 }  // namespace
 
 Plan make_plan(const JobSpec& job, const PlanOptions& o) { return Builder(job, o).build(); }
+
+std::string plan_json(const JobSpec& job, const Plan& plan) {
+  nlohmann::ordered_json out = {{"nodes", nlohmann::ordered_json::array()}, {"edges", nlohmann::ordered_json::array()}};
+  for (const Artifact& a : plan.nodes) {
+    nlohmann::ordered_json n = {{"id", a.id}, {"kind", kind_name(a.kind())}, {"label", a.label}, {"key", a.key.hex()}};
+    const auto scene_point = [&](int scene, int point) {
+      n["scene"] = job.scenes[scene].name;
+      if (const std::string& name = plan.points[point].name; !name.empty()) n["sweep_point"] = name;
+    };
+    // An Alias is a Table: it shows the same fields.
+    std::visit(Overloaded{[&](const Artifact::Table& t) {
+                            n["material"] = t.material;
+                            n["channel"] = default_channels()[t.channel_index].name;
+                            n["resolution"] = t.resolution.str();
+                          },
+                          [&](const Artifact::Bvh& b) { n["scene"] = job.scenes[b.scene_index].name; },
+                          [&](const Artifact::TileGroup& t) {
+                            scene_point(t.scene_index, t.point_index);
+                            n["tile"] = t.index;
+                            n["tiles"] = t.rects.size();
+                          },
+                          [&](const Artifact::Merge& m) { scene_point(m.scene_index, m.point_index); },
+                          [&](const Artifact::Report& r) { n["report"] = job.reports[r.report_index].kind; }},
+               a.payload);
+    out["nodes"].push_back(n);
+    for (int d : a.deps) out["edges"].push_back({d, a.id});
+  }
+  return out.dump();
+}
 
 }  // namespace nefbm

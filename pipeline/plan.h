@@ -8,7 +8,9 @@
 
 #include <array>
 #include <string>
+#include <type_traits>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "job_spec.h"
@@ -28,27 +30,73 @@ struct SweepPoint {
   int spp = 0;  // 0: each scene's own
 };
 
+// What each kind of artifact is about: its payload in the plan.
+namespace payload {
+
+// One material's table for one channel at one resolution.
+struct Table {
+  std::string material, material_file;  // the material's id and its file
+  int channel_index = 0;                // into default_channels(): R, G, B
+  Resolution resolution;
+};
+// That table's alias maps; the table is the alias artifact's one dep.
+struct Alias : Table {};
+// One scene's geometry (and its tables) at one sweep point; its deps are
+// the tables and, with alias maps, their alias maps.
+struct Bvh {
+  int scene_index = 0, point_index = 0;
+  bool alias = false;  // its scene's materials carry alias maps
+};
+// Consecutive tiles of one scene at one sweep point, as many as make its
+// checkpoint cost little next to its rendering (see plan.cpp).
+struct TileGroup {
+  int scene_index = 0, point_index = 0;
+  int bvh = 0;    // the geometry artifact it renders, its one dep
+  int index = 0;  // of the group among the scene's
+  std::vector<TileRect> rects;
+};
+// One scene's image at one sweep point, from its tile groups (its deps).
+struct Merge {
+  int scene_index = 0, point_index = 0;
+};
+struct Report {
+  int report_index = 0;
+  // The table (or alias map) ids of each material it reads, R, G, B.
+  std::vector<std::array<int, 3>> table_sets;
+  // A report that renders scenes itself (convergence): each scene's index
+  // in the job and its geometry artifact, one entry a scene even where two
+  // scenes share one geometry.
+  std::vector<std::pair<int, int>> scenes;
+};
+
+}  // namespace payload
+
+// A node of the plan: an artifact with its key and the artifacts it needs
+// (deps), and what it is, a payload of its kind's type.
 struct Artifact {
+  using Table = payload::Table;
+  using Alias = payload::Alias;
+  using Bvh = payload::Bvh;
+  using TileGroup = payload::TileGroup;
+  using Merge = payload::Merge;
+  using Report = payload::Report;
+  // In the order of ArtifactKind.
+  using Payload = std::variant<Table, Alias, Bvh, TileGroup, Merge, Report>;
+
   int id = 0;
-  ArtifactKind kind = ArtifactKind::table;
   std::string label;  // readable and unique, e.g. "tile vases/r40x40x80_spp64 #12"
   Hash128 key;
   std::vector<int> deps;
-  // What it is about (empty / -1 where it does not apply).
-  std::string material, material_file, channel, resolution, scene, point;
-  int scene_index = -1, point_index = -1, tile_index = -1, bvh = -1, report_index = -1;
-  bool alias = false;  // a bvh: its scene's materials carry alias maps
-  // A tile artifact is a group of consecutive tiles, large enough that its
-  // checkpoint costs little next to its rendering (see plan.cpp).
-  std::vector<TileRect> rects;
-  int channel_index = -1;
-  // A report: the table (or alias map) ids of each material it reads, R, G, B.
-  std::vector<std::array<int, 3>> table_sets;
-  // A report that renders scenes itself (convergence): each scene's index in
-  // the job and its geometry artifact, one entry a scene even where two
-  // scenes share one geometry.
-  std::vector<std::pair<int, int>> report_scenes;
+  Payload payload;
+
+  ArtifactKind kind() const { return static_cast<ArtifactKind>(payload.index()); }
+  // The payload if it is a T, else null.
+  template <class T>
+  const T* as() const { return std::get_if<T>(&payload); }
 };
+static_assert(std::is_same_v<std::variant_alternative_t<static_cast<size_t>(ArtifactKind::tile), Artifact::Payload>,
+                             Artifact::TileGroup> &&
+              std::variant_size_v<Artifact::Payload> == static_cast<size_t>(ArtifactKind::report) + 1);
 
 struct Plan {
   std::vector<SweepPoint> points;
@@ -61,6 +109,11 @@ struct PlanOptions {
 };
 
 Plan make_plan(const JobSpec& job, const PlanOptions& o);
+
+// `nefbm plan --json`: {"nodes": [{id, kind, label, key, then what applies of
+// material, channel, resolution, scene or report, sweep_point, tile and
+// tiles}], "edges": [[from, to], ...]}, on one line.
+std::string plan_json(const JobSpec& job, const Plan& plan);
 
 // The per-channel resolutions material `material_id` is tabulated at for a
 // sweep point: the point's own, else its entry in the job (by id, else the

@@ -63,32 +63,33 @@ ResourceEstimate estimate_job(const JobSpec& job, const Plan& plan, int threads)
   double largest = 0.0;
   for (const Artifact& a : plan.nodes) {
     double bytes = 0.0;
-    if (a.kind == ArtifactKind::table || a.kind == ArtifactKind::alias) {
-      bytes = table_bytes(*parse_resolution(a.resolution), a.kind == ArtifactKind::alias) -
-              (a.kind == ArtifactKind::alias ? table_bytes(*parse_resolution(a.resolution), false) : 0.0);
-      e.memory_bytes += bytes;
-    } else if (a.kind == ArtifactKind::tile) {
-      const SceneJob& s = job.scenes[a.scene_index];
-      const SweepPoint& p = plan.points[a.point_index];
-      for (const TileRect& r : a.rects) e.samples += static_cast<double>(r.width()) * r.height() * (p.spp > 0 ? p.spp : s.spp);
-    } else if (a.kind == ArtifactKind::report && job.reports[a.report_index].kind == "convergence") {
+    if (const auto* t = a.as<Artifact::Table>()) {
+      bytes = table_bytes(t->resolution, false);
+    } else if (const auto* al = a.as<Artifact::Alias>()) {
+      bytes = table_bytes(al->resolution, true) - table_bytes(al->resolution, false);
+    } else if (const auto* t = a.as<Artifact::TileGroup>()) {
+      const SceneJob& s = job.scenes[t->scene_index];
+      const SweepPoint& p = plan.points[t->point_index];
+      for (const TileRect& r : t->rects) e.samples += static_cast<double>(r.width()) * r.height() * (p.spp > 0 ? p.spp : s.spp);
+    } else if (const auto* rep = a.as<Artifact::Report>(); rep && job.reports[rep->report_index].kind == "convergence") {
       // Each strategy renders up to max_spp, and the reference its spp (a
       // furnace's reference is analytic and renders nothing).
-      const ReportSpec& r = job.reports[a.report_index];
-      for (const auto& [scene, bvh] : a.report_scenes) {
+      const ReportSpec& r = job.reports[rep->report_index];
+      for (const auto& [scene, bvh] : rep->scenes) {
         const SceneJob& s = job.scenes[scene];
         const int ref = furnace_light(s.spec) ? 0 : convergence_reference_spp(r, s);
         e.samples += static_cast<double>(s.spec.image.width) * s.spec.image.height *
                      (static_cast<double>(r.max_spp) * static_cast<double>(r.strategies.size()) + ref);
       }
     }
+    e.memory_bytes += bytes;
     if (bytes > largest) largest = bytes, e.largest = a.label;
   }
   // Merges hold a film each; at most `threads` run at once.
   std::vector<double> films;
   for (const Artifact& a : plan.nodes)
-    if (a.kind == ArtifactKind::merge) {
-      const ImageSpec& im = job.scenes[a.scene_index].spec.image;
+    if (const auto* m = a.as<Artifact::Merge>()) {
+      const ImageSpec& im = job.scenes[m->scene_index].spec.image;
       films.push_back(film_bytes(im.width, im.height));
       if (films.back() > largest) largest = films.back(), e.largest = "the image of " + a.label.substr(6);
     }

@@ -1,8 +1,9 @@
 #pragma once
-// Runs a plan as a TBB flow graph: a node an artifact, an edge a dependency,
-// concurrency bounded by the thread count. A node whose work throws fails its
-// own branch (its dependents are skipped) and the rest of the graph finishes;
-// one that cannot write its output (WriteError: the results folder is full,
+// Runs a plan as a TBB flow graph: a node an artifact, whose body is its
+// kind's (artifact_bodies.h), an edge a dependency, concurrency bounded by the
+// thread count. A node whose work throws fails its own branch (its dependents
+// are skipped) and the rest of the graph finishes; one that cannot write its
+// output (WriteError: the results folder is full,
 // read-only, ...) stops the run instead: no artifact starts after it.
 // Finished work is in the content-addressed cache, so a rerun or a resumed run
 // recomputes nothing that is already there.
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "artifact_bodies.h"
 #include "plan.h"
 
 namespace nefbm {
@@ -21,16 +23,6 @@ struct RunOptions {
   int threads = 0;          // 0: all cores
   bool progress_bar = false;  // a bar on a terminal, plain lines otherwise
   int shard_index = 0, shard_count = 1;
-};
-
-enum class ArtifactStatus { pending, done, cached, failed, skipped };
-const char* status_name(ArtifactStatus s);
-
-struct ArtifactRecord {
-  ArtifactStatus status = ArtifactStatus::pending;
-  double seconds = 0.0;
-  std::string error;
-  std::vector<std::string> outputs;
 };
 
 struct RunReport {

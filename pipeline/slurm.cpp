@@ -220,7 +220,7 @@ RunProgress run_progress(const std::string& run_dir_arg) {
     ShardProgress s;
     s.index = i;
     for (const Artifact& a : make_plan(j, {catalog, i, p.shard_count}).nodes) {
-      if (a.kind != ArtifactKind::tile) continue;
+      if (a.kind() != ArtifactKind::tile) continue;
       ++s.tiles_planned;
       s.tiles_done += fs::exists(tile_path(cache, a.key));
     }

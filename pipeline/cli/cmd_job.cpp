@@ -56,8 +56,8 @@ void print_summary(const Plan& plan, const RunReport& r) {
   std::map<std::string, std::map<std::string, int>> counts;
   std::map<std::string, double> seconds;
   for (const Artifact& a : plan.nodes) {
-    ++counts[kind_name(a.kind)][status_name(r.records[a.id].status)];
-    seconds[kind_name(a.kind)] += r.records[a.id].seconds;
+    ++counts[kind_name(a.kind())][status_name(r.records[a.id].status)];
+    seconds[kind_name(a.kind())] += r.records[a.id].seconds;
   }
   std::cerr << "summary (" << r.run_dir << ", " << format("%.3g s", r.seconds) << "):\n";
   for (const auto& [kind, by_status] : counts) {
@@ -94,7 +94,7 @@ void validate(const JobOptions& o, const GlobalOptions& g) {
   const ResourceEstimate& e = c.estimate;
   std::set<std::string> tabulated;  // materials, however named (all: true, a sweep, a scene's)
   for (const Artifact& a : p.nodes)
-    if (a.kind == ArtifactKind::table) tabulated.insert(a.material_file);
+    if (const auto* t = a.as<Artifact::Table>()) tabulated.insert(t->material_file);
   std::cout << o.job << ": ok (" << counted(tabulated.size(), "material") << " tabulated, " << counted(j.scenes.size(), "scene") << ", "
             << counted(j.reports.size(), "report") << ", " << counted(p.nodes.size(), "artifact")
             << format("; estimated %.3g MiB, %.3g samples)\n", e.memory_bytes / (1 << 20), e.samples);
@@ -109,28 +109,13 @@ void plan(const JobOptions& o, const GlobalOptions& g) {
   const Plan p = make_plan(j, {g.catalog_dir, ro.shard_index, ro.shard_count});
   if (!o.json) {
     std::map<std::string, int> counts;
-    for (const Artifact& a : p.nodes) ++counts[kind_name(a.kind)];
+    for (const Artifact& a : p.nodes) ++counts[kind_name(a.kind())];
     for (const auto& [k, n] : counts) std::cout << k << ": " << n << "\n";
     for (const Artifact& a : p.nodes)
-      if (a.kind != ArtifactKind::tile) std::cout << "  " << a.id << " " << a.label << "\n";
+      if (a.kind() != ArtifactKind::tile) std::cout << "  " << a.id << " " << a.label << "\n";
     return;
   }
-  nlohmann::ordered_json out = {{"nodes", nlohmann::ordered_json::array()}, {"edges", nlohmann::ordered_json::array()}};
-  for (const Artifact& a : p.nodes) {
-    nlohmann::ordered_json n = {{"id", a.id}, {"kind", kind_name(a.kind)}, {"label", a.label}, {"key", a.key.hex()}};
-    if (!a.material.empty()) n["material"] = a.material;
-    if (!a.channel.empty()) n["channel"] = a.channel;
-    if (!a.resolution.empty()) n["resolution"] = a.resolution;
-    if (!a.scene.empty()) n[a.kind == ArtifactKind::report ? "report" : "scene"] = a.scene;
-    if (!a.point.empty()) n["sweep_point"] = a.point;
-    if (a.kind == ArtifactKind::tile) {
-      n["tile"] = a.tile_index;
-      n["tiles"] = a.rects.size();
-    }
-    out["nodes"].push_back(n);
-    for (int d : a.deps) out["edges"].push_back({d, a.id});
-  }
-  std::cout << out.dump() << "\n";
+  std::cout << plan_json(j, p) << "\n";
 }
 
 int run(const JobOptions& o, const GlobalOptions& g) {

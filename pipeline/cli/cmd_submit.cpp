@@ -59,7 +59,7 @@ void submit(const SubmitOptions& o, const GlobalOptions& g) {
   const JobSpec& j = checked.job;
   const Plan& plan = checked.plan;
   int tile_groups = 0;
-  for (const Artifact& a : plan.nodes) tile_groups += a.kind == ArtifactKind::tile;
+  for (const Artifact& a : plan.nodes) tile_groups += a.kind() == ArtifactKind::tile;
   if (o.shards > tile_groups)
     std::cerr << "nefbm: note: " << o.shards << " shards for " << tile_groups << " tile groups: "
               << o.shards - tile_groups << " shards will render nothing\n";
