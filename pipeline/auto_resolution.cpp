@@ -2,7 +2,7 @@
 
 #include "catalog.h"
 #include "io/material_file.h"
-#include "reports/report.h"
+#include "text_format.h"
 #include "table_cache.h"
 #include "tables/table_error.h"
 

@@ -144,6 +144,23 @@ bool read_header(PngReadStruct* r, PngSource* source, PngShape* shape) {
   return true;
 }
 
+// The file read by libpng as it asks, for a header without the whole file.
+void on_stream_read(png_structp png, png_bytep data, size_t n) {
+  auto* in = static_cast<std::ifstream*>(png_get_io_ptr(png));
+  if (!in->read(reinterpret_cast<char*>(data), static_cast<std::streamsize>(n))) png_error(png, "unexpected end of file");
+}
+
+bool read_size(PngReadStruct* r, std::ifstream* in, png_uint_32* width, png_uint_32* height) {
+  png_structp png = r->png;
+  png_infop info = r->info;
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_read_fn(png, in, on_stream_read);
+  png_read_info(png, info);
+  *width = png_get_image_width(png, info);
+  *height = png_get_image_height(png, info);
+  return true;
+}
+
 bool read_rows(PngReadStruct* r, png_bytepp rows) {
   png_structp png = r->png;
   if (setjmp(png_jmpbuf(png))) return false;
@@ -250,6 +267,22 @@ Image read_png(const std::string& path, bool srgb_to_linear) {
     }
   }
   return image;
+}
+
+std::optional<PngSize> read_png_size(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  png_byte signature[8];
+  if (!in.read(reinterpret_cast<char*>(signature), sizeof signature) || png_sig_cmp(signature, 0, sizeof signature) != 0)
+    return std::nullopt;
+  PngMessage message;
+  PngReadStruct r(&message);
+  if (!r.png || !r.info) return std::nullopt;
+  png_set_sig_bytes(r.png, sizeof signature);
+  png_uint_32 width = 0, height = 0;
+  if (!read_size(&r, &in, &width, &height) || width > INT32_MAX || height > INT32_MAX) return std::nullopt;
+  return PngSize{static_cast<int>(width), static_cast<int>(height)};
 }
 
 }  // namespace nefbm

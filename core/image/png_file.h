@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "image/image.h"
@@ -49,5 +50,14 @@ void write_png_preview(const std::string& path, const Image& linear, double expo
 // unreadable file, one that is not a PNG, corrupt or truncated data (libpng's
 // message), or more than 2^28 pixels.
 Image read_png(const std::string& path, bool srgb_to_linear);
+
+struct PngSize {
+  int width = 0, height = 0;  // px
+};
+
+// A PNG's size from its header, reading no more of the file than libpng needs
+// to reach the image data; nothing for a missing or unreadable file, one that
+// is not a PNG, or a header libpng refuses. Never throws for a bad file.
+std::optional<PngSize> read_png_size(const std::string& path);
 
 }  // namespace nefbm

@@ -1,7 +1,6 @@
 #include "io/yaml_field.h"
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "util/ascii_case.h"
 #include "util/number_text.h"
 
 namespace nefbm {
@@ -242,11 +242,6 @@ std::string read_text_file(const std::string& path) {
 YamlField load_yaml_file(const std::string& path) { return parse_yaml(read_text_file(path), path); }
 
 namespace {
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> row(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -264,9 +259,9 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 }  // namespace
 
 std::optional<std::string> resembles(const std::string& key, const std::vector<std::string>& known) {
-  const std::string k = lower(key);
+  const std::string k = ascii_lower(key);
   for (const std::string& name : known) {
-    const std::string n = lower(name);
+    const std::string n = ascii_lower(name);
     if (k == n) return name;
     if (n.rfind(k + "_", 0) == 0 || k.rfind(n + "_", 0) == 0) return name;
     const size_t shorter = std::min(n.size(), k.size());

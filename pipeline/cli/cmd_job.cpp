@@ -19,7 +19,7 @@
 #include "io/atomic_file.h"
 #include "io/path_rules.h"
 #include "reports/html_report.h"
-#include "reports/report.h"
+#include "text_format.h"
 #include "resource_caps.h"
 #include "run_graph.h"
 #include "time_budget.h"

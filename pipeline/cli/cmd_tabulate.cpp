@@ -9,7 +9,7 @@
 #include "commands.h"
 #include "io/checked_file.h"
 #include "io/path_rules.h"
-#include "reports/report.h"
+#include "text_format.h"
 #include "resource_caps.h"
 #include "table_cache.h"
 #include "tables/table_error.h"

@@ -1,6 +1,7 @@
 #include "reports/brdf_report.h"
 
 #include "reports/brdf_views.h"
+#include "text_format.h"
 
 namespace nefbm {
 

@@ -7,7 +7,9 @@
 #include <limits>
 
 #include "model/material.h"
-#include "reports/svg_plot.h"
+#include "reports/heat_map.h"
+#include "reports/polar_plot.h"
+#include "reports/xy_plot.h"
 #include "tables/brdf_table.h"
 
 namespace nefbm {

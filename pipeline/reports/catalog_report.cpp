@@ -5,6 +5,7 @@
 #include "catalog.h"
 #include "image/exr_file.h"
 #include "reports/contact_sheet.h"
+#include "text_format.h"
 
 namespace nefbm {
 

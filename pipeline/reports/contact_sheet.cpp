@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <stdexcept>
 
 #include "image/exr_file.h"
 #include "image/png_file.h"
-#include "reports/svg_plot.h"
+#include "reports/cairo_ptr.h"
+#include "reports/utf8_text.h"
 
 namespace nefbm {
 
@@ -31,8 +31,6 @@ double aces_inverse(double y) {
 float linear_for_code(double code, double exposure) {
   return static_cast<float>(aces_inverse(srgb_decode(code / 255.0)) / exposure);
 }
-
-// ---- scaling ----
 
 struct Tap {
   int index;
@@ -82,15 +80,6 @@ Image resize(const Image& src, int w, int h) {
   return out;
 }
 
-// ---- labels (cairo's toy text API, fonts through fontconfig) ----
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-
 // Valid UTF-8 without control characters, which fonts draw as boxes.
 std::string printable(const std::string& label) {
   std::string s = valid_utf8(label);
@@ -103,12 +92,6 @@ double advance(cairo_t* cr, const std::string& s) {
   cairo_text_extents_t e;
   cairo_text_extents(cr, s.c_str(), &e);
   return e.x_advance;
-}
-
-// Drops the last code point of valid UTF-8: its continuation bytes, then its first.
-void pop_code_point(std::string& s) {
-  while (!s.empty() && (static_cast<unsigned char>(s.back()) & 0xC0) == 0x80) s.pop_back();
-  if (!s.empty()) s.pop_back();
 }
 
 // The longest prefix of `s` (whole code points, trailing spaces dropped)
@@ -124,10 +107,11 @@ std::string fit(cairo_t* cr, const std::string& s, double width) {
   return prefix + "…";
 }
 
-// Text coverage (0..255) of a centred, fitted label on a width x height strip, row-major.
+// Text coverage (0..255) of a centred, fitted label on a width x height strip,
+// row-major, drawn with cairo's toy text API (fonts through fontconfig).
 std::vector<uint8_t> label_coverage(const std::string& label, int width, int height) {
-  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(cairo_image_surface_create(CAIRO_FORMAT_A8, width, height));
-  std::unique_ptr<cairo_t, ContextDeleter> owner(cairo_create(surface.get()));
+  CairoSurface surface(cairo_image_surface_create(CAIRO_FORMAT_A8, width, height));
+  CairoContext owner(cairo_create(surface.get()));
   cairo_t* cr = owner.get();
   if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("contact sheet: cairo cannot make a label");
   cairo_font_options_t* options = cairo_font_options_create();

@@ -12,10 +12,12 @@
 #include "io/atomic_file.h"
 #include "render/camera.h"
 #include "render/integrator.h"
-#include "reports/svg_plot.h"
+#include "reports/report_table.h"
+#include "reports/xy_plot.h"
 #include "tables/brdf_table.h"
 #include "tile_store.h"
 #include "util/hash.h"
+#include "text_format.h"
 
 namespace nefbm {
 

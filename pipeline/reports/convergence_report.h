@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-#include "reports/report.h"
+#include "reports/report_summary.h"
 #include "reports/report_context.h"
 
 namespace nefbm {

@@ -7,8 +7,10 @@
 
 #include "io/atomic_file.h"
 #include "reports/stability_report.h"
-#include "reports/svg_plot.h"
+#include "reports/report_table.h"
+#include "reports/xy_plot.h"
 #include "sampling/albedo_estimate.h"
+#include "text_format.h"
 
 namespace nefbm {
 

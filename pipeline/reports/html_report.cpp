@@ -1,27 +1,30 @@
 #include "reports/html_report.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <optional>
 #include <ostream>
-#include <regex>
 #include <set>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "image/png_file.h"
 #include "io/atomic_file.h"
 #include "job_spec.h"
+#include "reports/csv.h"
+#include "reports/json_members.h"
+#include "reports/markup_escape.h"
+#include "reports/report_summary.h"
+#include "reports/run_folder.h"
+#include "reports/run_manifest.h"
+#include "reports/svg_inline.h"
+#include "util/ascii_case.h"
 
 namespace nefbm {
 
@@ -29,45 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
-
-// ------------------------------------------------------------------ text
-
-// Any text from a file or a manifest, safe in HTML text and in a quoted attribute.
-std::string escape(std::string_view s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-// A relative path as a URL: every byte but unreserved characters and '/'
-// percent-encoded, so a name with a space, '#' or '?' still links to its file.
-// The result is also safe in a quoted attribute.
-std::string url(std::string_view path) {
-  static const char* hex = "0123456789ABCDEF";
-  std::string out;
-  for (unsigned char c : path) {
-    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                       c == '-' || c == '_' || c == '.' || c == '~' || c == '/';
-    if (plain) {
-      out += static_cast<char>(c);
-    } else {
-      out += '%';
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    }
-  }
-  return out;
-}
 
 // Escaped text as paragraphs: a blank line separates two.
 std::string paragraphs(const std::string& text) {
@@ -77,7 +41,7 @@ std::string paragraphs(const std::string& text) {
     size_t end = text.find("\n\n", start);
     if (end == std::string::npos) end = text.size();
     const std::string p = text.substr(start, end - start);
-    if (p.find_first_not_of(" \t\r\n") != std::string::npos) out += "<p>" + escape(p) + "</p>";
+    if (p.find_first_not_of(" \t\r\n") != std::string::npos) out += "<p>" + html_escape(p) + "</p>";
     start = end + 2;
   }
   return out;
@@ -94,46 +58,6 @@ std::string seconds_text(double s) {
   return buf;
 }
 
-// When a file was last written, in UTC; "" when that cannot be known.
-std::string written_at(const fs::path& p) {
-  std::error_code ec;
-  const fs::file_time_type t = fs::last_write_time(p, ec);
-  if (ec) return "";
-  const auto sys = std::chrono::time_point_cast<std::chrono::system_clock::duration>(std::chrono::file_clock::to_sys(t));
-  const std::time_t tt = std::chrono::system_clock::to_time_t(sys);
-  std::tm tm{};
-  gmtime_r(&tt, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", &tm);
-  return buf;
-}
-
-// A regular file's bytes, or nothing when it is missing or unreadable.
-std::optional<std::string> read_file(const fs::path& p) {
-  std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) return std::nullopt;
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-// A JSON member as text, "" when it is absent or not a string (manifests are
-// read leniently: a damaged field shows as blank rather than hiding the page).
-std::string text_of(const json& j, const char* key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_string() ? it->get<std::string>() : "";
-}
-
-double number_of(const json& j, const char* key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : 0.0;
-}
-
-bool true_at(const json& j, const char* key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_boolean() && it->get<bool>();
-}
-
 // Sorts names by their place in `order` (unlisted ones after), then by name.
 void sort_by_order(std::vector<std::string>& names, const std::vector<std::string>& order) {
   const auto rank = [&](const std::string& s) { return std::find(order.begin(), order.end(), s) - order.begin(); };
@@ -146,13 +70,6 @@ bool ends_with(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  return s;
-}
-
-// ------------------------------------------------------------------ the page
-
 // What the page gathers besides its body: unique anchors, the table of
 // contents and the count of warnings shown.
 class Page {
@@ -160,7 +77,7 @@ class Page {
   // A unique id attribute made of the letters and digits of `base`.
   std::string anchor(std::string_view base) {
     std::string a;
-    for (char c : lower(std::string(base))) {
+    for (char c : ascii_lower(std::string(base))) {
       const bool word = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
       if (word) a += c;
       else if (!a.empty() && a.back() != '-') a += '-';
@@ -180,7 +97,7 @@ class Page {
   // A visible warning in place of what could not be shown.
   std::string warning(const std::string& text) {
     ++warnings_;
-    return "<div class=\"warn\" role=\"note\"><b>Warning</b> " + escape(text) + "</div>";
+    return "<div class=\"warn\" role=\"note\"><b>Warning</b> " + html_escape(text) + "</div>";
   }
 
   int warnings() const { return warnings_; }
@@ -218,69 +135,6 @@ class Page {
   int warnings_ = 0, figures_ = 0;
 };
 
-// ------------------------------------------------------------------ manifests
-
-struct Manifest {
-  std::string file;     // its name in the run folder
-  json j;
-  std::string written;  // when the file was written, UTC
-};
-
-// manifest.json, else the shard manifests (manifest.shard-I-of-N.json) in
-// shard order. What is missing or unreadable is said in `problems`.
-std::vector<Manifest> read_manifests(const fs::path& dir, Page& page, std::string& problems) {
-  std::vector<std::pair<std::pair<int, int>, std::string>> names;  // ((N, I), file)
-  std::error_code ec;
-  if (fs::exists(dir / "manifest.json", ec)) {
-    names.push_back({{1, 0}, "manifest.json"});
-  } else {
-    static const std::regex shard(R"(manifest\.shard-(\d+)-of-(\d+)\.json)");
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-      const std::string name = e.path().filename().string();
-      std::smatch m;
-      if (std::regex_match(name, m, shard)) names.push_back({{std::atoi(m[2].str().c_str()), std::atoi(m[1].str().c_str())}, name});
-    }
-    std::sort(names.begin(), names.end());
-    if (names.empty()) problems += page.warning("No manifest.json in " + dir.string() + ": the run's outcome is unknown.");
-  }
-  std::vector<Manifest> out;
-  for (const auto& [order, name] : names) {
-    const std::optional<std::string> text = read_file(dir / name);
-    json j = text ? json::parse(*text, nullptr, false) : json();
-    if (!text || j.is_discarded() || !j.is_object() || !j.contains("artifacts") || !j["artifacts"].is_array()) {
-      problems += page.warning(name + " is " + (text ? "not a valid manifest" : "unreadable") + ".");
-      continue;
-    }
-    out.push_back({name, std::move(j), written_at(dir / name)});
-  }
-  return out;
-}
-
-// What the header shows: from manifest.json, or summed over the shards.
-struct Outcome {
-  std::string job, run_id, date, status = "unknown";
-  double seconds = 0;
-  bool sharded = false;
-};
-
-Outcome outcome(const fs::path& dir, const std::vector<Manifest>& ms) {
-  Outcome o;
-  o.job = dir.parent_path().filename().string();
-  o.run_id = dir.filename().string();
-  if (ms.empty()) return o;
-  if (const std::string job = text_of(ms[0].j, "job"); !job.empty()) o.job = job;
-  if (const std::string id = text_of(ms[0].j, "run_id"); !id.empty()) o.run_id = id;
-  o.sharded = ms[0].file != "manifest.json";
-  bool ok = true;
-  for (const Manifest& m : ms) {
-    o.seconds += number_of(m.j, "seconds");
-    ok = ok && true_at(m.j, "ok");
-    o.date = std::max(o.date, m.written);
-  }
-  o.status = ok ? "ok" : "failed";
-  return o;
-}
-
 // Artifact counts: a row a kind (in pipeline order), a column a status.
 std::string artifact_counts(const json& artifacts) {
   std::map<std::string, std::map<std::string, int>> counts;
@@ -297,10 +151,10 @@ std::string artifact_counts(const json& artifacts) {
   sort_by_order(kinds, {"table", "alias", "bvh", "tile", "merge", "report"});
   sort_by_order(statuses, {"done", "cached", "failed", "skipped", "pending"});
   std::string out = "<table class=\"counts\"><thead><tr><th>Artifacts</th>";
-  for (const std::string& s : statuses) out += "<th class=\"n\">" + escape(s) + "</th>";
+  for (const std::string& s : statuses) out += "<th class=\"n\">" + html_escape(s) + "</th>";
   out += "<th class=\"n\">seconds of work</th></tr></thead><tbody>";
   for (const std::string& k : kinds) {
-    out += "<tr><th>" + escape(k) + "</th>";
+    out += "<tr><th>" + html_escape(k) + "</th>";
     for (const std::string& s : statuses) {
       const int n = counts[k].count(s) ? counts[k][s] : 0;
       const bool bad = n > 0 && (s == "failed" || s == "skipped");
@@ -318,7 +172,7 @@ std::string failures(const json& artifacts) {
   std::string items;
   for (const json& a : artifacts)
     if (text_of(a, "status") == "failed")
-      items += "<li><b>" + escape(text_of(a, "label")) + "</b>: <span class=\"error\">" + escape(text_of(a, "error")) +
+      items += "<li><b>" + html_escape(text_of(a, "label")) + "</b>: <span class=\"error\">" + html_escape(text_of(a, "error")) +
                "</span></li>";
   return items.empty() ? "" : "<h3>Failed</h3><ul class=\"failures\">" + items + "</ul>";
 }
@@ -326,7 +180,7 @@ std::string failures(const json& artifacts) {
 std::string status_badge(const std::string& status) {
   const bool known = status == "ok" || status == "failed" || status == "skipped" || status == "pending";
   const std::string cls = known ? status : "unknown";
-  return "<span class=\"badge " + cls + "\">" + escape(status) + "</span>";
+  return "<span class=\"badge " + cls + "\">" + html_escape(status) + "</span>";
 }
 
 // One manifest: its facts, counts and failures.
@@ -336,11 +190,11 @@ std::string manifest_block(const Manifest& m) {
   const auto fact = [&](const std::string& name, const std::string& html) {
     out += "<dt>" + name + "</dt><dd>" + html + "</dd>";
   };
-  fact("Job", escape(text_of(j, "job")) + " <span class=\"muted\">" + escape(text_of(j, "job_file")) + "</span>");
-  fact("Run id", escape(text_of(j, "run_id")));
-  if (text_of(j, "shard") != "0/1") fact("Shard", escape(text_of(j, "shard")));
-  fact("Written", escape(m.written) + " <span class=\"muted\">" + escape(m.file) + "</span>");
-  fact("Time", escape(seconds_text(number_of(j, "seconds"))));
+  fact("Job", html_escape(text_of(j, "job")) + " <span class=\"muted\">" + html_escape(text_of(j, "job_file")) + "</span>");
+  fact("Run id", html_escape(text_of(j, "run_id")));
+  if (text_of(j, "shard") != "0/1") fact("Shard", html_escape(text_of(j, "shard")));
+  fact("Written", html_escape(m.written) + " <span class=\"muted\">" + html_escape(m.file) + "</span>");
+  fact("Time", html_escape(seconds_text(number_of(j, "seconds"))));
   fact("Result", status_badge(true_at(j, "ok") ? "ok" : "failed"));
   out += "</dl>";
   return out + artifact_counts(j["artifacts"]) + failures(j["artifacts"]);
@@ -351,46 +205,25 @@ std::string run_section(const std::vector<Manifest>& ms, const std::string& prob
   const std::string id = page.anchor("run");
   page.contents(1, id, "Run");
   std::string out = "<section id=\"" + id + "\" class=\"card\"><h2>Run</h2>" + problems;
-  const bool sharded = !ms.empty() && ms[0].file != "manifest.json";
+  const bool sharded = is_sharded(ms);
   if (sharded)
-    out += "<p class=\"note\">A sharded run, not merged yet: <code>nefbm merge " + escape(run_dir) +
+    out += "<p class=\"note\">A sharded run, not merged yet: <code>nefbm merge " + html_escape(run_dir) +
            "</code> assembles its images. One block a shard manifest.</p>";
   for (const Manifest& m : ms) {
-    if (sharded) out += "<h3>Shard " + escape(text_of(m.j, "shard")) + "</h3>";
+    if (sharded) out += "<h3>Shard " + html_escape(text_of(m.j, "shard")) + "</h3>";
     out += manifest_block(m);
   }
   return out + "</section>";
 }
 
-// ------------------------------------------------------------------ renders
-
-// A manifest output's path relative to the run folder, if it lies inside it.
-std::optional<std::string> inside_run(const fs::path& dir, const std::string& output) {
-  std::error_code ec1, ec2;
-  const fs::path rel = fs::weakly_canonical(output, ec1).lexically_relative(fs::weakly_canonical(dir, ec2));
-  if (ec1 || ec2 || rel.empty() || *rel.begin() == "..") return std::nullopt;
-  return rel.generic_string();
-}
-
-// A PNG's width and height from its header, or nothing when it is not a PNG.
-std::optional<std::pair<int, int>> png_size(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  unsigned char h[24] = {};
-  if (!in.read(reinterpret_cast<char*>(h), sizeof h)) return std::nullopt;
-  static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (!std::equal(h, h + 8, signature) || std::string_view(reinterpret_cast<char*>(h + 12), 4) != "IHDR") return std::nullopt;
-  const auto be32 = [&](int at) { return static_cast<int>((h[at] << 24) | (h[at + 1] << 16) | (h[at + 2] << 8) | h[at + 3]); };
-  return std::pair(be32(16), be32(20));
-}
-
 // A PNG as <img> (its size as attributes, so the layout does not jump), or
 // nothing when the file is missing or not a PNG. `rel`: from the run folder.
 std::optional<std::string> png_img(const fs::path& dir, const std::string& rel, const std::string& alt) {
-  const auto size = png_size(dir / rel);
+  const std::optional<PngSize> size = read_png_size((dir / rel).string());
   if (!size) return std::nullopt;
-  const bool small = size->first < 256;  // shown larger than it is: keep its pixels sharp
-  return "<img src=\"" + url(rel) + "\" alt=\"" + escape(alt) + "\" width=\"" + std::to_string(size->first) +
-         "\" height=\"" + std::to_string(size->second) + "\"" + (small ? " class=\"pixelated\"" : "") + ">";
+  const bool small = size->width < 256;  // shown larger than it is: keep its pixels sharp
+  return "<img src=\"" + url_path(rel) + "\" alt=\"" + html_escape(alt) + "\" width=\"" + std::to_string(size->width) +
+         "\" height=\"" + std::to_string(size->height) + "\"" + (small ? " class=\"pixelated\"" : "") + ">";
 }
 
 std::string missing_png(const fs::path& dir, const std::string& rel) {
@@ -405,8 +238,8 @@ std::string render_card(const fs::path& dir, const json& a, Page& page) {
   std::string out = "<figure class=\"render\">";
   if (status != "done" && status != "cached") {
     out += "<div class=\"missing\">" + status_badge(status.empty() ? "unknown" : status) + " <span class=\"error\">" +
-           escape(text_of(a, "error")) + "</span></div>";
-    return out + "<figcaption><b>" + escape(title) + "</b></figcaption></figure>";
+           html_escape(text_of(a, "error")) + "</span></div>";
+    return out + "<figcaption><b>" + html_escape(title) + "</b></figcaption></figure>";
   }
   std::optional<std::string> exr, preview;
   const auto outputs = a.find("outputs");
@@ -419,11 +252,11 @@ std::string render_card(const fs::path& dir, const json& a, Page& page) {
     }
   const std::optional<std::string> img = preview ? png_img(dir, *preview, title) : std::nullopt;
   if (img)
-    out += "<a href=\"" + url(*preview) + "\">" + *img + "</a>";
+    out += "<a href=\"" + url_path(*preview) + "\">" + *img + "</a>";
   else
     out += page.warning(preview ? missing_png(dir, *preview) : title + ": the manifest names no preview.png in the run folder.");
-  out += "<figcaption><b>" + escape(title) + "</b>";
-  if (exr) out += " <a class=\"file\" href=\"" + url(*exr) + "\">image.exr</a>";
+  out += "<figcaption><b>" + html_escape(title) + "</b>";
+  if (exr) out += " <a class=\"file\" href=\"" + url_path(*exr) + "\">image.exr</a>";
   return out + "</figcaption></figure>";
 }
 
@@ -439,7 +272,7 @@ std::string renders_section(const fs::path& dir, const std::vector<Manifest>& ms
         ++n;
       }
   std::string out = "<section id=\"" + id + "\" class=\"card\"><h2>Renders</h2>";
-  const bool sharded = !ms.empty() && ms[0].file != "manifest.json";
+  const bool sharded = is_sharded(ms);
   if (n == 0)
     return out + "<p class=\"muted\">" + (sharded ? "The images appear once the shards are merged." : "No images in this run.") +
            "</p></section>";
@@ -447,163 +280,28 @@ std::string renders_section(const fs::path& dir, const std::vector<Manifest>& ms
   return out + "<div class=\"renders" + (n > 6 ? " many" : "") + "\">" + cards + "</div></section>";
 }
 
-// ------------------------------------------------------------------ reports
-
-// Why a summary.json breaks the report convention (its first problem, naming
-// the field), or nothing when it follows it.
-std::optional<std::string> convention_problem(const json& s) {
-  if (!s.is_object()) return "not a JSON object";
-  const auto type_of = [](const json& o, const char* key, json::value_t t) {
-    const auto it = o.find(key);
-    return it == o.end() || it->type() == t || (t == json::value_t::number_integer && it->is_number_unsigned());
-  };
-  using Keys = std::vector<const char*>;
-  const auto strings = [&](const json& o, const Keys& keys, const std::string& where) -> std::optional<std::string> {
-    for (const char* k : keys)
-      if (!type_of(o, k, json::value_t::string)) return where + k + ": expected a string";
-    return std::nullopt;
-  };
-  // An optional array whose every element passes `each` (given it and its path).
-  const auto array = [&](const json& o, const char* key, const std::string& where,
-                         const auto& each) -> std::optional<std::string> {
-    if (!o.contains(key)) return std::nullopt;
-    if (!o[key].is_array()) return where + key + ": expected an array";
-    for (size_t i = 0; i < o[key].size(); ++i)
-      if (auto p = each(o[key][i], where + key + "[" + std::to_string(i) + "]")) return p;
-    return std::nullopt;
-  };
-  const auto object_with = [&](const Keys& required, const Keys& optional) {
-    return [=](const json& e, const std::string& where) -> std::optional<std::string> {
-      if (!e.is_object()) return where + ": expected an object";
-      for (const char* k : required)
-        if (!e.contains(k)) return where + "." + k + ": missing";
-      if (auto p = strings(e, required, where + ".")) return p;
-      return strings(e, optional, where + ".");
-    };
-  };
-  if (auto p = strings(s, {"kind", "title"}, "")) return p;
-  if (auto p = array(s, "summary", "", [](const json& e, const std::string& where) -> std::optional<std::string> {
-        if (!e.is_string()) return where + ": expected a string";
-        return std::nullopt;
-      }))
-    return p;
-  if (auto p = array(s, "flags", "", object_with({"level", "text"}, {}))) return p;
-  return array(s, "sections", "", [&](const json& sec, const std::string& where) -> std::optional<std::string> {
-    if (!sec.is_object()) return where + ": expected an object";
-    if (auto p = strings(sec, {"title", "text"}, where + ".")) return p;
-    if (auto p = array(sec, "figures", where + ".", object_with({"file"}, {"caption"}))) return p;
-    if (auto p = array(sec, "data", where + ".", object_with({"file"}, {"caption"}))) return p;
-    return array(sec, "tables", where + ".", [&](const json& t, const std::string& w) -> std::optional<std::string> {
-      if (auto p = object_with({"file"}, {"caption"})(t, w)) return p;
-      if (!type_of(t, "preview_rows", json::value_t::number_integer) || t.value("preview_rows", 0) < 0)
-        return w + ".preview_rows: expected a whole number, 0 or more";
-      return std::nullopt;
-    });
-  });
-}
-
-// A report's file name: relative, and inside the report's folder.
-bool inside_report(const std::string& file) {
-  const fs::path p(file);
-  if (file.empty() || p.is_absolute()) return false;
-  return std::none_of(p.begin(), p.end(), [](const fs::path& part) { return part == ".."; });
-}
-
-// Prefixes every id an SVG defines, and every reference to one (url(#id),
-// href="#id"), so that inlined figures never share an id: two plots that
-// both name their clip path "clip" would otherwise both use the first one.
-std::string prefix_ids(const std::string& svg, const std::string& prefix) {
-  static const std::regex id_attr(R"re(\sid=["']([^"']+)["'])re");
-  std::set<std::string> ids;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), id_attr); it != std::sregex_iterator(); ++it)
-    ids.insert((*it)[1].str());
-  if (ids.empty()) return svg;
-  static const std::regex ref(R"re((\sid=["']|href=["']#|url\(#)([^"')]+))re");
-  std::string out;
-  auto last = svg.cbegin();
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), ref); it != std::sregex_iterator(); ++it) {
-    const std::smatch& m = *it;
-    out.append(last, m[0].first);
-    out += ids.count(m[2].str()) ? m[1].str() + prefix + m[2].str() : m[0].str();
-    last = m[0].second;
-  }
-  return out.append(last, svg.cend());
-}
-
-// The <svg> element of an SVG file, without the XML prolog, doctype or
-// comments around it; nothing when the file has no <svg> element.
-std::optional<std::string> svg_element(const std::string& text) {
-  size_t start = 0;
-  while ((start = text.find("<svg", start)) != std::string::npos) {
-    const char next = start + 4 < text.size() ? text[start + 4] : '\0';
-    if (next == '>' || next == '/' || next == ' ' || next == '\t' || next == '\n' || next == '\r') break;
-    start += 4;
-  }
-  const size_t end = text.rfind("</svg>");
-  if (start == std::string::npos || end == std::string::npos || end < start) return std::nullopt;
-  return text.substr(start, end + 6 - start);
-}
-
 std::string caption_html(const json& e, const std::string& rel, const std::string& extra = "") {
   const std::string caption = text_of(e, "caption");
-  return "<figcaption>" + escape(caption) + extra + " <a class=\"file\" href=\"" + url(rel) + "\">" +
-         escape(text_of(e, "file")) + "</a></figcaption>";
+  return "<figcaption>" + html_escape(caption) + extra + " <a class=\"file\" href=\"" + url_path(rel) + "\">" +
+         html_escape(text_of(e, "file")) + "</a></figcaption>";
 }
 
 // A figure: SVG inlined, PNG as <img>; a warning when it cannot be shown.
 std::string figure(const fs::path& dir, const std::string& report_rel, const json& f, Page& page) {
   const std::string file = text_of(f, "file"), rel = report_rel + "/" + file;
   if (!inside_report(file)) return page.warning(report_rel + ": figure '" + file + "' is not a file in the report's folder.");
-  const std::string ext = lower(fs::path(file).extension().string());
+  const std::string ext = ascii_lower(fs::path(file).extension().string());
   if (ext == ".png") {
     const std::optional<std::string> img = png_img(dir, rel, text_of(f, "caption"));
     return img ? "<figure class=\"fig\">" + *img + caption_html(f, rel) + "</figure>" : page.warning(missing_png(dir, rel));
   }
   if (ext != ".svg") return page.warning(rel + ": a figure is SVG or PNG.");
-  const std::optional<std::string> text = read_file(dir / rel);
+  const std::optional<std::string> text = read_file_if_present(dir / rel);
   if (!text) return page.warning(rel + " is missing.");
   const std::optional<std::string> svg = svg_element(*text);
   if (!svg) return page.warning(rel + " holds no <svg> element.");
   const std::string prefix = "fig" + std::to_string(page.next_figure()) + "-";
   return "<figure class=\"fig\"><div class=\"svg\">" + prefix_ids(*svg, prefix) + "</div>" + caption_html(f, rel) + "</figure>";
-}
-
-// RFC 4180 CSV: quoted fields may hold commas, quotes ("") and line breaks.
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::vector<std::string> row;
-  std::string field;
-  bool quoted = false, started = false;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c != '"') field += c;
-      else if (i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
-      else quoted = false;
-      continue;
-    }
-    started = true;
-    if (c == '"' && field.empty()) {
-      quoted = true;
-    } else if (c == ',') {
-      row.push_back(std::move(field));
-      field.clear();
-    } else if (c == '\n' || c == '\r') {
-      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-      row.push_back(std::move(field));
-      field.clear();
-      rows.push_back(std::move(row));
-      row.clear();
-      started = false;
-    } else {
-      field += c;
-    }
-  }
-  if (started) {
-    row.push_back(std::move(field));
-    rows.push_back(std::move(row));
-  }
-  return rows;
 }
 
 // A number, right-aligned in a table; an id such as 0221 is not one.
@@ -618,17 +316,17 @@ bool is_number(const std::string& s) {
 std::string table(const fs::path& dir, const std::string& report_rel, const json& t, Page& page) {
   const std::string file = text_of(t, "file"), rel = report_rel + "/" + file;
   if (!inside_report(file)) return page.warning(report_rel + ": table '" + file + "' is not a file in the report's folder.");
-  const std::optional<std::string> text = read_file(dir / rel);
+  const std::optional<std::string> text = read_file_if_present(dir / rel);
   if (!text) return page.warning(rel + " is missing.");
   const std::vector<std::vector<std::string>> rows = parse_csv(*text);
   if (rows.empty()) return page.warning(rel + " is empty.");
   const size_t data_rows = rows.size() - 1, shown = std::min<size_t>(data_rows, t.value("preview_rows", 20));
   std::string out = "<figure class=\"tbl\"><div class=\"scroll\"><table><thead><tr>";
-  for (const std::string& h : rows[0]) out += "<th>" + escape(h) + "</th>";
+  for (const std::string& h : rows[0]) out += "<th>" + html_escape(h) + "</th>";
   out += "</tr></thead><tbody>";
   for (size_t r = 1; r <= shown; ++r) {
     out += "<tr>";
-    for (const std::string& c : rows[r]) out += std::string(is_number(c) ? "<td class=\"n\">" : "<td>") + escape(c) + "</td>";
+    for (const std::string& c : rows[r]) out += std::string(is_number(c) ? "<td class=\"n\">" : "<td>") + html_escape(c) + "</td>";
     out += "</tr>";
   }
   out += "</tbody></table></div>";
@@ -647,17 +345,10 @@ std::string data_links(const fs::path& dir, const std::string& report_rel, const
       continue;
     }
     const std::string caption = text_of(d, "caption");
-    links += "<li><a class=\"file\" href=\"" + url(rel) + "\">" + escape(file) + "</a>" +
-             (caption.empty() ? "" : " " + escape(caption)) + "</li>";
+    links += "<li><a class=\"file\" href=\"" + url_path(rel) + "\">" + html_escape(file) + "</a>" +
+             (caption.empty() ? "" : " " + html_escape(caption)) + "</li>";
   }
   return (links.empty() ? "" : "<ul class=\"data\">" + links + "</ul>") + missing;
-}
-
-// An empty array for an absent member (the convention makes most optional).
-const json& member(const json& j, const char* key) {
-  static const json none = json::array();
-  const auto it = j.find(key);
-  return it == j.end() ? none : *it;
 }
 
 std::string flags_html(const json& flags) {
@@ -665,7 +356,7 @@ std::string flags_html(const json& flags) {
   for (const json& f : flags) {
     const std::string level = text_of(f, "level");
     const std::string cls = level == "error" || level == "warning" ? level : "info";
-    out += "<li class=\"flag " + cls + "\"><span class=\"level\">" + escape(level) + "</span> " + escape(text_of(f, "text")) +
+    out += "<li class=\"flag " + cls + "\"><span class=\"level\">" + html_escape(level) + "</span> " + html_escape(text_of(f, "text")) +
            "</li>";
   }
   return out.empty() ? "" : "<ul class=\"flags\">" + out + "</ul>";
@@ -678,7 +369,7 @@ std::string toc_title(const std::string& title, const json& flags) {
     errors += text_of(f, "level") == "error";
     warnings += text_of(f, "level") == "warning";
   }
-  std::string out = escape(title);
+  std::string out = html_escape(title);
   if (errors) out += " <span class=\"count error\">" + std::to_string(errors) + (errors == 1 ? " error" : " errors") + "</span>";
   if (warnings) out += " <span class=\"count warning\">" + std::to_string(warnings) + (warnings == 1 ? " warning" : " warnings") + "</span>";
   return out;
@@ -688,7 +379,7 @@ std::string toc_title(const std::string& title, const json& flags) {
 std::string report_block(const fs::path& dir, const std::string& folder, Page& page) {
   const std::string rel = "reports/" + folder, id = page.anchor("report-" + folder);
   const std::string head = "<section id=\"" + id + "\" class=\"card report\">";
-  const std::optional<std::string> text = read_file(dir / rel / "summary.json");
+  const std::optional<std::string> text = read_file_if_present(dir / rel / "summary.json");
   std::string problem;
   json s;
   if (!text) {
@@ -696,18 +387,18 @@ std::string report_block(const fs::path& dir, const std::string& folder, Page& p
   } else {
     s = json::parse(*text, nullptr, false);
     if (s.is_discarded()) problem = rel + "/summary.json is not valid JSON.";
-    else if (auto p = convention_problem(s)) problem = rel + "/summary.json does not follow the report convention: " + *p + ".";
+    else if (auto p = summary_problem(s)) problem = rel + "/summary.json does not follow the report convention: " + *p + ".";
   }
   if (!problem.empty()) {
-    page.contents(1, id, escape(folder) + " <span class=\"count warning\">unreadable</span>");
-    return head + "<h2>" + escape(folder) + "</h2>" + page.warning(problem) + "</section>";
+    page.contents(1, id, html_escape(folder) + " <span class=\"count warning\">unreadable</span>");
+    return head + "<h2>" + html_escape(folder) + "</h2>" + page.warning(problem) + "</section>";
   }
   const std::string title = s.contains("title") ? s["title"].get<std::string>() : folder;
   const std::string kind = s.contains("kind") ? s["kind"].get<std::string>() : folder;
   page.contents(1, id, toc_title(title, member(s, "flags")));
-  std::string out = head + "<h2>" + escape(title) + " <span class=\"kind\">" + escape(kind) + "</span></h2>";
+  std::string out = head + "<h2>" + html_escape(title) + " <span class=\"kind\">" + html_escape(kind) + "</span></h2>";
   std::string lines;
-  for (const json& l : member(s, "summary")) lines += "<li>" + escape(l.get<std::string>()) + "</li>";
+  for (const json& l : member(s, "summary")) lines += "<li>" + html_escape(l.get<std::string>()) + "</li>";
   if (!lines.empty()) out += "<ul class=\"summary\">" + lines + "</ul>";
   out += flags_html(member(s, "flags"));
   for (const json& sec : member(s, "sections")) {
@@ -715,8 +406,8 @@ std::string report_block(const fs::path& dir, const std::string& folder, Page& p
     out += "<section class=\"part\"";
     if (!sec_title.empty()) {
       const std::string sec_id = page.anchor(id + "-" + sec_title);
-      page.contents(2, sec_id, escape(sec_title));
-      out += " id=\"" + sec_id + "\"><h3>" + escape(sec_title) + "</h3>";
+      page.contents(2, sec_id, html_escape(sec_title));
+      out += " id=\"" + sec_id + "\"><h3>" + html_escape(sec_title) + "</h3>";
     } else {
       out += ">";
     }
@@ -747,8 +438,6 @@ std::string reports_html(const fs::path& dir, Page& page) {
   page.contents(1, id, "Reports");
   return "<section id=\"" + id + "\" class=\"card\"><h2>Reports</h2><p class=\"muted\">This run has no reports.</p></section>";
 }
-
-// ------------------------------------------------------------------ assembly
 
 const char* kStyle = R"css(
 :root{--fg:#1f2933;--muted:#616e7c;--line:#dde2e8;--bg:#f3f5f7;--card:#fff;--accent:#1f5fa8;
@@ -830,24 +519,26 @@ footer{color:var(--muted);font-size:12px;text-align:center;padding:0 0 28px}
 
 std::string page_html(const fs::path& dir) {
   Page page;
+  const RunManifests read = read_run_manifests(dir);
+  const std::vector<Manifest>& manifests = read.manifests;
   std::string problems;
-  const std::vector<Manifest> manifests = read_manifests(dir, page, problems);
+  for (const std::string& p : read.problems) problems += page.warning(p);
   const std::string run = run_section(manifests, problems, dir.string(), page);
   const std::string renders = renders_section(dir, manifests, page);
   const std::string reports = reports_html(dir, page);
-  const Outcome o = outcome(dir, manifests);
-  std::string sub = "run " + escape(o.run_id);
-  if (!o.date.empty()) sub += "<span class=\"sep\">&middot;</span>" + escape(o.date);
+  const RunOutcome o = run_outcome(dir, manifests);
+  std::string sub = "run " + html_escape(o.run_id);
+  if (!o.date.empty()) sub += "<span class=\"sep\">&middot;</span>" + html_escape(o.date);
   if (!manifests.empty())
-    sub += "<span class=\"sep\">&middot;</span>" + escape(seconds_text(o.seconds)) + (o.sharded ? " (shards, summed)" : "");
+    sub += "<span class=\"sep\">&middot;</span>" + html_escape(seconds_text(o.seconds)) + (o.sharded ? " (shards, summed)" : "");
   sub += "<span class=\"sep\">&middot;</span>" + status_badge(o.status);
   if (page.warnings())
     sub += "<span class=\"sep\">&middot;</span>" + std::to_string(page.warnings()) +
            (page.warnings() == 1 ? " warning" : " warnings") + " on this page";
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
-         "<title>" + escape(o.job) + " " + escape(o.run_id) + " - nefbm</title><style>" + kStyle + "</style></head>\n"
-         "<body><header class=\"top\"><div class=\"wrap\"><h1>" + escape(o.job) + "</h1><p class=\"sub\">" + sub +
+         "<title>" + html_escape(o.job) + " " + html_escape(o.run_id) + " - nefbm</title><style>" + kStyle + "</style></head>\n"
+         "<body><header class=\"top\"><div class=\"wrap\"><h1>" + html_escape(o.job) + "</h1><p class=\"sub\">" + sub +
          "</p></div></header>\n<main class=\"wrap\">" + page.toc_html() + "\n" + run + "\n" + renders + "\n" + reports +
          "\n</main><footer>Written by nefbm. Images, tables and data files are linked relative to this folder.</footer>"
          "</body></html>\n";

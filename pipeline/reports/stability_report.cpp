@@ -8,7 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
-#include "reports/svg_plot.h"
+#include "reports/heat_map.h"
+#include "reports/report_table.h"
+#include "reports/xy_plot.h"
+#include "text_format.h"
 
 namespace nefbm {
 

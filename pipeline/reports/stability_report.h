@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "reports/report.h"
+#include "reports/report_summary.h"
 #include "reports/report_context.h"
 
 namespace nefbm {

@@ -9,9 +9,11 @@
 #include "image/exr_file.h"
 #include "io/atomic_file.h"
 #include "reports/convergence_report.h"
-#include "reports/svg_plot.h"
+#include "reports/report_table.h"
+#include "reports/xy_plot.h"
 #include "sampling/table_sampler.h"
 #include "tables/table_error.h"
+#include "text_format.h"
 
 namespace nefbm {
 

@@ -256,4 +256,27 @@ TEST(PngFile, MissingCorruptOrUnreadableFilesRaiseInputError) {
   remove_temp_dir(dir);
 }
 
+// The size from the header alone: a file cut after IHDR still has one; what
+// is not a PNG, or has no whole IHDR, has none, and nothing throws.
+TEST(PngFile, SizeFromTheHeaderOrNothing) {
+  const std::string dir = temp_dir("size"), good = dir + "/good.png", bad = dir + "/bad.png";
+  write_png_preview(good, Image(300, 120));
+  const std::optional<PngSize> size = read_png_size(good);
+  ASSERT_TRUE(size);
+  EXPECT_EQ(size->width, 300);
+  EXPECT_EQ(size->height, 120);
+  const std::string bytes = read_bytes(good);
+  const size_t idat = bytes.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  write_bytes(bad, bytes.substr(0, idat + 4));
+  EXPECT_TRUE(read_png_size(bad));
+  write_bytes(bad, bytes.substr(0, 20));
+  EXPECT_FALSE(read_png_size(bad));
+  write_bytes(bad, "GIF89a, or anything else that is not a PNG");
+  EXPECT_FALSE(read_png_size(bad));
+  EXPECT_FALSE(read_png_size(dir + "/missing.png"));
+  EXPECT_FALSE(read_png_size(dir));
+  remove_temp_dir(dir);
+}
+
 }  // namespace nefbm

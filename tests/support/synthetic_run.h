@@ -1,7 +1,7 @@
 #pragma once
 // A run folder made by hand for report.html tests: a manifest (a failed
 // table, a failed merge, a merge with its preview), reports following the
-// convention of pipeline/reports/report.h (SVG and PNG figures, CSV tables,
+// convention of pipeline/reports/report_summary.h (SVG and PNG figures, CSV tables,
 // data files) with text full of < & " characters, and the pieces that go
 // wrong: a malformed summary.json, one breaking the convention, a report
 // folder without one, a missing figure, table and data file.

@@ -1,117 +1,27 @@
-#include "reports/svg_plot.h"
+#include "reports/xy_plot.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 #include <regex>
-#include <set>
 
 #include <gtest/gtest.h>
 
-#include "image/png_file.h"
+#include "support/svg_checks.h"
 #include "support/temp_files.h"
 
 namespace nefbm {
+
+using test::contains;
+using test::count;
+using test::expect_clean;
+using test::line_series;
+using test::tick_labels;
+using test::xml_problem;
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// A tiny well-formedness check: tags balance, attribute quotes close, and
-// every '&' starts one of XML's five entities. "" when fine, else the problem.
-std::string xml_problem(const std::string& s) {
-  std::vector<std::string> open;
-  size_t i = 0;
-  while (i < s.size()) {
-    if (s[i] == '&') {
-      static const std::regex entity("^&(amp|lt|gt|quot|apos);");
-      if (!std::regex_search(s.substr(i, 8), entity)) return "bare & at " + std::to_string(i);
-      ++i;
-      continue;
-    }
-    if (s[i] == '>') return "bare > at " + std::to_string(i);
-    if (s[i] != '<') {
-      ++i;
-      continue;
-    }
-    if (s.compare(i, 2, "<?") == 0) {
-      const size_t e = s.find("?>", i);
-      if (e == std::string::npos) return "unclosed <?";
-      i = e + 2;
-      continue;
-    }
-    size_t e = i + 1;
-    char quote = 0;
-    for (; e < s.size(); ++e) {
-      if (quote) {
-        if (s[e] == quote) quote = 0;
-        else if (s[e] == '<') return "< inside an attribute at " + std::to_string(e);
-      } else if (s[e] == '"' || s[e] == '\'') {
-        quote = s[e];
-      } else if (s[e] == '>') {
-        break;
-      }
-    }
-    if (e >= s.size()) return "unclosed tag at " + std::to_string(i);
-    const std::string tag = s.substr(i + 1, e - i - 1);
-    const bool closing = !tag.empty() && tag[0] == '/';
-    const bool self = !tag.empty() && tag.back() == '/';
-    std::string name;
-    for (char c : tag.substr(closing ? 1 : 0))
-      if (std::isalnum(static_cast<unsigned char>(c)) || c == ':' || c == '-') name += c;
-      else break;
-    if (name.empty()) return "tag without a name at " + std::to_string(i);
-    if (closing) {
-      if (open.empty() || open.back() != name) return "</" + name + "> does not close " + (open.empty() ? "anything" : open.back());
-      open.pop_back();
-    } else if (!self) {
-      open.push_back(name);
-    }
-    i = e + 1;
-  }
-  return open.empty() ? "" : "unclosed <" + open.back() + ">";
-}
-
-bool has_nan_or_inf(const std::string& s) {
-  std::string lower(s);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  return lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos;
-}
-
-// The labels of the ticks of one axis class ("x-tick", "y-tick", "r-tick", "angle-tick").
-std::vector<std::string> tick_labels(const std::string& svg, const std::string& cls) {
-  std::vector<std::string> out;
-  const std::regex re("class=\"" + cls + "\"[^>]*>([^<]*)</text>");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[1]);
-  return out;
-}
-
-bool contains(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
-
-int count(const std::string& s, const std::string& what) {
-  int n = 0;
-  for (size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
-  return n;
-}
-
-Series line_series(std::string name, std::vector<double> x, std::vector<double> y) {
-  Series s;
-  s.name = std::move(name);
-  s.x = std::move(x);
-  s.y = std::move(y);
-  return s;
-}
-
-void expect_clean(const std::string& svg) {
-  EXPECT_EQ(xml_problem(svg), "");
-  EXPECT_FALSE(has_nan_or_inf(svg));
-  EXPECT_NE(svg.find("viewBox=\"0 0 "), std::string::npos);
-  EXPECT_NE(svg.find("font-family=\"sans-serif\""), std::string::npos);
-  EXPECT_EQ(svg.find("href"), std::string::npos);  // no external references
-}
 
 }  // namespace
 
@@ -236,11 +146,6 @@ TEST(SvgPlot, EscapesText) {
 }
 
 TEST(SvgPlot, InvalidUtf8AndControlCharactersAreReplaced) {
-  EXPECT_EQ(valid_utf8("ok \xC3\xA9 \xE2\x80\xA6"), "ok \xC3\xA9 \xE2\x80\xA6");
-  EXPECT_EQ(valid_utf8("a\xFF" "b"), "a\xEF\xBF\xBD" "b");
-  EXPECT_EQ(valid_utf8("\xC0\xAF"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // overlong '/'
-  EXPECT_EQ(valid_utf8("\xED\xA0\x80"), "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // a surrogate
-  EXPECT_EQ(valid_utf8("\xE2\x80"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // truncated
   Plot p;
   p.title = "bad\xFF\x01title";
   EXPECT_EQ(xml_problem(svg_plot(p)), "");
@@ -313,88 +218,12 @@ TEST(SvgPlot, FixedRangesClipLinesToThePlotArea) {
   }
 }
 
-TEST(SvgPlot, PolarPlotOfALobe) {
-  PolarPlot p;
-  p.title = "lobe";
-  p.radius_label = "BRDF x cos theta_r (1/sr)";
-  p.radius_scale = Scale::log10;
-  Series s;
-  s.name = "theta_i = 30 deg";
-  for (int a = -90; a <= 90; ++a) {
-    s.x.push_back(a);
-    s.y.push_back(a == 90 ? 0.0 : 0.1 + 10 * std::exp(-(a - 30) * (a - 30) / 20.0));
-  }
-  s.x.push_back(kNaN);
-  s.y.push_back(1);
-  p.series = {s};
-  p.rays = {{-30, 0}};
-  const std::string svg = svg_polar_plot(p);
-  expect_clean(svg);
-  EXPECT_EQ(tick_labels(svg, "angle-tick"),
-            (std::vector<std::string>{"-90°", "-60°", "-30°", "0°", "30°", "60°", "90°"}));
-  EXPECT_TRUE(contains(tick_labels(svg, "r-tick"), "10"));
-  EXPECT_NE(svg.find("<path d=\"M"), std::string::npos);
-
-  p.radius_scale = Scale::linear;
-  p.series = {line_series("flat", {-10, 10}, {0.3, 0.3})};
-  expect_clean(svg_polar_plot(p));
-  p.series = {line_series("nothing", {}, {})};
-  expect_clean(svg_polar_plot(p));
-}
-
 TEST(SvgPlot, WritesTheFile) {
   test::TempDir dir("svg_plot");
   Plot p;
   p.series = {line_series("s", {0, 1}, {1, 2})};
   write_svg_plot(dir.path + "/sub/p.svg", p);
   EXPECT_EQ(test::read_bytes(dir.path + "/sub/p.svg"), svg_plot(p));
-}
-
-TEST(HeatMap, WritesAColourMappedPngWithItsBar) {
-  test::TempDir dir("heat_map");
-  HeatMap h;
-  h.title = "a map";
-  h.value_label = "value (1/sr)";
-  h.columns = 4;
-  h.rows = 3;
-  h.values = {1, 10, 100, 1000, kNaN, 0, -1, 5, 2, 3, kInf, 1000};
-  h.scale = Scale::log10;
-  h.cell_pixels = 10;
-  h.disc = true;
-  h.marks = {{3.5, 2.5, "here"}};
-  const std::string path = dir.path + "/h.png";
-  write_heat_map_png(path, h);
-  const Image img = read_png(path, false);
-  EXPECT_GT(img.width, 40 + 40);  // the map and its bar
-  EXPECT_GT(img.height, 30);
-  const int top = 40, left = 14;
-  auto code = [&](int x, int y, int c) { return std::lround(255 * img.at(x, y)[c]); };
-  // Cell (0, 0) holds the minimum (viridis purple), cell (3, 0) the maximum (yellow).
-  EXPECT_EQ(code(left + 5, top + 5, 0), 68);
-  EXPECT_EQ(code(left + 5, top + 5, 2), 84);
-  EXPECT_EQ(code(left + 35, top + 5, 0), 253);
-  EXPECT_EQ(code(left + 35, top + 5, 1), 231);
-  // No data (NaN, 0 and -1 on a log scale) stays white.
-  for (int cx : {0, 1, 2}) EXPECT_EQ(code(left + 10 * cx + 2, top + 12, 1), 255) << cx;
-  const std::string bytes = test::read_bytes(path);
-  write_heat_map_png(path, h);
-  EXPECT_EQ(test::read_bytes(path), bytes);  // deterministic
-
-  h.values.pop_back();
-  EXPECT_THROW(write_heat_map_png(path, h), std::invalid_argument);
-}
-
-TEST(HeatMap, FlatAndEmptyMapsAreDrawn) {
-  test::TempDir dir("heat_map");
-  HeatMap h;
-  h.columns = h.rows = 2;
-  h.values = {3, 3, 3, 3};
-  write_heat_map_png(dir.path + "/flat.png", h);
-  h.values.assign(4, kNaN);
-  h.scale = Scale::log10;
-  write_heat_map_png(dir.path + "/empty.png", h);
-  EXPECT_GT(read_png(dir.path + "/flat.png", false).width, 2);
-  EXPECT_GT(read_png(dir.path + "/empty.png", false).width, 2);
 }
 
 }  // namespace nefbm

@@ -1,14 +1,14 @@
-// Dispatch of a report artifact to its kind.
+// write_report (report_context.h): a report artifact handed to its kind's writer.
 
 #include <stdexcept>
 
+#include "reports/brdf_report.h"
 #include "reports/catalog_report.h"
 #include "reports/convergence_report.h"
 #include "reports/energy_report.h"
 #include "reports/report_context.h"
 #include "reports/stability_report.h"
 #include "reports/sweep_report.h"
-#include "reports/brdf_report.h"
 
 namespace nefbm {
 
