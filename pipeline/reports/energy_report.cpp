@@ -7,6 +7,7 @@
 
 #include "io/atomic_file.h"
 #include "reports/stability_report.h"
+#include "reports/dhr_spectrum.h"
 #include "reports/report_table.h"
 #include "reports/xy_plot.h"
 #include "sampling/albedo_estimate.h"
@@ -243,6 +244,18 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
                                 "channel (lines), the table (points), the alias sampler for G with one standard "
                                 "error, and the G first-surface and volumetric terms; albedo 1, the paper's grazing "
                                 "value and the DHR as dashed lines."});
+    const std::string dhr_svg = "dhr_" + mt.name + ".svg";
+    write_svg_plot(dir + "/" + dhr_svg, dhr_spectrum_plot(m, mt.name, default_channels()));
+    sec.figures.push_back(
+        {dhr_svg, m.dhr() ? format("DHR (dimensionless) against wavelength (um), as the paper's Fig. 3: the material's "
+                                   "DHR spectrum (line, measured at theta_i = %g deg), its value at each reference "
+                                   "wavelength (points), and the model's own DHR A_j there, which eq. 11 scales to "
+                                   "the spectrum (points); shaded, the R, G and B channels' bands.",
+                                   m.dhr_incidence_deg())
+                          : format("The material gives no DHR spectrum: the model's own DHR A_j (dimensionless, "
+                                   "theta_i = %g deg) at each reference wavelength (um, points), with the R, G and "
+                                   "B channels' bands shaded.",
+                                   m.dhr_incidence_deg())});
     per_material.push_back(std::move(sec));
   }
   write_file_atomically(dir + "/energy.json", j.dump(1) + "\n");

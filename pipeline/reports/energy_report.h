@@ -5,7 +5,8 @@
 // flagged where it exceeds 1 and where it exceeds the material's DHR, with the
 // growth near grazing set beside the paper's grazing value
 // 1 + pi rho_D + 4 pi rho_V; and the job's renders' energy balance per
-// bounce (stability_report.h). JSON, CSV and one SVG a material.
+// bounce (stability_report.h); and each material's DHR against wavelength
+// (dhr_spectrum.h). JSON, CSV and two SVGs a material.
 
 #include <string>
 

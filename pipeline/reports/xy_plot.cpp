@@ -108,10 +108,28 @@ std::string reference_label_svg(Point at, const std::string& label) {
                   "paint-order=\"stroke\"");
 }
 
-Extent series_extent_x(const std::vector<Series>& series, Scale s) {
+Extent series_extent_x(const Plot& p) {
   Extent e;
-  for (const Series& v : series) e = extent_of(v.x, s, e);
+  for (const Series& v : p.series) e = extent_of(v.x, p.x.scale, e);
+  for (const Band& b : p.bands) e = extent_of({b.x0, b.x1}, p.x.scale, e);
   return e;
+}
+
+// A band's visible part as a rectangle over the plot's height, light enough
+// for the series to read through it; its label at the top, inside the frame,
+// with a white halo where a series passes under it.
+std::string band_svg(const Band& b, const AxisMap& ax, const Rect& r) {
+  const auto a = screen(ax, b.x0, r.x0, r.x1), c = screen(ax, b.x1, r.x0, r.x1);
+  if (!a || !c) return "";
+  const double x0 = std::clamp(std::min(*a, *c), r.x0, r.x1), x1 = std::clamp(std::max(*a, *c), r.x0, r.x1);
+  if (x1 <= x0) return "";
+  std::string out = "<rect class=\"band\" x=\"" + px(x0) + "\" y=\"" + px(r.y0) + "\" width=\"" + px(x1 - x0) +
+                    "\" height=\"" + px(r.y1 - r.y0) + "\" fill=\"" + palette(b.colour) + "\" fill-opacity=\"0.12\"/>\n";
+  if (!b.label.empty())
+    out += svg_text((x0 + x1) / 2, r.y0 + 14, b.label,
+                    std::string("class=\"band-label\" text-anchor=\"middle\" font-size=\"11\" fill=\"") + palette(b.colour) +
+                        "\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\"");
+  return out;
 }
 
 Extent series_extent_y(const Plot& p) {
@@ -151,7 +169,7 @@ double max_label_width(const std::vector<Tick>& ticks, double size) {
 }  // namespace
 
 std::string svg_plot(const Plot& p) {
-  const AxisMap ax = make_axis(p.x.scale, p.x.range, series_extent_x(p.series, p.x.scale), p.x.tick_step);
+  const AxisMap ax = make_axis(p.x.scale, p.x.range, series_extent_x(p), p.x.tick_step);
   const AxisMap ay = make_axis(p.y.scale, p.y.range, series_extent_y(p), p.y.tick_step);
   const double legend_w = legend_width(p.series);
   const Rect r{std::max(56.0, 34 + max_label_width(ay.ticks, 11)), p.title.empty() ? 16.0 : 38.0,
@@ -160,6 +178,7 @@ std::string svg_plot(const Plot& p) {
   if (r.x1 - r.x0 < 20 || r.y1 - r.y0 < 20) return out + svg_title(p.title, p.width) + "</svg>\n";
 
   const std::string major_grid = "stroke=\"#e4e4e4\" stroke-width=\"1\"", minor_grid = "stroke=\"#f2f2f2\" stroke-width=\"1\"";
+  for (const Band& b : p.bands) out += band_svg(b, ax, r);
   std::string ticks;
   for (const Tick& t : ax.ticks) {
     const double x = *screen(ax, t.value, r.x0, r.x1);

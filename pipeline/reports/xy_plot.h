@@ -28,12 +28,21 @@ struct ReferenceLine {
   }
 };
 
+// A shaded span of x across the plot, under the series, with its label at the
+// top: a channel's wavelength band, say.
+struct Band {
+  double x0 = 0.0, x1 = 0.0;  // in x's units; either order
+  std::string label;
+  int colour = kBlack;  // palette index
+};
+
 struct Plot {
   std::string title;
   PlotAxis x, y;
   std::vector<Series> series;
   // Horizontal lines count toward an automatic y range (albedo 1 stays in view).
   std::vector<ReferenceLine> references;
+  std::vector<Band> bands;  // count toward an automatic x range
   int width = 760, height = 460;  // px
 };
 

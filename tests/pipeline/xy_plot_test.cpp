@@ -226,4 +226,23 @@ TEST(SvgPlot, WritesTheFile) {
   EXPECT_EQ(test::read_bytes(dir.path + "/sub/p.svg"), svg_plot(p));
 }
 
+// Bands lie inside the frame, widen an automatic x range to hold them, and
+// are left out where a fixed range does not reach them.
+TEST(SvgPlot, BandsAreShadedSpansInsideTheFrame) {
+  Plot p;
+  p.series = {line_series("s", {0.45, 0.5}, {1, 2})};
+  p.bands = {{0.6, 0.7, "R", 1}, {0.5, 0.4, "B", 0}};
+  std::string svg = svg_plot(p);
+  expect_clean(svg);
+  EXPECT_EQ(count(svg, "<rect class=\"band\""), 2);
+  EXPECT_NE(svg.find(">R</text>"), std::string::npos);
+  EXPECT_TRUE(contains(tick_labels(svg, "x-tick"), "0.70"));  // the range grew to the R band
+  p.x.range = std::pair{0.0, 0.55};
+  svg = svg_plot(p);
+  EXPECT_EQ(count(svg, "<rect class=\"band\""), 1);  // R lies past the range's end
+  EXPECT_EQ(svg.find(">R</text>"), std::string::npos);
+  p.bands.clear();
+  EXPECT_EQ(svg_plot(p).find("band"), std::string::npos);
+}
+
 }  // namespace nefbm
