@@ -13,10 +13,12 @@
 #include "render/camera.h"
 #include "render/integrator.h"
 #include "render/tile_renderer.h"
-#include "reports/svg_plot.h"
+#include "reports/report_table.h"
+#include "reports/xy_plot.h"
 #include "tables/brdf_table.h"
 #include "tile_store.h"
 #include "util/hash.h"
+#include "text_format.h"
 
 namespace nefbm {
 
