@@ -121,10 +121,15 @@ void add_energy_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glo
   o->spectral.add_to(*cmd);
   cmd->add_option("--theta-i", o->theta_text, "Incidence angles, degrees, comma-separated")->capture_default_str();
   cmd->add_flag("--json", o->json, "Print one JSON object");
-  cmd->add_option("--table", o->table, "MxNxR: add the tabulated BRDF's albedo (quadrature and sampled)");
-  cmd->add_option("--samples", o->samples, "Monte Carlo samples per angle for albedo_sampled")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of the Monte Carlo estimate, 0 to 2147483647")
+  auto* table = cmd->add_option("--table", o->table, "MxNxR: add the tabulated BRDF's albedo (quadrature and sampled)");
+  // Both shape albedo_sampled only, which needs a table: refused without one
+  // rather than silently ignored.
+  cmd->add_option("--samples", o->samples, "Monte Carlo samples per angle for albedo_sampled (with --table)")
+      ->needs(table)
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of the Monte Carlo estimate, 0 to 2147483647 (with --table)")
       ->check(CLI::Range(uint64_t{0}, kMaxSeed))
+      ->needs(table)
       ->capture_default_str();
   cmd->callback([o, global] { run(*o, *global); });
 }

@@ -5,6 +5,8 @@
 
 #include <csignal>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "catalog.h"
 #include "commands.h"
@@ -18,6 +20,10 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"nefbm: NEF Beard-Maxwell BRDF tables and batch renders", "nefbm"};
   app.require_subcommand(1);
+  // --catalog and --results are read after the subcommand too (run JOB
+  // --results DIR): an option a subcommand does not know falls through to the
+  // app's. Subcommands inherit this when they are added.
+  app.fallthrough();
   auto global = std::make_shared<cli::GlobalOptions>();
   global->catalog_dir = default_catalog_dir();
   // An empty folder name would read as the current folder or the root's.
@@ -52,6 +58,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // A word where the subcommand goes that names none: CLI11 keeps it aside
+    // and says only that a subcommand is required.
+    if (const std::vector<std::string> words = app.remaining();
+        app.get_subcommands().empty() && !words.empty() && words.front().rfind('-', 0) != 0) {
+      std::cerr << "nefbm: <command line>: unknown subcommand '" << words.front()
+                << "'\nRun with --help for the list of subcommands.\n";
+      return 2;
+    }
     app.exit(e);
     return 2;
   } catch (const InputError& e) {

@@ -1,9 +1,14 @@
 // The CLI contract of issue 2, driven through the real binary and catalog.
 
+#include <sys/resource.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -61,10 +66,73 @@ TEST(Cli, EnergyPrintsItsArrays) {
 }
 
 TEST(Cli, BadGeometryLineIsExitTwoWithLine) {
-  const auto r = run_nefbm("eval --material 0221 --channel G --geometry -", "30 30 180\n10 20 abc\n");
+  const auto r = run_nefbm("eval --material 0221 --channel G --geometry -", "30 30 180\n10 20 abc\n40 40 0\n");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("<stdin>:2:7: dphi"), std::string::npos) << r.err;
-  EXPECT_TRUE(r.out.empty());  // nothing computed from refused input
+  // The lines before it were answered as they were read; nothing after it.
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  const auto first = run_nefbm("eval --material 0221 --channel G --geometry -", "30 30 180\n");
+  EXPECT_EQ(r.out, first.out);
+}
+
+// Measurement tables write a geometry as "30, 30, 180": a comma between two
+// numbers reads as a space does, with spaces around it or not.
+TEST(Cli, EvalGeometryNumbersMaySeparateByCommas) {
+  const std::string eval = "eval --material 0221 --channel G --geometry -";
+  const auto spaced = run_nefbm(eval, "30 30 180\n-30\t45 45\n");
+  ASSERT_EQ(spaced.status, 0) << spaced.err;
+  for (const char* input : {"30,30,180\n-30,45,45\n", "30, 30, 180\n-30 ,45 , 45  # CSV\n", "30 ,30 180\n-30,\t45 45\n"}) {
+    const auto r = run_nefbm(eval, input);
+    EXPECT_EQ(r.status, 0) << input << r.err;
+    EXPECT_EQ(r.out, spaced.out) << input;
+  }
+  struct Bad {
+    const char* input;
+    const char* says;
+  };
+  for (const Bad& b : {Bad{"30,,30,180\n", "<stdin>:1:4: geometry: expected a number after the comma"},
+                       Bad{"30, 30, 180,\n", "<stdin>:1:13: geometry: expected a number after the comma"},
+                       Bad{",30 30 180\n", "<stdin>:1:1: theta_i: expected a number of degrees, got ''"},
+                       Bad{"30 30 180, 5\n", "<stdin>:1:12: geometry: expected three numbers"}}) {
+    const auto r = run_nefbm(eval, b.input);
+    EXPECT_EQ(r.status, 2) << b.input;
+    EXPECT_NE(r.err.find(b.says), std::string::npos) << b.input << "\nwant: " << b.says << "\ngot: " << r.err;
+  }
+}
+
+// eval --geometry - answers each line as it is read: a program that sends one
+// line and waits for its answer gets it before it sends the next (or closes).
+TEST(Cli, EvalAnswersEachLineBeforeTheNextArrives) {
+  const test::TempDir d("cli_stream");
+  const std::string script = d.path + "/coprocess.sh";
+  std::ofstream(script) << "coproc E { \"$1\" eval --material 0221 --channel G --geometry -; }\n"
+                           "echo '30 30 180' >&\"${E[1]}\"\n"
+                           "read -r -t 20 first <&\"${E[0]}\" || { echo 'no answer before the input ended'; exit 1; }\n"
+                           "echo '40 40 0' >&\"${E[1]}\"\n"
+                           "read -r -t 20 second <&\"${E[0]}\" || { echo 'no second answer'; exit 1; }\n"
+                           "eval \"exec ${E[1]}>&-\"\n"
+                           "wait\n"
+                           "echo \"$first\"; echo \"$second\"\n";
+  const auto r = test::run_shell("bash " + script + " " + NEFBM_BIN);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(r.out, run_nefbm("eval --material 0221 --channel G --geometry -", "30 30 180\n40 40 0\n").out);
+}
+
+// However long the input, eval's memory stays that of one line: a million
+// lines (which took about 280 MB when all were read first) in under 100 MB.
+TEST(Cli, EvalStreamsLongInputInBoundedMemory) {
+  const auto r = test::run_shell("yes '30 30 180' | head -n 1000000 | " + std::string(NEFBM_BIN) +
+                                   " eval --material 0221 --channel G --geometry - | wc -l");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(std::stol(r.out), 1000000);
+  rusage children{};
+  ASSERT_EQ(::getrusage(RUSAGE_CHILDREN, &children), 0);
+  EXPECT_LT(children.ru_maxrss, 100 * 1024) << "KiB";  // the largest child's peak, in KiB
+  // A line that never ends is refused at its length, not read into memory.
+  const auto endless = test::run_shell("head -c 10000000 /dev/zero | tr '\\0' ' ' | " + std::string(NEFBM_BIN) +
+                                         " eval --material 0221 --channel G --geometry -");
+  EXPECT_EQ(endless.status, 2);
+  EXPECT_NE(endless.err.find("<stdin>:1:1: geometry: line longer than 4096 bytes"), std::string::npos) << endless.err;
 }
 
 TEST(Cli, PolarAngleOutsideMinus90To90IsExitTwo) {
@@ -99,11 +167,60 @@ TEST(Cli, UnknownIdAndBadOptionsAreExitTwo) {
   EXPECT_EQ(run_nefbm("energy --material 0221 --channel G --theta-i 0,95").status, 2);
   EXPECT_EQ(run_nefbm("eval --material 0221 --wavelength -1 --theta-i 0 --theta-r 0 --phi 0").status, 2);
   EXPECT_EQ(run_nefbm("frobnicate").status, 2);
+  // Only what --samples and --seed shape needs a table: without --table they are refused, not ignored.
+  for (const char* opt : {"--samples 100", "--seed 3"}) {
+    const auto r = run_nefbm(std::string("energy --material 0221 --channel G ") + opt);
+    EXPECT_EQ(r.status, 2) << opt;
+    EXPECT_NE(r.err.find("requires --table"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
   // A near miss names every id it resembles, not the first.
   const auto near = run_nefbm("materials show 022");
   EXPECT_EQ(near.status, 2);
   EXPECT_NE(near.err.find("; did you mean 0202, 0221, 0222 or 0223?"), std::string::npos) << near.err;
   EXPECT_EQ(run_nefbm("materials show 4242").err.find("did you mean"), std::string::npos);
+}
+
+// --results and --catalog read the same before or after the subcommand (and
+// after a nested one: materials show ID).
+TEST(Cli, GlobalOptionsAreReadAfterTheSubcommandToo) {
+  const test::TempDir d("cli_global");
+  const std::string catalog = d.path + "/catalog";
+  std::filesystem::create_directories(catalog);
+  std::filesystem::copy_file(std::string(NEFBM_SOURCE_DIR) + "/configs/materials/0221-red-dirt.yaml", catalog + "/0221-red-dirt.yaml");
+  for (const std::string& args : {"--catalog " + catalog + " materials --json", "materials --json --catalog " + catalog,
+                                  "materials --catalog " + catalog + " --json"}) {
+    const auto r = run_nefbm(args);
+    ASSERT_EQ(r.status, 0) << args << "\n" << r.err;
+    EXPECT_EQ(json::parse(r.out).size(), 1u) << args;  // only the one material copied
+  }
+  EXPECT_EQ(run_nefbm("materials show 0202 --catalog " + catalog).status, 2);  // not in that catalog
+  EXPECT_EQ(run_nefbm("materials show 0221 --json --catalog " + catalog).status, 0);
+  // run JOB --results DIR: the run lands under DIR.
+  const std::string job = d.path + "/job.yaml";
+  std::ofstream(d.path + "/lambert.yaml") << "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
+                                              "lights: [{type: environment, radiance: [1, 1, 1]}]\n"
+                                              "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: {lambert: [0.5, 0.5, 0.5]}}]\n";
+  std::ofstream(job) << "job: small\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n";
+  const auto run = run_nefbm("run " + job + " --run-id r --results " + d.path + "/results");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(std::filesystem::exists(d.path + "/results/small/r/lambert/image.exr"));
+  // An option no one knows is still refused, wherever it stands.
+  const auto unknown = run_nefbm("materials --frobnicate");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("--frobnicate"), std::string::npos) << unknown.err;
+}
+
+// A word where the subcommand goes that names none is said to be unknown.
+TEST(Cli, AnUnknownSubcommandIsNamed) {
+  for (const char* args : {"frobnicate", "--results /tmp frobnicate --json", "frobnicate --catalog /tmp"}) {
+    const auto r = run_nefbm(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find("nefbm: <command line>: unknown subcommand 'frobnicate'"), std::string::npos) << args << "\n" << r.err;
+  }
+  const auto none = run_nefbm("--results /tmp");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("A subcommand is required"), std::string::npos) << none.err;
 }
 
 TEST(Cli, MaterialsShowPrintsParametersAndAlbedo) {

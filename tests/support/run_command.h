@@ -24,11 +24,11 @@ inline std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-// `args` is appended to the binary's path as shell words; `input` is its stdin.
-inline CommandResult run_nefbm(const std::string& args, const std::string& input = "") {
+// `command` run by the shell (sh -c), `input` its stdin.
+inline CommandResult run_shell(const std::string& command, const std::string& input = "") {
   const std::string base = "/tmp/nefbm_test_" + std::to_string(::getpid());
   { std::ofstream(base + ".in") << input; }
-  const std::string cmd = std::string(NEFBM_BIN) + " " + args + " <" + base + ".in >" + base + ".out 2>" + base + ".err";
+  const std::string cmd = "{ " + command + "\n} <" + base + ".in >" + base + ".out 2>" + base + ".err";
   const int raw = std::system(cmd.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -38,6 +38,11 @@ inline CommandResult run_nefbm(const std::string& args, const std::string& input
   std::remove((base + ".out").c_str());
   std::remove((base + ".err").c_str());
   return r;
+}
+
+// `args` is appended to the binary's path as shell words; `input` is its stdin.
+inline CommandResult run_nefbm(const std::string& args, const std::string& input = "") {
+  return run_shell(std::string(NEFBM_BIN) + " " + args, input);
 }
 
 }  // namespace nefbm::test
