@@ -79,27 +79,52 @@ void require_folder_ancestor(const fs::path& p, const FileLocation& where, const
   }
 }
 
+// Wherever an output file goes, its name can only be a file's ("dir/" and
+// "dir/." are refused) and nothing but a regular file stands at it.
+void require_file_name(const fs::path& candidate, const FileLocation& where, const std::string& field) {
+  const fs::path name = candidate.filename();
+  if (name.empty() || name == "." || name == "..")
+    throw InputError(where, field, candidate.string() + " names a folder; give a file name");
+}
+
+void require_no_folder_at(const fs::path& resolved, const FileLocation& where, const std::string& field) {
+  std::error_code ec;
+  if (fs::exists(resolved, ec) && !fs::is_regular_file(resolved, ec))
+    throw InputError(where, field, resolved.string() + (fs::is_directory(resolved, ec) ? " is a folder" : " is not a regular file") +
+                                       "; give a file name");
+}
+
 }  // namespace
 
 fs::path output_file_path(const fs::path& root, const fs::path& candidate, const FileLocation& where,
                           const std::string& field) {
   contained_path(root, candidate, where, field);
-  // A path that can only name a folder ("dir/", "dir/.", the results root or
-  // its cache folder, which the command itself creates) is refused before any
-  // work, not found out at the final rename.
-  const fs::path name = candidate.filename();
-  if (name.empty() || name == "." || name == "..")
-    throw InputError(where, field, candidate.string() + " names a folder; give a file name");
+  // A path that can only name a folder (the results root or its cache folder,
+  // which the command itself creates) is refused before any work, not found
+  // out at the final rename.
+  require_file_name(candidate, where, field);
   const fs::path c = resolved_path(candidate, where, field);
   const fs::path r = resolved_path(root, where, field);
   if (c == r || c == r / "cache")
     throw InputError(where, field, candidate.string() + " is the results " + (c == r ? "root" : "cache folder") +
                                        " (--results); give a file name");
-  std::error_code ec;
-  if (fs::exists(c, ec) && !fs::is_regular_file(c, ec))
-    throw InputError(where, field, c.string() + (fs::is_directory(c, ec) ? " is a folder" : " is not a regular file") +
-                                       "; give a file name");
+  require_no_folder_at(c, where, field);
   require_folder_ancestor(c, where, field);
+  return candidate;
+}
+
+fs::path named_output_file_path(const fs::path& candidate, const FileLocation& where, const std::string& field) {
+  require_file_name(candidate, where, field);
+  require_no_folder_at(resolved_path(candidate, where, field), where, field);
+  // The folder the file is written in (its temporary too), as named: a final
+  // symbolic link is replaced by the rename, not written through.
+  const fs::path folder = resolved_path(candidate.has_parent_path() ? candidate.parent_path() : fs::path("."), where, field);
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    throw InputError(where, field,
+                     candidate.string() + ": the folder " + folder.string() +
+                         (fs::exists(folder, ec) ? " is not a folder" : " does not exist") +
+                         "; a file named on the command line goes into a folder that exists");
   return candidate;
 }
 

@@ -63,9 +63,10 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   for (const ObjectSpec& obj : spec.objects) tabulated += !obj.material.lambert;
   check_caps(estimate_render(spec, res, tabulated, o.spp, ao.alias_maps), ResourceCaps::from_environment(),
              {o.scene, 0, 0}, "render");
-  // The image, its preview and the cache stay within the results root (io/path_rules.h).
-  output_file_path(g.results_dir, o.out, {"<command line>", 0, 0}, "--out");
-  output_file_path(g.results_dir, std::filesystem::path(o.out).replace_extension(".png"), {"<command line>", 0, 0}, "--out");
+  // The image and its preview go where the user names them, into a folder that
+  // exists; the cache stays within the results root (io/path_rules.h).
+  named_output_file_path(o.out, {"<command line>", 0, 0}, "--out");
+  named_output_file_path(std::filesystem::path(o.out).replace_extension(".png"), {"<command line>", 0, 0}, "--out");
   const AssembledScene a = assemble_scene(spec, ao);
   const auto t_ready = std::chrono::steady_clock::now();
   RenderSettings s;

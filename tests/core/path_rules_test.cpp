@@ -183,6 +183,23 @@ TEST(PathRules, AnOutputFileMustNameAFile) {
     expect_refused([&] { output_file_path(t.root, ours, kWhere, "--out"); }, "--out", "is the results ");
 }
 
+// A file named on the command line (render --out) goes where it is named, the
+// results root or not, but only into a folder that exists, and only as a file.
+TEST(PathRules, ANamedOutputFileGoesWhereItIsNamedIntoAnExistingFolder) {
+  Tree t;
+  for (const fs::path& ok : {t.outside / "x.exr", t.root / "x.exr", t.outside / "sub/../y.exr"})
+    EXPECT_EQ(named_output_file_path(ok, kWhere, "--out"), ok);
+  Tree::touch(t.outside / "old.exr");  // an existing file is replaced
+  EXPECT_NO_THROW(named_output_file_path(t.outside / "old.exr", kWhere, "--out"));
+  expect_refused([&] { named_output_file_path(t.outside / "new/x.exr", kWhere, "--out"); }, "--out",
+                 "the folder " + (t.outside / "new").string() + " does not exist");
+  expect_refused([&] { named_output_file_path(t.outside / "old.exr/x.exr", kWhere, "--out"); }, "--out", "is not a folder");
+  for (const fs::path& folder : {t.outside / "new/", t.outside / ".", t.outside / "job/.."})
+    expect_refused([&] { named_output_file_path(folder, kWhere, "--out"); }, "--out", "names a folder; give a file name");
+  expect_refused([&] { named_output_file_path(t.outside, kWhere, "--out"); }, "--out", "is a folder");
+  EXPECT_FALSE(fs::exists(t.outside / "new"));
+}
+
 TEST(PathRules, AnExtensionIsMatchedInAnyCase) {
   for (const char* p : {"a.exr", "dir.x/a.EXR", "a.Exr"}) EXPECT_TRUE(has_extension(p, ".exr")) << p;
   for (const char* p : {"a.exr.png", "exr", "a.ex", "dir.exr/a", "a.exrx"}) EXPECT_FALSE(has_extension(p, ".exr")) << p;

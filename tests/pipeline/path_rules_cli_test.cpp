@@ -1,9 +1,10 @@
 // The path rules (io/path_rules.h; jobs/README.md and configs/scenes/README.md,
-// "Paths") through the real binary: outputs stay within the results root,
-// relative spec paths within the spec's repository, folder names are plain;
+// "Paths") through the real binary: outputs stay within the results root
+// (a file named for render --out goes where it is named), relative spec paths within the spec's repository, folder names are plain;
 // a broken rule is exit status 2 with a message naming the place and the rule,
 // and nothing is written.
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -89,24 +90,44 @@ TEST(PathRulesCli, RunFoldersStayWithinTheResultsRoot) {
   expect_refused("merge " + d.results + "/small/r/..", {"run.json"});
 }
 
-TEST(PathRulesCli, OutFilesStayWithinTheResultsRoot) {
+TEST(PathRulesCli, RenderOutGoesWhereTheUserNamesIt) {
   Dir d;
   const std::string scene = d.path + "/lambert.yaml";
   const std::string render = "--results " + d.results + " render " + scene + " --spp 1 --out ";
-  expect_refused(render + d.outside + "/x.exr", {"<command line>: --out: ", "outside the results root " + d.results});
-  expect_refused(render + d.results + "/../outside/x.exr", {"--out: ", "resolves to " + d.outside + "/x.exr"});
-  fs::create_directory_symlink(d.outside, d.results + "/link");
-  expect_refused(render + d.results + "/link/x.exr", {"--out: ", "symbolic links"});
-  // The preview beside the image counts too.
-  fs::create_symlink(d.outside + "/x.png", d.results + "/y.png");
-  expect_refused(render + d.results + "/y.exr", {"--out: ", d.results + "/y.png resolves to " + d.outside + "/x.png"});
-  EXPECT_TRUE(d.outside_empty());
-  // Relative --out is relative to the working directory, like every path on the command line.
-  expect_refused("--results " + d.results + " render " + scene + " --spp 1 --out x.exr", {"--out: ", "outside the results root"});
-  const auto ok = run_nefbm(render + d.results + "/sub/../x.exr");
+  // A path typed on the command line is the user's choice: honoured outside
+  // the results root, and nothing but the image and its preview lands there.
+  const auto out = run_nefbm(render + d.outside + "/x.exr");
+  ASSERT_EQ(out.status, 0) << out.err;
+  EXPECT_TRUE(fs::exists(d.outside + "/x.exr") && fs::exists(d.outside + "/x.png"));
+  EXPECT_EQ(test::files_in(d.outside), 2);
+  // Its folder must exist: none is created for it.
+  expect_refused(render + d.outside + "/new/x.exr", {"<command line>: --out: ", "the folder " + d.outside + "/new does not exist"});
+  EXPECT_FALSE(fs::exists(d.outside + "/new"));
+  expect_refused(render + d.outside, {"--out: ", "the image must be a .exr file"});
+  fs::create_directories(d.outside + "/dir.exr");
+  expect_refused(render + d.outside + "/dir.exr", {"--out: ", "is a folder"});
+  // A relative --out is relative to the working directory, like every path on
+  // the command line: `--out image.exr` in the current folder.
+  // A catalog material's tables still go to the cache under the results root.
+  const std::string here = d.path + "/here";
+  fs::create_directories(here);
+  const std::string dirt = d.write("dirt.yaml", "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
+                                                "lights: [{type: environment, radiance: [1, 1, 1]}]\n"
+                                                "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: \"0221\"}]\n");
+  const int status = std::system(("cd " + here + " && " + NEFBM_BIN + " --results " + d.results + " render " + dirt +
+                                  " --spp 1 --table 4x4x8 --out image.exr >/dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_TRUE(fs::exists(here + "/image.exr") && fs::exists(here + "/image.png"));
+  EXPECT_EQ(test::files_in(here), 2);
+  EXPECT_GT(test::files_in(d.results + "/cache"), 0);
+  const auto ok = run_nefbm(render + d.results + "/sub/../y.exr");
   ASSERT_EQ(ok.status, 0) << ok.err;
-  EXPECT_TRUE(fs::exists(d.results + "/x.exr") && fs::exists(d.results + "/x.png"));
+  EXPECT_TRUE(fs::exists(d.results + "/y.exr") && fs::exists(d.results + "/y.png"));
+}
 
+TEST(PathRulesCli, TabulateOutStaysWithinTheResultsRoot) {
+  Dir d;
+  fs::create_directory_symlink(d.outside, d.results + "/link");
   const std::string tabulate = "--results " + d.results + " tabulate --material 0221 --channel G --resolution 4x4x8 --out ";
   expect_refused(tabulate + d.outside + "/t.table", {"<command line>: --out: ", "outside the results root"});
   expect_refused(tabulate + d.results + "/link/t.table", {"--out: ", "outside the results root"});
