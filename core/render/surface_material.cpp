@@ -55,10 +55,7 @@ Rgb TabulatedMaterial::eval(const Vec3& wo, const Vec3& wi, const Rgb& t) const 
 
 double TabulatedMaterial::pdf(const Vec3& wo, const Vec3& wi) const {
   if (!has_sampler_) return 0.0;
-  return pdf(TableSampler::orientation(wo), wi);
-}
-
-double TabulatedMaterial::pdf(const TableSampler::Orientation& o, const Vec3& wi) const {
+  const TableSampler::Orientation o = TableSampler::orientation(wo);  // once for the three channels
   double pdf = 0.0;
   for (int c = 0; c < 3; ++c) pdf += split_[c]->pdf(split_[c]->receiver(o), wi);
   return pdf / 3.0;
@@ -73,7 +70,10 @@ SurfaceSample TabulatedMaterial::sample(const Vec3& wo, const std::array<double,
   const SampledDirection d = split_[c]->sample(split_[c]->receiver(o), {u[0] * 3.0 - c, u[1], u[2], u[3]});
   if (!d.valid) return s;
   s.wi = d.wi;
-  s.pdf = pdf(o, d.wi);
+  double pdf = d.pdf;  // the drawing channel's; the other two add theirs
+  for (int k = 0; k < 3; ++k)
+    if (k != c) pdf += split_[k]->pdf(split_[k]->receiver(o), d.wi);
+  s.pdf = pdf / 3.0;
   s.f = eval(wo, d.wi, t);
   s.valid = s.pdf > 0.0;
   return s;

@@ -86,8 +86,6 @@ class TabulatedMaterial final : public SurfaceMaterial {
   Rgb diffuse_albedo(const Vec3& wo, const Rgb& texture) const override;
 
  private:
-  double pdf(const TableSampler::Orientation& o, const Vec3& wi) const;
-
   std::array<Channel, 3> channels_;
   std::array<std::unique_ptr<SplitSampler>, 3> split_;
   bool has_sampler_;

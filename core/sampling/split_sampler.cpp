@@ -24,12 +24,14 @@ SampledDirection SplitSampler::sample(const Receiver& r, const std::array<double
   const double pd = r.diffuse;
   if (u[0] < pd) {
     s.wi = sample_cosine(u[1], u[2]);
+    s.pdf = pdf(r, s.wi);
   } else {
+    // The residual's own density is that of the cell it drew: no search for it.
     const SampledDirection spec = specular_->sample(r.table, {(u[0] - pd) / (1.0 - pd), u[1], u[2], u[3]});
     if (!spec.valid) return s;
     s.wi = spec.wi;
+    s.pdf = pd * cosine_pdf(s.wi) + (1.0 - pd) * spec.pdf;
   }
-  s.pdf = pdf(r, s.wi);
   s.valid = s.pdf > 0.0;
   return s;
 }
