@@ -127,36 +127,37 @@ AssembledScene assemble_scene(const SceneSpec& spec, const AssemblyOptions& o) {
   out.spec = spec;
   const TableCache cache(o.cache_dir);
   const bool alias = o.alias_maps;
-  std::map<std::string, std::shared_ptr<const SurfaceMaterial>> built;  // by material identity
+  // By material identity: a material file is read (its references' DHR
+  // computed) and tabulated once, however many objects share it.
+  struct Built {
+    std::shared_ptr<const SurfaceMaterial> material;
+    std::string label;
+  };
+  std::map<std::string, Built> built;
   std::vector<std::shared_ptr<const SurfaceMaterial>> materials;
   std::vector<std::shared_ptr<const Image>> textures;
   std::map<std::string, std::shared_ptr<const Image>> texture_cache;
   for (const ObjectSpec& obj : out.spec.objects) {
     const MaterialRef& ref = obj.material;
-    if (ref.lambert) {
-      const std::string key = format_rgb(*ref.lambert);
-      auto& m = built[key];
-      if (!m) m = std::make_shared<const LambertMaterial>(*ref.lambert);
-      materials.push_back(m);
-      out.material_names.push_back(key);
-    } else {
-      const std::string path = material_path(ref, o);
-      auto& m = built[path];
+    const std::string path = ref.lambert ? "" : material_path(ref, o);
+    Built& m = built[ref.lambert ? format_rgb(*ref.lambert) : "file " + path];
+    if (!m.material && ref.lambert) {
+      m = {std::make_shared<const LambertMaterial>(*ref.lambert), format_rgb(*ref.lambert)};
+    } else if (!m.material) {
       const LoadedMaterial lm = load_material_file(path);
+      ++out.material_files_read;
       const ChannelResolutions res = o.resolution_of(lm.material.id());
-      if (!m) {
-        std::array<TabulatedMaterial::Channel, 3> ch;
-        for (int c = 0; c < 3; ++c) {
-          const TableArtifact a = cache.get(lm.material, default_channels()[c], res[c], alias);
-          ch[c] = {a.table, a.sampler};
-          out.table_seconds += a.build_seconds;
-          ++(a.table_cached ? out.tables_cached : out.tables_built);
-        }
-        m = std::make_shared<const TabulatedMaterial>(std::move(ch));
+      std::array<TabulatedMaterial::Channel, 3> ch;
+      for (int c = 0; c < 3; ++c) {
+        const TableArtifact a = cache.get(lm.material, default_channels()[c], res[c], alias);
+        ch[c] = {a.table, a.sampler};
+        out.table_seconds += a.build_seconds;
+        ++(a.table_cached ? out.tables_cached : out.tables_built);
       }
-      materials.push_back(m);
-      out.material_names.push_back(material_label(lm.material, res));
+      m = {std::make_shared<const TabulatedMaterial>(std::move(ch)), material_label(lm.material, res)};
     }
+    materials.push_back(m.material);
+    out.material_names.push_back(m.label);
     std::shared_ptr<const Image> tex;
     if (obj.texture) {
       auto& t = texture_cache[obj.texture->file];

@@ -31,6 +31,7 @@ struct AssembledScene {
   std::vector<std::string> material_names;  // per object, as material_labels() gives them
   double table_seconds = 0.0;               // building tables and alias maps
   int tables_built = 0, tables_cached = 0;
+  int material_files_read = 0;  // each read computes its references' DHR: once a material, not once an object
 };
 
 // How an image's metadata names each object's material and its tables:

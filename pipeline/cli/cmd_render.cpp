@@ -59,9 +59,10 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   check_scene_files(spec, checked);  // a bad mesh or image before any table is built
   if (const std::string w = unreachable_lights_warning(spec, strategy, spec.name); !w.empty())
     std::cerr << "nefbm: warning: " << w << "\n";
-  int tabulated = 0;
-  for (const ObjectSpec& obj : spec.objects) tabulated += !obj.material.lambert;
-  check_caps(estimate_render(spec, res, tabulated, o.spp, ao.alias_maps), ResourceCaps::from_environment(),
+  std::set<std::string> tabulated;  // objects of one material share its tables
+  for (const ObjectSpec& obj : spec.objects)
+    if (!obj.material.lambert) tabulated.insert(obj.material.catalog_id.empty() ? "file " + obj.material.file : obj.material.catalog_id);
+  check_caps(estimate_render(spec, res, static_cast<int>(tabulated.size()), o.spp, ao.alias_maps), ResourceCaps::from_environment(),
              {o.scene, 0, 0}, "render");
   // The image, its preview and the cache stay within the results root (io/path_rules.h).
   output_file_path(g.results_dir, o.out, {"<command line>", 0, 0}, "--out");

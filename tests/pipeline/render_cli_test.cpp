@@ -196,4 +196,24 @@ TEST(RenderCli, PointLightsUnderBrdfOrCosineSamplingAreWarnedOf) {
   EXPECT_EQ(c.err.find("mis sampling never"), std::string::npos) << c.err;
 }
 
+// Objects of one material share its tables: the memory estimate counts
+// materials, not objects (200 spheres of Red Dirt were estimated at 200 x 3 tables).
+TEST(RenderCli, TheMemoryEstimateCountsEachMaterialsTablesOnce) {
+  TempDir d;
+  std::string objects;
+  for (int i = 0; i < 200; ++i)
+    objects += "  - {type: sphere, center: [" + std::to_string(i) + ", 0, 0], radius: 0.4, material: \"0221\"}\n";
+  const std::string scene = d.path + "/many.yaml";
+  std::ofstream(scene) << "camera: {position: [0, -40, 10], look_at: [0, 0, 0]}\nimage: {width: 8, height: 8}\n"
+                          "lights: [{type: environment, radiance: [1, 1, 1]}]\nobjects:\n" << objects;
+  // 12x12x24: about 0.3 MB for the three tables and their alias maps, 60 MB
+  // counted per object; 64x64x128: about 40 MB, over the cap for one material.
+  const std::string render = "NEFBM_MAX_MEMORY_GB=0.02 " + std::string(NEFBM_BIN) + " --results " + d.path + " render " +
+                             scene + " --spp 1 --out " + d.path + "/m.exr --table ";
+  EXPECT_EQ(std::system((render + "12x12x24 >/dev/null 2>&1").c_str()), 0);
+  EXPECT_TRUE(std::filesystem::exists(d.path + "/m.exr"));
+  const int raw = std::system((render + "64x64x128 >/dev/null 2>&1").c_str());
+  EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 2);
+}
+
 }  // namespace nefbm
