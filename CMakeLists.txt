@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(nefbm LANGUAGES CXX)
+project(nefbm VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -43,8 +44,35 @@ find_package(OpenEXR REQUIRED)
 find_package(PNG REQUIRED)
 find_package(tinyobjloader REQUIRED)
 
+set(NEFBM_DATA_DIR ${CMAKE_INSTALL_DATADIR}/nefbm)  # under the install prefix; see install() below
 add_subdirectory(core)
 add_subdirectory(pipeline)
+
+# `cmake --install` puts what a render node needs without the source tree
+# under the prefix: bin/nefbm (pipeline/cli/), and under share/nefbm/ the
+# catalog, scenes and meshes (configs/) and the shipped jobs, which find each
+# other there by the same relative paths as in the source tree; the docs
+# under share/doc/nefbm/. An installed nefbm reads that catalog by default
+# (pipeline/catalog.cpp).
+install(DIRECTORY configs jobs DESTINATION ${NEFBM_DATA_DIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+if(EXISTS ${PROJECT_SOURCE_DIR}/docs)
+  install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+endif()
+
+# `cpack -G DEB` in the build folder: a Debian package of the same files under
+# /usr, its library dependencies found by dpkg-shlibdeps; the fonts the
+# reports' labels are drawn in are a dependency of their own.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME nefbm)
+set(CPACK_PACKAGE_CONTACT "nefbm maintainers <nefbm@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Batch renderer for measured-material catalogs (NEF Beard-Maxwell BRDF)")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS fonts-dejavu-core)
+include(CPack)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -14,8 +14,9 @@ nefbm_packages=(
 # for the libFuzzer harnesses; GCC's ASan, UBSan and TSan runtimes come with g++.
 nefbm_fuzz_packages=(clang libclang-rt-14-dev)
 # Added by tests/run (not ./nefbm): the one-node Slurm tests/slurm/slurm_test.sh brings up,
-# and the headless browser tests/pipeline/html_browser_test.cpp opens report.html in.
-nefbm_test_packages=(slurm-wlm munge chromium)
+# the headless browser tests/pipeline/html_browser_test.cpp opens report.html in, and
+# dpkg-shlibdeps for the Debian package tests/install/install_test.sh builds.
+nefbm_test_packages=(slurm-wlm munge chromium dpkg-dev)
 
 nefbm_ensure_packages() {
   local missing=() p

@@ -9,6 +9,11 @@ target_link_libraries(nefbm_pipeline PUBLIC nefbm_core PRIVATE nlohmann_json::nl
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # labels and heat maps (reports/)
 target_link_libraries(nefbm_pipeline PRIVATE PkgConfig::CAIRO)
-target_compile_definitions(nefbm_pipeline PRIVATE NEFBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The installed catalog relative to the installed binary (../share/nefbm/configs/materials
+# under the default layout), so that it holds whatever prefix the files are installed under.
+file(RELATIVE_PATH NEFBM_INSTALLED_CATALOG ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${NEFBM_DATA_DIR}/configs/materials)
+target_compile_definitions(nefbm_pipeline PRIVATE NEFBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           NEFBM_INSTALLED_CATALOG="${NEFBM_INSTALLED_CATALOG}")
 
 add_subdirectory(cli)

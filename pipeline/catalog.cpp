@@ -18,6 +18,12 @@ namespace nefbm {
 
 std::string default_catalog_dir() {
   if (const char* env = std::getenv("NEFBM_CATALOG"); env && *env) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = (exe.parent_path() / NEFBM_INSTALLED_CATALOG).lexically_normal();
+    if (fs::is_directory(installed, ec)) return installed.string();
+  }
   return std::string(NEFBM_SOURCE_DIR) + "/configs/materials";
 }
 

@@ -37,8 +37,10 @@ class Catalog {
 // places and threads; the folder does not change under a run). Locked.
 const Catalog& shared_catalog(const std::string& dir);
 
-// The folder used when none is given: $NEFBM_CATALOG, else the source tree's
-// configs/materials.
+// The folder used when none is given: $NEFBM_CATALOG; else, for an installed
+// binary, the catalog installed with it (<prefix>/share/nefbm/configs/materials,
+// found relative to the executable, so the prefix may move); else the source
+// tree's configs/materials.
 std::string default_catalog_dir();
 
 // --material PATH|ID: an existing file, or anything with a '/' or ending in

@@ -40,3 +40,13 @@ if(NOT NEFBM_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:nefbm> ${PROJECT_SOURCE_DIR})
   set_tests_properties(Slurm.SubmitMergeRequeue PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
+
+# `cmake --install` into a temporary prefix, the quickstart run from there
+# outside the source tree, and the Debian package CPack builds
+# (tests/install/install_test.sh). Not in the sanitizer builds: it tests what
+# is shipped, once is enough.
+if(NOT NEFBM_SANITIZE)
+  add_test(NAME Install.QuickstartFromAPrefixAndTheDebianPackage
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Install.QuickstartFromAPrefixAndTheDebianPackage PROPERTIES TIMEOUT 600)
+endif()
