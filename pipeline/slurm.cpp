@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "auto_resolution.h"
 #include "io/atomic_file.h"
+#include "json_file.h"
 #include "plan.h"
 #include "tile_store.h"
 #include "time_budget.h"
@@ -137,26 +139,21 @@ void write_submit_record(const SlurmSubmission& s, const std::string& array_job,
 
 namespace {
 
-std::optional<nlohmann::json> read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.is_object())
-    throw InputError({path, 0, 0}, fs::path(path).filename().string(), "unreadable JSON");
-  return j;
-}
-
 std::optional<ManifestSummary> summarize_manifest(const std::string& run_dir, const std::string& name) {
-  const std::string path = run_dir + "/" + name;
-  const std::optional<nlohmann::json> m = read_json(path);
+  const std::optional<JsonFile> m = JsonFile::read(run_dir + "/" + name);
   if (!m) return std::nullopt;
   ManifestSummary s;
   s.file = name;
-  s.ok = m->value("ok", false);
-  for (const nlohmann::json& a : m->value("artifacts", nlohmann::json::array())) {
-    const std::string status = a.value("status", "");
+  s.ok = m->boolean("ok", false);
+  if (!m->has("artifacts")) return s;
+  const nlohmann::json& artifacts = m->array("artifacts");
+  for (size_t i = 0; i < artifacts.size(); ++i) {
+    const std::string at = "artifacts[" + std::to_string(i) + "].";
+    const std::string status = m->string_in(artifacts[i], "status", at + "status", "");
     ++s.by_status[status];
-    if (status == "failed") s.failed.push_back(a.value("label", "") + ": " + a.value("error", ""));
+    if (status == "failed")
+      s.failed.push_back(m->string_in(artifacts[i], "label", at + "label", "") + ": " +
+                         m->string_in(artifacts[i], "error", at + "error", ""));
   }
   return s;
 }
@@ -166,7 +163,8 @@ std::string shard_manifest_name(int index, int count) {
                     : "manifest.shard-" + std::to_string(index) + "-of-" + std::to_string(count) + ".json";
 }
 
-// N of the newest manifest.shard-I-of-N.json, 0 when there is none.
+// N of the newest manifest.shard-I-of-N.json, 0 when there is none; a name
+// whose N is past kMaxShards is refused.
 int shard_count_of_manifests(const std::string& run_dir) {
   static const std::regex name(R"(manifest\.shard-\d+-of-(\d+)\.json)");
   int count = 0;
@@ -175,8 +173,11 @@ int shard_count_of_manifests(const std::string& run_dir) {
     std::smatch m;
     const std::string f = e.path().filename().string();
     if (!std::regex_match(f, m, name)) continue;
+    const std::string n = m[1].str();
+    if (n.size() > 5 || std::stoi(n) < 1 || std::stoi(n) > kMaxShards)
+      throw InputError({e.path().string(), 0, 0}, "shard count", "N must lie in [1, " + std::to_string(kMaxShards) + "]");
     if (count == 0 || e.last_write_time() > newest) {
-      count = std::stoi(m[1].str());
+      count = std::stoi(n);
       newest = e.last_write_time();
     }
   }
@@ -190,17 +191,17 @@ RunProgress run_progress(const std::string& run_dir_arg) {
   while (run_dir.size() > 1 && run_dir.back() == '/') run_dir.pop_back();
   RunProgress p;
   p.run_dir = run_dir;
-  const std::optional<nlohmann::json> submitted = read_json(slurm_dir(run_dir) + "/submit.json");
-  std::optional<nlohmann::json> info = read_json(run_dir + "/run.json");
+  const std::optional<JsonFile> submitted = JsonFile::read(slurm_dir(run_dir) + "/submit.json");
+  std::optional<JsonFile> info = JsonFile::read(run_dir + "/run.json");
   if (!info) info = submitted;  // submitted, no shard started yet
-  if (!info || !info->contains("job_file"))
+  if (!info)
     throw InputError({run_dir + "/run.json", 0, 0}, "run.json", "not a run folder (no run.json nor slurm/submit.json)");
 
-  if (submitted && submitted->value("shards", 0) >= 1) {
-    p.shard_count = (*submitted)["shards"].get<int>();
+  if (submitted) {
+    p.shard_count = static_cast<int>(submitted->integer("shards", 1, kMaxShards));
     p.shard_count_from = "slurm/submit.json";
-    p.array_job = submitted->value("array_job", "");
-    p.merge_job = submitted->value("merge_job", "");
+    p.array_job = submitted->string("array_job", "");
+    p.merge_job = submitted->string("merge_job", "");
   } else if (const int n = shard_count_of_manifests(run_dir)) {
     p.shard_count = n;
     p.shard_count_from = "shard manifests";
@@ -208,24 +209,36 @@ RunProgress run_progress(const std::string& run_dir_arg) {
     p.shard_count_from = "default";
   }
 
-  const std::string catalog = info->value("catalog", "");
+  const std::string catalog = info->string("catalog", "");
   const std::string results_root = fs::path(run_dir).parent_path().parent_path().string();
   const std::string cache = results_root + "/cache";
-  JobSpec j = load_job_spec((*info)["job_file"].get<std::string>(), catalog);
+  JobSpec j = load_job_spec(info->string("job_file"), catalog);
   resolve_auto_resolutions(j, catalog, cache);  // as the run planned it, or the keys differ
   resolve_time_budgets(j, {run_dir, catalog, cache, false});
   p.job = j.job;
   p.run_id = fs::path(run_dir).filename().string();
+
+  // One plan of the whole run: its merges' tile groups, in order, are the
+  // tiles the planner deals out to shards (the k-th goes to shard k mod N;
+  // PlanOptions), so no shard is planned on its own. A tile group two merges
+  // share is planned by each shard it falls to, once.
+  const Plan plan = make_plan(j, {catalog, 0, 1});
+  std::vector<char> done(plan.nodes.size(), 0);
+  for (const Artifact& a : plan.nodes)
+    if (a.kind == ArtifactKind::tile) done[a.id] = fs::exists(tile_path(cache, a.key));
+  std::vector<std::set<int>> shard_tiles(p.shard_count);
+  int64_t k = 0;
+  for (const Artifact& a : plan.nodes)
+    if (a.kind == ArtifactKind::merge)
+      for (int tile : a.deps)
+        if (plan.nodes[tile].kind == ArtifactKind::tile) shard_tiles[k++ % p.shard_count].insert(tile);
+  p.shards.resize(p.shard_count);
   for (int i = 0; i < p.shard_count; ++i) {
-    ShardProgress s;
+    ShardProgress& s = p.shards[i];
     s.index = i;
-    for (const Artifact& a : make_plan(j, {catalog, i, p.shard_count}).nodes) {
-      if (a.kind != ArtifactKind::tile) continue;
-      ++s.tiles_planned;
-      s.tiles_done += fs::exists(tile_path(cache, a.key));
-    }
+    s.tiles_planned = static_cast<int>(shard_tiles[i].size());
+    for (int tile : shard_tiles[i]) s.tiles_done += done[tile];
     s.manifest = summarize_manifest(run_dir, shard_manifest_name(i, p.shard_count));
-    p.shards.push_back(std::move(s));
   }
   p.merged = summarize_manifest(run_dir, "manifest.json");
   return p;

@@ -12,6 +12,10 @@
 
 namespace nefbm {
 
+// At most this many shards a run (--shard I/N, submit --shards N); more than a
+// run has tile groups leaves some of them with nothing to render.
+inline constexpr int kMaxShards = 1 << 16;
+
 // What the scripts run. Every path is absolute: the tasks start on other
 // machines, in another folder.
 struct SlurmSubmission {
@@ -66,9 +70,11 @@ struct RunProgress {
   std::optional<ManifestSummary> merged;  // manifest.json
 };
 
-// Replans the run's job for each shard (as `nefbm merge` does from run.json,
-// or from slurm/submit.json before any shard has started) and looks up each
-// tile checkpoint. An InputError when run_dir is not a run folder.
+// Plans the run's job (as `nefbm merge` does from run.json, or from
+// slurm/submit.json before any shard has started), deals its tile groups out
+// to the shards as the planner does and looks up each tile checkpoint once.
+// An InputError when run_dir is not a run folder or a file in it is damaged
+// (a field of the wrong type, N past kMaxShards).
 RunProgress run_progress(const std::string& run_dir);
 
 }  // namespace nefbm

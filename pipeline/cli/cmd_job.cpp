@@ -5,7 +5,6 @@
 #include <charconv>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -16,6 +15,7 @@
 #include "commands.h"
 #include "auto_resolution.h"
 #include "job_check.h"
+#include "json_file.h"
 #include "io/atomic_file.h"
 #include "io/path_rules.h"
 #include "reports/html_report.h"
@@ -173,13 +173,10 @@ int run(const JobOptions& o, const GlobalOptions& g) {
 
 int merge(const JobOptions& o, const GlobalOptions&) {
   const std::string info_path = o.run_dir + "/run.json";
-  std::ifstream in(info_path);
-  if (!in) throw InputError({info_path, 0, 0}, "run.json", "not a run folder (no run.json)");
-  const nlohmann::json info = nlohmann::json::parse(in, nullptr, false);
-  if (info.is_discarded() || !info.contains("job_file"))
-    throw InputError({info_path, 0, 0}, "run.json", "unreadable run description");
+  const std::optional<JsonFile> info = JsonFile::read(info_path);
+  if (!info) throw InputError({info_path, 0, 0}, "run.json", "not a run folder (no run.json)");
   RunOptions ro;
-  ro.catalog_dir = info.value("catalog", "");
+  ro.catalog_dir = info->string("catalog", "");
   // <results>/<job>/<run-id>, also when written with a trailing '/' or '.'.
   std::filesystem::path dir = std::filesystem::path(o.run_dir).lexically_normal();
   if (!dir.has_filename()) dir = dir.parent_path();
@@ -190,7 +187,7 @@ int merge(const JobOptions& o, const GlobalOptions&) {
   if (o.threads < 0) throw InputError({"<command line>", 0, 0}, "--threads", "must be 0 (all cores) or more");
   ro.threads = o.threads;
   ro.progress_bar = ::isatty(2);
-  JobSpec j = load_job_spec(info["job_file"].get<std::string>(), ro.catalog_dir);
+  JobSpec j = load_job_spec(info->string("job_file"), ro.catalog_dir);
   contained_path(ro.results_root, run_dir(ro, j), {"<command line>", 0, 0}, "run_dir");
   contained_path(ro.results_root, ro.results_root + "/cache", {"<command line>", 0, 0}, "run_dir");
   resolve_auto_resolutions(j, ro.catalog_dir, ro.results_root + "/cache");

@@ -11,6 +11,7 @@
 
 #include "io/path_rules.h"
 #include "model/material.h"
+#include "slurm.h"  // kMaxShards
 #include "tables/resolution.h"
 
 namespace nefbm::cli {
@@ -35,10 +36,6 @@ struct GlobalOptions {
     return dir;
   }
 };
-
-// At most this many shards a run (--shard I/N, submit --shards N); more than a
-// run has tile groups leaves some of them with nothing to render.
-inline constexpr int kMaxShards = 1 << 16;
 
 // Every number option of app and its subcommands reads decimal text as a job
 // spec does (CLI11 alone reads 010 as 8, 0x10 as 16 and 0x1p4 as 16.0); call

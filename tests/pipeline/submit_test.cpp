@@ -246,6 +246,83 @@ TEST(Submit, StatusShowsEachShardsTilesManifestAndTheMerge) {
   EXPECT_TRUE(contains(run_nefbm("status " + blocked + "/small/f").out, "failed tile ")) << run_nefbm("status " + blocked + "/small/f").out;
 }
 
+// A large array: status deals the tiles out as each shard's own plan does,
+// without planning each shard, and its text summarises rather than listing
+// a thousand idle shards.
+TEST(Submit, StatusOfAThousandShardsAgreesWithEachShardsPlan) {
+  SubmitDir d;
+  const std::string job = small_job(d);
+  const std::string results = d.path + "/res", run = results + "/small/k";
+  ASSERT_EQ(run_nefbm("--results " + results + " submit " + job + " --shards 1000 --run-id k --dry-run").status, 0);
+  ASSERT_EQ(run_nefbm("--results " + results + " run " + job + " --run-id k --shard 5/1000").status, 0);
+  const json s = status_of(run);
+  ASSERT_EQ(s["shards"].size(), 1000u);
+  for (int i : {0, 1, 5, 31, 32, 999}) {
+    int tiles = 0;
+    const json plan = json::parse(run_nefbm("plan " + job + " --json --shard " + std::to_string(i) + "/1000").out);
+    for (const json& n : plan["nodes"]) tiles += n["kind"] == "tile";
+    EXPECT_EQ(s["shards"][i]["tiles_planned"], tiles) << i;
+  }
+  EXPECT_EQ(s["shards"][5]["tiles_done"], s["shards"][5]["tiles_planned"]);
+  EXPECT_EQ(s["shards_ok"], 1);
+  EXPECT_EQ(s["shards_not_started"], 999);
+  EXPECT_EQ(s["tiles_done"], s["shards"][5]["tiles_done"]);
+  const auto text = run_nefbm("status " + run);
+  EXPECT_TRUE(contains(text.out, "shards: 1 ok, 0 failed, 0 partly done, 999 not started")) << text.out;
+  EXPECT_FALSE(contains(text.out, "shard 7/1000")) << text.out;
+}
+
+// run.json, slurm/submit.json and the manifests are read back: a damaged or
+// edited one is bad input naming the file, its line and the field (a shard
+// count of 99999999999 made status plan for ever; a wrong type was an
+// internal error).
+TEST(Submit, DamagedRunFilesAreBadInputNamingFileLineAndField) {
+  SubmitDir d;
+  const std::string job = small_job(d);
+  const std::string results = d.path + "/res", run = results + "/small/b";
+  ASSERT_EQ(run_nefbm("--results " + results + " run " + job + " --run-id b --shard 0/2").status, 0);
+  ASSERT_EQ(run_nefbm("--results " + results + " submit " + job + " --shards 2 --run-id b --dry-run").status, 0);
+  const std::string submit = run + "/slurm/submit.json", info = run + "/run.json", manifest = run + "/manifest.shard-0-of-2.json";
+  const std::string submit_text = test::read_bytes(submit), info_text = test::read_bytes(info),
+                    manifest_text = test::read_bytes(manifest);
+  const auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  };
+  struct Case {
+    std::string file, text, command, says;
+  };
+  const std::vector<Case> cases{
+      {submit, replaced(submit_text, "\"shards\": 2", "\"shards\": 99999999999"), "status",
+       "submit.json:8: shards: must lie in [1, 65536], got 99999999999"},
+      {submit, replaced(submit_text, "\"shards\": 2", "\"shards\": \"2\""), "status", "submit.json:8: shards: expected an integer"},
+      {submit, replaced(submit_text, "\"shards\": 2", "\"shards\": 2.5"), "status", "submit.json:8: shards: expected an integer"},
+      {submit, replaced(submit_text, "\"array_job\": \"\"", "\"array_job\": 17"), "status", "array_job: expected a string"},
+      {submit, "[1, 2]", "status", "submit.json: submit.json: not a JSON object"},
+      {info, replaced(info_text, "\"job_file\": \"", "\"job_file\": 5, \"x\": \""), "status", "run.json:2: job_file: expected a string"},
+      {info, replaced(info_text, "\"job_file\": \"", "\"job_file\": 5, \"x\": \""), "merge", "run.json:2: job_file: expected a string"},
+      {info, replaced(info_text, "\"catalog\": \"", "\"catalog\": [], \"x\": \""), "merge", "run.json:3: catalog: expected a string"},
+      {manifest, replaced(manifest_text, "\"ok\": true", "\"ok\": \"yes\""), "status", "manifest.shard-0-of-2.json:7: ok: expected true or false"},
+      {manifest, replaced(manifest_text, "\"status\": \"", "\"status\": 5, \"x\": \""), "status", ": artifacts[0].status: expected a string"},
+  };
+  for (const Case& c : cases) {
+    const std::string original = test::read_bytes(c.file);
+    test::write_bytes(c.file, c.text);
+    const auto r = run_nefbm(c.command + " " + run);
+    test::write_bytes(c.file, original);
+    EXPECT_EQ(r.status, 2) << c.says << "\n" << r.err;
+    EXPECT_TRUE(contains(r.err, c.says)) << c.says << "\n" << r.err;
+    EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+  }
+  // A shard manifest's N past the bound, with no submit record to say N.
+  fs::remove(submit);
+  test::write_bytes(run + "/manifest.shard-0-of-99999999999.json", manifest_text);
+  const auto r = run_nefbm("status " + run);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "manifest.shard-0-of-99999999999.json: shard count: N must lie in [1, 65536]")) << r.err;
+}
+
 TEST(Submit, AKilledShardResumesFromItsCheckpoints) {
   SubmitDir d;
   const std::string job = d.write("big.yaml", "job: big\nseed: 3\nscenes:\n  - scene: " + kRoot +
