@@ -99,25 +99,59 @@ std::string nefbm_command(const SlurmSubmission& s, const std::string& rest) {
 
 }  // namespace
 
-std::string shard_array_script(const SlurmSubmission& s) {
+std::vector<ShardArray> split_shards(int shards, int max_array_size) {
+  std::vector<ShardArray> arrays;
+  for (int first = 0; first < shards; first += max_array_size)
+    arrays.push_back({first, std::min(max_array_size, shards - first)});
+  return arrays;
+}
+
+std::optional<long long> slurm_config_integer(const std::string& config, const std::string& key) {
+  static const std::regex line(R"(^\s*(\w+)\s*=\s*(\d{1,15})\s*$)");
+  size_t start = 0;
+  while (start < config.size()) {
+    const size_t end = std::min(config.find('\n', start), config.size());
+    const std::string l = config.substr(start, end - start);
+    std::smatch m;
+    if (std::regex_match(l, m, line) && m[1].str() == key) return std::stoll(m[2].str());
+    start = end + 1;
+  }
+  return std::nullopt;
+}
+
+std::string shard_array_script_name(const SlurmSubmission& s, size_t k) {
+  return s.arrays.size() == 1 ? "shards.sbatch" : "shards-" + std::to_string(k) + ".sbatch";
+}
+
+std::string shard_array_script(const SlurmSubmission& s, size_t k) {
   const std::string n = std::to_string(s.shards);
+  const ShardArray& a = s.arrays.at(k);
+  const std::string range = "0-" + std::to_string(a.count - 1) +
+                            (s.max_running > 0 ? "%" + std::to_string(std::min(s.max_running, a.count)) : "");
+  const std::string dir = slurm_dir(s.run_dir);
   return "#!/bin/bash\n"
-         "# nefbm job " + s.job + ", run " + s.run_id + ": array task I renders shard I of " + n + ".\n"
+         "# nefbm job " + s.job + ", run " + s.run_id + ": array task T renders shard " + std::to_string(a.first) +
+         " + T of " + n + "\n"
+         "# (array " + std::to_string(k + 1) + " of " + std::to_string(s.arrays.size()) + ", shards " +
+         std::to_string(a.first) + " to " + std::to_string(a.first + a.count - 1) + ").\n"
          "# Written by `nefbm submit`; submitting it again (or `nefbm submit` with the same\n"
          "# --run-id) resumes every shard from the tiles already in the shared cache.\n"
          "#SBATCH --job-name=" + sbatch_value("nefbm-" + s.job, "job") + "\n"
-         "#SBATCH --array=0-" + std::to_string(s.shards - 1) + "\n" +
-         common_directives(s, "shard-%a.log") +
-         start_line("shard $SLURM_ARRAY_TASK_ID/" + n) +
+         "#SBATCH --array=" + range + "\n" +
+         // Slurm's own words (a cancellation, a time limit) by array task; the shard's below.
+         common_directives(s, "slurm-%A_%a.log") +
+         "shard=$((" + std::to_string(a.first) + " + SLURM_ARRAY_TASK_ID))\n"
+         "exec >>" + shell_quote(dir) + "/\"shard-$shard.log\" 2>&1\n" +
+         start_line("shard $shard/" + n) +
          nefbm_command(s, "run " + shell_quote(s.job_file) + " --run-id " + shell_quote(s.run_id) +
-                              " --shard \"$SLURM_ARRAY_TASK_ID/" + n + "\"");
+                              " --shard \"$shard/" + n + "\"");
 }
 
 std::string merge_script(const SlurmSubmission& s) {
   return "#!/bin/bash\n"
          "# nefbm job " + s.job + ", run " + s.run_id + ": assembles the images from the tiles the\n"
          "# " + std::to_string(s.shards) + " shards left in the shared cache. Submitted with\n"
-         "# --dependency=afterok:<the shards' array job>; cancelled if a shard fails for good.\n"
+         "# --dependency=afterok:<every array job of the shards>; cancelled if a shard fails for good.\n"
          "#SBATCH --job-name=" + sbatch_value("nefbm-" + s.job + "-merge", "job") + "\n"
          "#SBATCH --kill-on-invalid-dep=yes\n" +
          common_directives(s, "merge.log") +
@@ -125,7 +159,12 @@ std::string merge_script(const SlurmSubmission& s) {
          nefbm_command(s, "merge " + shell_quote(s.run_dir));
 }
 
-void write_submit_record(const SlurmSubmission& s, const std::string& array_job, const std::string& merge_job) {
+void write_submit_record(const SlurmSubmission& s, const std::vector<std::string>& array_jobs,
+                         const std::string& merge_job) {
+  std::string array_job;  // as squeue -j takes several
+  for (const std::string& id : array_jobs) array_job += (array_job.empty() ? "" : ",") + id;
+  nlohmann::ordered_json arrays = nlohmann::ordered_json::array();
+  for (const ShardArray& a : s.arrays) arrays.push_back({{"first", a.first}, {"count", a.count}});
   const std::time_t t = std::time(nullptr);
   char when[32];
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
@@ -133,7 +172,8 @@ void write_submit_record(const SlurmSubmission& s, const std::string& array_job,
       {"job", s.job}, {"job_file", s.job_file}, {"catalog", s.catalog_dir}, {"results", s.results_dir},
       {"run_id", s.run_id}, {"run_dir", s.run_dir}, {"shards", s.shards}, {"nefbm", s.nefbm_bin},
       {"partition", s.partition}, {"time", s.time_limit}, {"cpus_per_task", s.cpus_per_task}, {"mem", s.mem},
-      {"dry_run", array_job.empty()}, {"array_job", array_job}, {"merge_job", merge_job}, {"written", when}};
+      {"arrays", arrays}, {"max_running", s.max_running}, {"dry_run", array_jobs.empty()}, {"array_job", array_job},
+      {"array_jobs", array_jobs}, {"merge_job", merge_job}, {"written", when}};
   write_file_atomically(slurm_dir(s.run_dir) + "/submit.json", j.dump(1) + "\n");
 }
 

@@ -16,6 +16,20 @@ namespace nefbm {
 // run has tile groups leaves some of them with nothing to render.
 inline constexpr int kMaxShards = 1 << 16;
 
+// One array of a run's shards: its task T renders shard first + T. Slurm
+// takes array indices below MaxArraySize only, so a run of more shards is
+// several arrays.
+struct ShardArray {
+  int first = 0, count = 0;
+};
+
+// Shards 0..shards-1 as consecutive arrays of at most max_array_size tasks.
+std::vector<ShardArray> split_shards(int shards, int max_array_size);
+
+// `KEY = VALUE` of `scontrol show config` as an integer: std::nullopt when
+// the key is absent or its value is not a plain integer.
+std::optional<long long> slurm_config_integer(const std::string& scontrol_config, const std::string& key);
+
 // What the scripts run. Every path is absolute: the tasks start on other
 // machines, in another folder.
 struct SlurmSubmission {
@@ -25,6 +39,11 @@ struct SlurmSubmission {
   // Empty or 0: the cluster's default.
   std::string partition, time_limit, mem;
   int cpus_per_task = 0;
+  std::vector<ShardArray> arrays;  // split_shards(shards, the cluster's MaxArraySize)
+  // At most this many of the run's shards at once (0: no limit): each array
+  // runs at most K tasks at once (Slurm's %K) and starts once the one before
+  // it has ended.
+  int max_running = 0;
 };
 
 // Whether `t` is a time limit sbatch --time takes: minutes, minutes:seconds,
@@ -36,12 +55,16 @@ bool is_slurm_memory(const std::string& m);
 
 // <run>/slurm: the scripts, submit.json and the tasks' logs.
 std::string slurm_dir(const std::string& run_dir);
-// The array of shards: task I runs `nefbm run JOB --run-id ID --shard I/N`.
-std::string shard_array_script(const SlurmSubmission& s);
-// `nefbm merge RUN_DIR`, submitted with --dependency=afterok:<array job>.
+// Array k's script: task T runs `nefbm run JOB --run-id ID --shard I/N` for
+// I = arrays[k].first + T, its output in <run>/slurm/shard-<I>.log.
+std::string shard_array_script(const SlurmSubmission& s, size_t k);
+// Its file name in slurm_dir: shards.sbatch for a run of one array, else shards-<k>.sbatch.
+std::string shard_array_script_name(const SlurmSubmission& s, size_t k);
+// `nefbm merge RUN_DIR`, submitted with --dependency=afterok:<every array job>.
 std::string merge_script(const SlurmSubmission& s);
-// slurm/submit.json: the submission and its job ids ("" for a dry run).
-void write_submit_record(const SlurmSubmission& s, const std::string& array_job, const std::string& merge_job);
+// slurm/submit.json: the submission and its job ids (none for a dry run).
+void write_submit_record(const SlurmSubmission& s, const std::vector<std::string>& array_jobs,
+                         const std::string& merge_job);
 
 // A word for a POSIX shell, single-quoted where it needs to be.
 std::string shell_quote(const std::string& word);
@@ -65,7 +88,7 @@ struct RunProgress {
   std::string run_dir, job, run_id;
   int shard_count = 1;
   std::string shard_count_from;  // "slurm/submit.json", "shard manifests" or "default"
-  std::string array_job, merge_job;  // from slurm/submit.json; "" when not submitted
+  std::string array_job, merge_job;  // from slurm/submit.json (array jobs joined by ','); "" when not submitted
   std::vector<ShardProgress> shards;
   std::optional<ManifestSummary> merged;  // manifest.json
 };

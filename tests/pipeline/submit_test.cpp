@@ -84,11 +84,12 @@ TEST(Submit, DryRunWritesTheScriptsAndSubmitsNothing) {
   const std::string shards = test::read_bytes(slurm + "/shards.sbatch");
   EXPECT_EQ(shards.rfind("#!/bin/bash\n", 0), 0u);
   const std::vector<std::string> shard_lines{
-      "#SBATCH --array=0-2\n", "#SBATCH --output=" + slurm + "/shard-%a.log\n", "#SBATCH --open-mode=append\n",
+      "#SBATCH --array=0-2\n", "#SBATCH --output=" + slurm + "/slurm-%A_%a.log\n", "#SBATCH --open-mode=append\n",
       "#SBATCH --requeue\n", "#SBATCH --chdir=" + slurm + "\n", "#SBATCH --partition=short\n",
       "#SBATCH --time=0:30:00\n", "#SBATCH --cpus-per-task=2\n", "#SBATCH --mem=2G\n",
       "exec " + bin + " --catalog " + catalog + " --results " + results + " run " + fs::canonical(job).string() +
-          " --run-id r1 --shard \"$SLURM_ARRAY_TASK_ID/3\" --threads \"${SLURM_CPUS_PER_TASK:-0}\"\n"};
+          " --run-id r1 --shard \"$shard/3\" --threads \"${SLURM_CPUS_PER_TASK:-0}\"\n",
+      "shard=$((0 + SLURM_ARRAY_TASK_ID))\n", "exec >>" + slurm + "/\"shard-$shard.log\" 2>&1\n"};
   for (const std::string& line : shard_lines) EXPECT_TRUE(contains(shards, line)) << line << "\nnot in\n" << shards;
   const std::string merge = test::read_bytes(slurm + "/merge.sbatch");
   const std::vector<std::string> merge_lines{
@@ -147,7 +148,7 @@ TEST(Submit, SubmitsTheArrayThenTheMergeAfterIt) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string slurm = fs::canonical(d.path).string() + "/res/small/r/slurm";
   EXPECT_EQ(log, "--parsable " + slurm + "/shards.sbatch\n--parsable --dependency=afterok:4242 " + slurm + "/merge.sbatch\n");
-  EXPECT_TRUE(contains(r.out, "array job 4242: 2 shards")) << r.out;
+  EXPECT_TRUE(contains(r.out, "array job 4242: 2 shards (0 to 1 of 2)")) << r.out;
   EXPECT_TRUE(contains(r.out, "merge job 4243: after array job 4242 succeeds")) << r.out;
   std::ifstream in(slurm + "/submit.json");
   const json rec = json::parse(in);
@@ -163,6 +164,81 @@ TEST(Submit, SubmitsTheArrayThenTheMergeAfterIt) {
   // The cluster's refusal, not a fault of nefbm's.
   EXPECT_TRUE(contains(failed.err, "nefbm: sbatch --parsable ")) << failed.err;
   EXPECT_FALSE(contains(failed.err, "internal error")) << failed.err;
+}
+
+// Past the cluster's MaxArraySize (read from scontrol show config) the shards
+// go as several arrays of one run, one merge after all of them; --max-running
+// throttles each array (%K) and chains them; a MaxSubmitJobs limit (sacctmgr)
+// the run would pass is refused before anything is queued. Stand-ins play
+// scontrol, sacctmgr, squeue and sbatch; the scripts then run as Slurm would
+// run them and the merged images match an unsharded run.
+TEST(Submit, ShardsPastMaxArraySizeGoAsSeveralArraysAndOneMerge) {
+  SubmitDir d;
+  const std::string job = small_job(d);
+  fs::create_directories(d.path + "/bin");
+  const std::string calls = d.path + "/sbatch.calls";
+  d.write("bin/scontrol", "#!/bin/sh\necho 'Configuration data as of 2026-12-23T00:00:00'\necho 'MaxArraySize            = 4'\n"
+                          "echo 'MaxJobCount             = 10000'\n");
+  d.write("bin/sbatch", "#!/bin/sh\necho \"$@\" >>" + calls + "\necho $((99 + $(wc -l <" + calls + ")))\n");
+  d.write("bin/sacctmgr", "#!/bin/sh\ncase \"$*\" in *MaxSubmitJobs\\ *|*MaxSubmitJobs) echo \"${MAX_SUBMIT:-}\";; "
+                          "*DefaultQOS*) echo normal;; *) echo;; esac\n");
+  d.write("bin/squeue", "#!/bin/sh\necho 7; echo 8\n");
+  for (const char* f : {"scontrol", "sbatch", "sacctmgr", "squeue"}) fs::permissions(d.path + "/bin/" + f, fs::perms::owner_all);
+  const std::string path = std::getenv("PATH");
+  ::setenv("PATH", (d.path + "/bin:" + path).c_str(), 1);
+  const std::string results = d.path + "/res";
+  const auto dry = run_nefbm("--results " + results + " submit " + job + " --shards 10 --run-id dry --dry-run");
+  const auto r = run_nefbm("--results " + results + " submit " + job + " --shards 10 --max-running 3 --run-id r");
+  ::setenv("MAX_SUBMIT", "10", 1);  // 10 shards and a merge, 2 queued: over
+  const auto over = run_nefbm("--results " + results + " submit " + job + " --shards 10 --run-id o");
+  const auto fits = run_nefbm("--results " + results + " submit " + job + " --shards 7 --run-id f --dry-run");
+  ::unsetenv("MAX_SUBMIT");
+  ::setenv("PATH", path.c_str(), 1);
+
+  ASSERT_EQ(dry.status, 0) << dry.err;
+  EXPECT_TRUE(contains(dry.out, "10 shards in 3 arrays of at most 4 (MaxArraySize, scontrol show config)")) << dry.out;
+  EXPECT_TRUE(contains(dry.out, "--dependency=afterok:<array job 0 id>:<array job 1 id>:<array job 2 id> ")) << dry.out;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string slurm = fs::canonical(d.path).string() + "/res/small/r/slurm";
+  EXPECT_EQ(test::read_bytes(calls), "--parsable " + slurm + "/shards-0.sbatch\n"
+                                     "--parsable --dependency=afterany:100 " + slurm + "/shards-1.sbatch\n"
+                                     "--parsable --dependency=afterany:101 " + slurm + "/shards-2.sbatch\n"
+                                     "--parsable --dependency=afterok:100:101:102 " + slurm + "/merge.sbatch\n");
+  const std::vector<std::pair<std::string, std::string>> arrays{{"0-3%3", "0"}, {"0-3%3", "4"}, {"0-1%2", "8"}};
+  for (size_t k = 0; k < arrays.size(); ++k) {
+    const std::string script = test::read_bytes(slurm + "/shards-" + std::to_string(k) + ".sbatch");
+    EXPECT_TRUE(contains(script, "#SBATCH --array=" + arrays[k].first + "\n")) << script;
+    EXPECT_TRUE(contains(script, "shard=$((" + arrays[k].second + " + SLURM_ARRAY_TASK_ID))\n")) << script;
+  }
+  EXPECT_TRUE(contains(r.out, "array job 102: 2 shards (8 to 9 of 10)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "merge job 103: after array jobs 100, 101, 102 succeed")) << r.out;
+  std::ifstream in(slurm + "/submit.json");
+  const json rec = json::parse(in);
+  EXPECT_EQ(rec["array_jobs"], json::array({"100", "101", "102"}));
+  EXPECT_EQ(rec["array_job"], "100,101,102");
+  EXPECT_EQ(rec["max_running"], 3);
+
+  EXPECT_EQ(over.status, 2) << over.err;
+  EXPECT_TRUE(contains(over.err, "--shards: 10 shards and a merge are 11 jobs; the cluster takes at most 10 of this user's "
+                                 "at once (MaxSubmitJobs, sacctmgr) and 2 are queued: use at most 7 shards")) << over.err;
+  EXPECT_FALSE(fs::exists(results + "/small/o/slurm/submit.json"));
+  EXPECT_EQ(fits.status, 0) << fits.err;
+
+  // Each task as Slurm would start it, then the merge: the images of an unsharded run.
+  const std::string whole = d.path + "/whole";
+  ASSERT_EQ(run_nefbm("--results " + whole + " run " + job + " --run-id w").status, 0);
+  for (size_t k = 0; k < arrays.size(); ++k)
+    for (int t = 0; t < (k == 2 ? 2 : 4); ++t)
+      ASSERT_EQ(shell("SLURM_ARRAY_TASK_ID=" + std::to_string(t) + " SLURM_CPUS_PER_TASK=1",
+                      "bash " + slurm + "/shards-" + std::to_string(k) + ".sbatch"), 0) << k << " " << t;
+  for (int i = 0; i < 10; ++i)
+    EXPECT_TRUE(contains(test::read_bytes(slurm + "/shard-" + std::to_string(i) + ".log"), "nefbm shard " + std::to_string(i) + "/10: "))
+        << i;
+  ASSERT_EQ(shell("", "bash " + slurm + "/merge.sbatch"), 0);
+  for (const char* scene : {"furnace", "lambert"})
+    EXPECT_EQ(test::read_bytes(whole + "/small/w/" + std::string(scene) + "/image.exr"),
+              test::read_bytes(results + "/small/r/" + std::string(scene) + "/image.exr"))
+        << scene;
 }
 
 TEST(Submit, ABadJobIsRefusedBeforeAnythingIsWritten) {

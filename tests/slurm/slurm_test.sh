@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # `nefbm submit` against a real Slurm: brings up a one-node cluster (munged,
 # slurmctld, slurmd from Debian's slurm-wlm and munge, all on 127.0.0.1 with
-# their files in a temporary folder), submits tests/slurm/job.yaml as 3 shards
-# and a merge, and checks that the merged image is bit-identical to a local
-# unsharded run; then submits it again into an empty cache, requeues one shard
+# their files in a temporary folder, MaxArraySize 3), submits tests/slurm/job.yaml
+# as 5 shards (two arrays, one shard at a time on its 2 CPUs) and one merge after
+# both, and checks that the merged image is bit-identical to a local
+# unsharded run; then submits it as 3 shards into an empty cache, requeues one shard
 # mid-run (scontrol requeue: Slurm kills it and runs it again) and checks that
 # the requeued shard resumed from its checkpoints and the image is still
 # identical.
@@ -131,6 +132,7 @@ SlurmctldLogFile=$work/log/slurmctld.log
 SlurmdLogFile=$work/log/slurmd.log
 NodeName=$host NodeAddr=127.0.0.1 CPUs=2 RealMemory=2048 State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
+MaxArraySize=3
 EOF
 slurmctld -D -i -f "$SLURM_CONF" >"$work/log/slurmctld.out" 2>&1 &
 daemon_pids+=($!)
@@ -150,13 +152,15 @@ timeout 300 "$nefbm" --results "$work/local" run "$job" --run-id ref --threads 2
 ref=$work/local/slurm-test/ref
 note "local run done"
 
-# submit RESULTS RUN_ID: submits the job as 3 one-CPU shards; sets array and merge.
+# submit RESULTS RUN_ID SHARDS [ARGS...]: submits the job as one-CPU shards;
+# sets array (the array job ids, comma-separated) and merge.
 submit() {
-  local out
-  out=$(timeout 60 "$nefbm" --results "$1" submit "$job" --shards 3 --run-id "$2" --cpus-per-task 1 --time 10:00) ||
-    fail "nefbm submit failed: $out"
+  local out results=$1 id=$2 shards=$3
+  shift 3
+  out=$(timeout 60 "$nefbm" --results "$results" submit "$job" --shards "$shards" --run-id "$id" --cpus-per-task 1 \
+        --time 10:00 "$@") || fail "nefbm submit failed: $out"
   echo "$out"
-  array=$(sed -n 's/^array job \([0-9]*\):.*/\1/p' <<<"$out")
+  array=$(sed -n 's/^array job \([0-9]*\):.*/\1/p' <<<"$out" | paste -sd,)
   merge=$(sed -n 's/^merge job \([0-9]*\):.*/\1/p' <<<"$out")
   [ -n "$array" ] && [ -n "$merge" ] || fail "no job ids in: $out"
 }
@@ -183,18 +187,30 @@ same_images() {
 
 show_logs() { tail -n 20 "$1"/slurm/*.log 2>/dev/null || true; }
 
-# 1. Three shards and a merge through Slurm.
-submit "$work/cluster" a
-wait_done 180
+# 1. Five shards past MaxArraySize 3: two arrays, one merge; --max-running 1 where the node has room for 2.
+submit "$work/cluster" a 5 --max-running 1
+[ "$(tr -cd , <<<"$array" | wc -c)" -eq 1 ] || fail "5 shards under MaxArraySize 3 should be 2 arrays, got $array"
+max_running=0
+deadline=$((SECONDS + 180))
+while [ -n "$(timeout 5 squeue -h -j "$array,$merge" 2>/dev/null)" ]; do
+  [ $SECONDS -lt $deadline ] || { squeue -j "$array,$merge"; fail "jobs $array, $merge still queued after 180 s"; }
+  n=$(timeout 5 squeue -h -r -j "$array" -t RUNNING 2>/dev/null | wc -l)
+  [ "$n" -gt "$max_running" ] && max_running=$n
+  sleep 0.2
+done
+[ "$max_running" -le 1 ] || fail "$max_running shards ran at once under --max-running 1"
 run=$work/cluster/slurm-test/a
+for i in 0 1 2 3 4; do
+  grep -q "^nefbm shard $i/5: " "$run/slurm/shard-$i.log" || { show_logs "$run"; fail "shard $i/5 did not run"; }
+done
 [ -f "$run/manifest.json" ] || { show_logs "$run"; fail "no merged manifest: the merge did not run"; }
 status=$(timeout 60 "$nefbm" status "$run" --json)
 grep -q '"merged":{"file":"manifest.json","ok":true' <<<"$status" || { show_logs "$run"; fail "status: $status"; }
 same_images "$run"
-note "sharded run through Slurm done"
+note "sharded run through Slurm done (two arrays, at most $max_running shards at once)"
 
 # 2. Again into an empty cache; requeue shard 1 once it has finished some, not all, of its tiles.
-submit "$work/cluster2" b
+submit "$work/cluster2" b 3
 run=$work/cluster2/slurm-test/b
 caught=0
 deadline=$((SECONDS + 120))
