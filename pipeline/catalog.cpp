@@ -25,8 +25,17 @@ Catalog::Catalog(const std::string& dir) : dir_(dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError({dir, 0, 0}, "catalog", "not a folder");
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
+  // With error codes: an entry the system cannot look up (a symbolic link
+  // loop, a dangling link, no permission) is bad input named by its path.
+  auto it = fs::directory_iterator(dir, ec);
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    if (it->path().extension() != ".yaml") continue;
+    std::error_code status;
+    const bool regular = it->is_regular_file(status);
+    if (status) throw InputError({it->path().string(), 0, 0}, "catalog", "cannot be read: " + status.message());
+    if (regular) files.push_back(it->path());
+  }
+  if (ec) throw InputError({dir, 0, 0}, "catalog", "cannot be listed: " + ec.message());
   std::sort(files.begin(), files.end());
   // Only what a listing needs is read here (a full load computes each
   // reference's DHR); a material is loaded and checked whole when it is used.

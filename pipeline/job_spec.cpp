@@ -26,7 +26,7 @@ void refuse_unknown_keys(const YamlField& map, const std::vector<std::string>& k
     std::string list, hint;
     for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
     if (auto like = resembles(key, known)) hint = "; did you mean '" + *like + "'?";
-    throw InputError(map.key_location(key), map.path().empty() ? key : map.path() + "." + key,
+    throw InputError(map.key_location(key), map.path().empty() ? excerpt(key) : map.path() + "." + excerpt(key),
                      "unknown key (known: " + list + ")" + hint);
   }
 }
@@ -34,9 +34,22 @@ void refuse_unknown_keys(const YamlField& map, const std::vector<std::string>& k
 // A name that names an output folder (a job's, a scene's): letters, digits,
 // '-' and '_', at most kMaxNameBytes of them.
 const std::string kFolderNameRule =
-    "a name of letters, digits, '-' and '_', at most " + std::to_string(kMaxNameBytes) + " of them";
+    "a name of letters, digits, '-' and '_', not starting with '-', at most " + std::to_string(kMaxNameBytes) + " of them";
+// Names the results layout gives its own folders (jobs/README.md, "Results"):
+// <results>/cache beside the jobs, and <run>/reports, <run>/budget and
+// <run>/slurm beside the scenes.
+const std::vector<std::string> kReservedJobNames{"cache"};
+const std::vector<std::string> kReservedSceneNames{"reports", "budget", "slurm"};
+
+void refuse_reserved(const YamlField& f, const std::string& name, const std::vector<std::string>& reserved,
+                     const std::string& what) {
+  if (std::find(reserved.begin(), reserved.end(), name) != reserved.end())
+    f.fail("'" + name + "' is the name of the results' own " + name + " folder beside " + what +
+           "; give another name");
+}
+
 bool is_folder_name(const std::string& n) {
-  return !n.empty() && n.size() <= kMaxNameBytes &&
+  return !n.empty() && n.size() <= kMaxNameBytes && n.front() != '-' &&
          n.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") == std::string::npos;
 }
 
@@ -106,11 +119,13 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
   if (const auto n = f.find("name")) {
     s.name = n->text();
     if (!is_folder_name(s.name)) n->fail("must be " + kFolderNameRule + " (it names the scene's output folder)");
+    refuse_reserved(*n, s.name, kReservedSceneNames, "the scenes' folders");
   } else {
     s.name = p.stem().string();
     if (!is_folder_name(s.name))
       file.fail("the scene's name, its file name less .yaml ('" + s.name +
                 "'), names its output folder and must be " + kFolderNameRule + "; give name: ...");
+    refuse_reserved(file, s.name, kReservedSceneNames, "the scenes' folders (the scene's name is its file name less .yaml; give name: ...)");
   }
   s.spec = load_scene_file(s.file);
   for (const ObjectSpec& o : s.spec.objects)
@@ -272,7 +287,7 @@ void check_reports(const JobSpec& j) {
 
 JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
   const YamlField root = load_yaml_file(path);
-  if (!root.is_map()) root.fail("a job spec must be a mapping (job, seed, materials, scenes, ...)");
+  root.expect_root(kRootKeys, "a job spec");
   refuse_unknown_keys(root, kRootKeys);
   const std::string dir = std::filesystem::path(path).parent_path().string();
   JobSpec j;
@@ -281,6 +296,7 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
   j.job = name.text();
   if (!is_folder_name(j.job))
     name.fail("must be " + kFolderNameRule + " (it names the output folder)");
+  refuse_reserved(name, j.job, kReservedJobNames, "the jobs' folders");
   if (const auto s = root.find("seed")) j.seed = static_cast<uint64_t>(s->integer(0, static_cast<int>(kMaxSeed)));
   if (const auto m = root.find("materials")) {
     m->expect_sequence(true);

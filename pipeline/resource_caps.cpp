@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <thread>
+#include <variant>
 
 #include "render/film.h"
 #include "reports/convergence_report.h"
@@ -51,6 +54,39 @@ double film_bytes(int width, int height) {
   return static_cast<double>(width) * height * (sizeof(PixelStats) + 14 * 4 + 12 * 4);
 }
 
+namespace {
+// Triangles of an OBJ's faces (an n-gon is n - 2), counted from its lines;
+// 0 for a file that cannot be read (the loader says why, later).
+double obj_triangles(const std::string& path) {
+  std::ifstream in(path);
+  double triangles = 0.0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.size() < 2 || line[0] != 'f' || (line[1] != ' ' && line[1] != '\t')) continue;
+    std::istringstream words(line.substr(2));
+    int corners = 0;
+    for (std::string w; words >> w && w[0] != '#';) ++corners;
+    triangles += std::max(0, corners - 2);
+  }
+  return triangles;
+}
+
+struct PrimitiveCount {
+  double operator()(const SphereObject&) const { return 1.0; }
+  double operator()(const MeshObject& m) const { return obj_triangles(m.file); }
+  double operator()(const LatheObject& l) const {
+    return 2.0 * l.segments * static_cast<double>(l.profile.size() - 1);
+  }
+  double operator()(const BoxObject&) const { return 12.0; }
+  double operator()(const QuadObject&) const { return 2.0; }
+};
+}  // namespace
+
+double geometry_bytes(const SceneSpec& scene) {
+  double primitives = 0.0;
+  for (const ObjectSpec& o : scene.objects) primitives += std::visit(PrimitiveCount{}, o.shape);
+  return primitives * kBytesPerPrimitive;
+}
+
 ResourceEstimate estimate_table(const Resolution& r) {
   ResourceEstimate e;
   e.memory_bytes = table_bytes(r, true);
@@ -66,6 +102,10 @@ ResourceEstimate estimate_job(const JobSpec& job, const Plan& plan, int threads)
     if (a.kind == ArtifactKind::table || a.kind == ArtifactKind::alias) {
       bytes = table_bytes(*parse_resolution(a.resolution), a.kind == ArtifactKind::alias) -
               (a.kind == ArtifactKind::alias ? table_bytes(*parse_resolution(a.resolution), false) : 0.0);
+      e.memory_bytes += bytes;
+    } else if (a.kind == ArtifactKind::bvh) {
+      // Every scene's geometry may be held at once (a run keeps each until its tiles are done).
+      bytes = geometry_bytes(job.scenes[a.scene_index].spec);
       e.memory_bytes += bytes;
     } else if (a.kind == ArtifactKind::tile) {
       const SceneJob& s = job.scenes[a.scene_index];
@@ -101,8 +141,9 @@ ResourceEstimate estimate_job(const JobSpec& job, const Plan& plan, int threads)
 ResourceEstimate estimate_render(const SceneSpec& scene, const Resolution& table, int materials, int spp, bool alias) {
   ResourceEstimate e;
   const double tables = 3.0 * materials * table_bytes(table, alias), film = film_bytes(scene.image.width, scene.image.height);
-  e.memory_bytes = tables + film;
-  e.largest = film > tables ? "the image" : "the tables";
+  const double geometry = geometry_bytes(scene);
+  e.memory_bytes = tables + film + geometry;
+  e.largest = geometry > std::max(film, tables) ? "the geometry" : film > tables ? "the image" : "the tables";
   e.samples = static_cast<double>(scene.image.width) * scene.image.height * spp;
   return e;
 }

@@ -26,6 +26,13 @@ struct ResourceEstimate {
 double table_bytes(const Resolution& r, bool with_alias);
 // Bytes of a film of w x h pixels and its output buffers.
 double film_bytes(int width, int height);
+// Bytes of a scene's assembled geometry: its triangles (a lathe's two a quad,
+// a mesh's counted in its OBJ's faces, boxes and quads) and spheres, at
+// kBytesPerPrimitive each (vertices, indices, shading normals and the BVH).
+double geometry_bytes(const SceneSpec& scene);
+// Measured: 20 lathes of 2^22 quads (1.68e8 triangles) held 28 GB, 167 bytes
+// a triangle; rounded up.
+inline constexpr double kBytesPerPrimitive = 200.0;
 
 // One table with its alias maps at a resolution.
 ResourceEstimate estimate_table(const Resolution& r);

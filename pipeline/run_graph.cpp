@@ -204,7 +204,7 @@ class Runner {
     std::sort(files.begin(), files.end());
     for (const std::filesystem::path& f : files) {
       const std::string out = out_dir + "/" + f.filename().string();
-      write_file_atomically(out, read_text_file(f.string()));
+      write_file_atomically(out, read_text_file(f.string(), kMaxDataFileBytes));
       rec.outputs.push_back(out);
     }
   }
@@ -220,6 +220,7 @@ class Runner {
     const Resolution res = *parse_resolution(a.resolution);
     const TableArtifact t = TableCache(cache_dir_).get(material(a.material_file).material,
                                                        default_channels()[a.channel_index], res, alias);
+    if (!t.notes.empty()) std::cerr << "nefbm: " << t.notes << "\n";
     const bool cached = alias ? t.alias_cached : t.table_cached;
     rec.status = cached ? ArtifactStatus::cached : ArtifactStatus::done;
     rec.outputs = {alias ? t.alias_path : t.table_path};
@@ -320,7 +321,7 @@ class Runner {
       nlohmann::ordered_json tiles = nlohmann::ordered_json::array();
       for (int d : a.deps) {
         const nlohmann::ordered_json j = nlohmann::ordered_json::parse(
-            read_text_file(tile_convergence_path(tile_path(cache_dir_, plan_.nodes[d].key))));
+            read_text_file(tile_convergence_path(tile_path(cache_dir_, plan_.nodes[d].key)), kMaxDataFileBytes));
         for (const auto& t : j) tiles.push_back(t);
       }
       write_file_atomically(std::filesystem::path(out).replace_filename("tiles.json").string(), tiles.dump(1) + "\n");
@@ -413,9 +414,8 @@ RunReport execute(const JobSpec& job, const Plan& plan, const RunOptions& o, boo
   RunReport report;
   report.run_dir = run_dir(o, job);
   report.records.resize(plan.nodes.size());
-  std::error_code ec;
-  std::filesystem::create_directories(report.run_dir, ec);
-  if (ec) throw WriteError("cannot create the folder " + report.run_dir + ": " + ec.message());  // stops the run
+  confine_writes_to(o.results_root);
+  create_folders(report.run_dir);  // a WriteError: stops the run
   // Only this machine's dead writers' temporaries: shards on other machines
   // sharing the cache keep theirs.
   remove_stale_temporaries(o.results_root);
@@ -453,11 +453,7 @@ RunReport merge_run(const JobSpec& job, const Plan& plan, const RunOptions& o) {
 
 void point_latest(const RunOptions& o, const JobSpec& job) {
   const std::string link = o.results_root + "/" + job.job + "/latest";
-  const std::string tmp = temporary_name(link);  // swept like any temporary if we are killed here
-  std::error_code ec;
-  std::filesystem::remove(tmp, ec);
-  std::filesystem::create_directory_symlink(o.run_id, tmp, ec);
-  if (!ec) std::filesystem::rename(tmp, link, ec);
+  point_link(link, o.run_id);
 }
 
 void write_manifest(const JobSpec& job, const Plan& plan, const RunReport& r, const RunOptions& o) {

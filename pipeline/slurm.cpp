@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 
 #include <nlohmann/json.hpp>
 
 #include "auto_resolution.h"
 #include "io/atomic_file.h"
+#include "io/text_file.h"
 #include "plan.h"
 #include "tile_store.h"
 #include "time_budget.h"
@@ -138,9 +138,9 @@ void write_submit_record(const SlurmSubmission& s, const std::string& array_job,
 namespace {
 
 std::optional<nlohmann::json> read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return std::nullopt;
+  nlohmann::json j = nlohmann::json::parse(read_text_file(path), nullptr, false);
   if (j.is_discarded() || !j.is_object())
     throw InputError({path, 0, 0}, fs::path(path).filename().string(), "unreadable JSON");
   return j;

@@ -39,8 +39,9 @@ TableArtifact TableCache::get(const Material& m, const Channel& channel, Resolut
   const Hash128 tkey = table_key(m, channel, res);
   const bool caching = !dir_.empty();
   if (caching) {
+    require_trusted(dir_);
     a.table_path = path_for("table", tkey);
-    const CheckedRead r = read_checked_file(a.table_path, "TABLE", kTableFormatVersion);
+    const CheckedRead r = read_checked_file(a.table_path, "TABLE", kTableFormatVersion, tkey);
     if (r.payload) {
       if (auto t = parse_table(*r.payload); t && t->resolution() == res) {
         a.table = std::make_shared<const BrdfTable>(std::move(*t));
@@ -49,20 +50,20 @@ TableArtifact TableCache::get(const Material& m, const Channel& channel, Resolut
         a.notes += "corrupt table rebuilt: extents; ";
       }
     } else if (r.problem != "missing") {
-      a.notes += "corrupt table rebuilt: " + r.problem + "; ";
+      a.notes += a.table_path + ": table rebuilt: " + r.problem + "; ";
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
   if (!a.table) {
     const ReferenceWeights w = m.weights_for(channel);
     a.table = std::make_shared<const BrdfTable>(std::move(build_tables(m, {w}, res).front()));
-    if (caching) write_checked_file(a.table_path, "TABLE", kTableFormatVersion, serialize_table(*a.table));
+    if (caching) write_checked_file(a.table_path, "TABLE", kTableFormatVersion, serialize_table(*a.table), tkey);
   }
   if (with_sampler) {
     const Hash128 akey = alias_key(tkey);
     if (caching) {
       a.alias_path = path_for("alias", akey);
-      const CheckedRead r = read_checked_file(a.alias_path, "ALIAS", kAliasFormatVersion);
+      const CheckedRead r = read_checked_file(a.alias_path, "ALIAS", kAliasFormatVersion, akey);
       if (r.payload) {
         auto rows = parse_alias_maps(*r.payload, *a.table);
         try {
@@ -75,7 +76,7 @@ TableArtifact TableCache::get(const Material& m, const Channel& channel, Resolut
         }
         if (!rows) a.notes += "corrupt alias maps rebuilt: extents; ";
       } else if (r.problem != "missing") {
-        a.notes += "corrupt alias maps rebuilt: " + r.problem + "; ";
+        a.notes += a.alias_path + ": alias maps rebuilt: " + r.problem + "; ";
       }
     }
     if (!a.sampler) {
@@ -88,10 +89,10 @@ TableArtifact TableCache::get(const Material& m, const Channel& channel, Resolut
         a.notes += std::string("corrupt table rebuilt: ") + e.what() + "; ";
         a.table = std::make_shared<const BrdfTable>(std::move(build_tables(m, {m.weights_for(channel)}, res).front()));
         a.table_cached = false;
-        if (caching) write_checked_file(a.table_path, "TABLE", kTableFormatVersion, serialize_table(*a.table));
+        if (caching) write_checked_file(a.table_path, "TABLE", kTableFormatVersion, serialize_table(*a.table), tkey);
         a.sampler = std::make_shared<const TableSampler>(*a.table);
       }
-      if (caching) write_checked_file(a.alias_path, "ALIAS", kAliasFormatVersion, serialize_alias_maps(*a.sampler));
+      if (caching) write_checked_file(a.alias_path, "ALIAS", kAliasFormatVersion, serialize_alias_maps(*a.sampler), akey);
     }
   }
   if (!a.table_cached || (with_sampler && !a.alias_cached)) a.build_seconds = seconds_since(t0);

@@ -1,6 +1,7 @@
 #include "tile_store.h"
 
 #include <cstring>
+#include <filesystem>
 
 #include "io/checked_file.h"
 
@@ -99,16 +100,23 @@ std::optional<TileResult> get_tile(const std::string& in, size_t& pos, const Til
 }
 }  // namespace
 
+namespace {
+Hash128 name_key(const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  return hash_bytes(name.data(), name.size());
+}
+}  // namespace
+
 void write_tiles(const std::string& path, const std::vector<TileResult>& tiles) {
   std::string out;
   put(out, static_cast<uint32_t>(tiles.size()));
   for (const TileResult& t : tiles) put_tile(out, t);
-  write_checked_file(path, "TILE", kTileFormatVersion, out);
+  write_checked_file(path, "TILE", kTileFormatVersion, out, name_key(path));
 }
 
 std::optional<std::vector<TileResult>> read_tiles(const std::string& path, const std::vector<TileRect>& expected,
                                                   std::string* problem) {
-  const CheckedRead r = read_checked_file(path, "TILE", kTileFormatVersion);
+  const CheckedRead r = read_checked_file(path, "TILE", kTileFormatVersion, name_key(path));
   if (!r.payload) {
     if (problem) *problem = r.problem;
     return std::nullopt;

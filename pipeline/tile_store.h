@@ -26,7 +26,9 @@ std::string tile_path(const std::string& cache_dir, const Hash128& key);
 // Beside an error-targeted tile group's checkpoint: each tile's convergence
 // (spp reached, mean, variance, relative error, why it stopped) as JSON.
 std::string tile_convergence_path(const std::string& tile_path);
-// A group of tiles in one file.
+// A group of tiles in one file. Its header carries the file's name (which is
+// its key, tile_path()) as its key: a tile group copied over another's name is
+// a miss, rendered again (io/checked_file.h).
 void write_tiles(const std::string& path, const std::vector<TileResult>& tiles);
 // nullopt when missing, corrupt or not the expected tiles; `problem` says which.
 std::optional<std::vector<TileResult>> read_tiles(const std::string& path, const std::vector<TileRect>& expected,

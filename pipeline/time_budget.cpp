@@ -1,13 +1,9 @@
 #include "time_budget.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -124,20 +120,11 @@ void resolve_time_budgets(JobSpec& job, const BudgetOptions& o) {
     const double per_spp = seconds_per_spp(sj, o, job);
     const int spp = static_cast<int>(std::clamp(std::floor(sj.time_budget_s / std::max(per_spp, 1e-9)), 1.0, double(1 << 24)));
     // First writer wins: shards calibrating at once all use the stored value.
-    // The temporary is named by host and pid (shards on two machines may share
-    // a pid), so a killed writer's is swept like any other.
-    const std::string tmp = temporary_name(path);
-    const std::string what = "cannot store the spp chosen for " + sj.name + " in " + path + ": ";
     try {
-      write_file_atomically(tmp, choice_text(spp, key));
+      write_file_once(path, choice_text(spp, key));
     } catch (const WriteError& e) {
-      throw WriteError(what + e.what());
+      throw WriteError("cannot store the spp chosen for " + sj.name + " in " + path + ": " + e.what());
     }
-    if (::link(tmp.c_str(), path.c_str()) != 0 && errno != EEXIST) {
-      const int err = errno;
-      throw WriteError(what + std::strerror(err));
-    }
-    std::filesystem::remove(tmp);
     const Choice kept = read_choice(path, key);
     if (kept.state != Stored::chosen) throw std::runtime_error("the spp stored in " + path + " does not read back");
     sj.spp = kept.spp;

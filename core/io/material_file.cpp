@@ -162,7 +162,7 @@ class Reader {
 };
 
 LoadedMaterial read(const YamlField& root, const std::string& bytes) {
-  if (!root.is_map()) root.fail("a material file must be a mapping (id, name, category, reference, ...)");
+  root.expect_root(kRootKeys, "a material file");
   Reader r;
   r.info.file = root.file();
   r.info.content_hash = hash_bytes(bytes.data(), bytes.size()).hex();

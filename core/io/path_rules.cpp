@@ -147,10 +147,14 @@ void require_plain_name(const std::string& name, const FileLocation& where, cons
                         const std::string& what) {
   const bool control =
       std::any_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
-  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos || control)
+  // A leading '-' reads as an option to every tool that is handed the folder;
+  // a space at either end is invisible in a listing.
+  const bool odd_start = !name.empty() && (name.front() == '-' || name.front() == ' ' || name.back() == ' ');
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos || control || odd_start)
     throw InputError(where, field,
-                     (what.empty() ? "" : what + " ") + "'" + name +
-                         "' names a folder and must be a plain name (not empty, no '/' or control character, not '.' or '..')");
+                     (what.empty() ? "" : what + " ") + "'" + excerpt(name) +
+                         "' names a folder and must be a plain name (not empty, no '/' or control character, not '.' "
+                         "or '..', not starting with '-', no space at either end)");
   if (name.size() > kMaxNameBytes)
     throw InputError(where, field,
                      (what.empty() ? "" : what + " ") + "'" + name.substr(0, 16) + "...' names a folder and has " +

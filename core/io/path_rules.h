@@ -61,7 +61,8 @@ std::filesystem::path spec_input_path(const std::filesystem::path& spec_folder, 
 // path component.
 inline constexpr size_t kMaxNameBytes = 64;
 
-// A name that becomes one folder: not empty, no '/', not "." or "..", at most
+// A name that becomes one folder: not empty, no '/' or control character,
+// not "." or "..", not starting with '-', no space at either end, at most
 // kMaxNameBytes long. `what`
 // says where the name comes from when it is not the field's value itself.
 void require_plain_name(const std::string& name, const FileLocation& where, const std::string& field,

@@ -4,11 +4,12 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
+#include <map>
 #include <sstream>
 #include <string_view>
 
+#include <yaml-cpp/anchor.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "util/number_text.h"
@@ -73,6 +74,18 @@ void YamlField::expect_map() const {
   if (!node_.IsMap()) fail("expected a mapping of keys to values");
 }
 
+void YamlField::expect_root(const std::vector<std::string>& known, const std::string& kind) const {
+  std::string list;
+  for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+  const FileLocation start{source_->file, 1, 1};
+  if (!node_.IsMap()) throw InputError(start, "", "not " + kind + ": " + kind + " must be a mapping (" + list + ")");
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (it->first.IsScalar() && std::find(known.begin(), known.end(), it->first.Scalar()) != known.end()) return;
+  throw InputError(start, "",
+                   "not " + kind + ": none of its keys is one " + kind + " has (" + list +
+                       "), so none of it is quoted here; check the path");
+}
+
 void YamlField::expect_sequence(bool non_empty) const {
   if (!node_.IsSequence()) fail("expected a sequence");
   if (non_empty && node_.size() == 0) fail("must have at least one entry");
@@ -90,7 +103,7 @@ std::vector<std::string> YamlField::keys() const {
       throw InputError(at(source_->file, it->first.Mark()), path_.empty() ? k : path_ + "." + k,
                        "YAML merge keys (<<) are not supported: write the fields out (anchors & and aliases * work)");
     if (std::find(keys.begin(), keys.end(), k) != keys.end())
-      throw InputError(at(source_->file, it->first.Mark()), path_.empty() ? k : path_ + "." + k,
+      throw InputError(at(source_->file, it->first.Mark()), path_.empty() ? excerpt(k) : path_ + "." + excerpt(k),
                        "duplicate key");
     keys.push_back(k);
   }
@@ -101,7 +114,7 @@ std::optional<YamlField> YamlField::find(const std::string& key) const {
   expect_map();
   for (auto it = node_.begin(); it != node_.end(); ++it)
     if (it->first.IsScalar() && it->first.Scalar() == key)
-      return YamlField(it->second, source_, path_.empty() ? key : path_ + "." + key);
+      return YamlField(it->second, source_, path_.empty() ? excerpt(key) : path_ + "." + excerpt(key));
   return std::nullopt;
 }
 
@@ -133,23 +146,25 @@ std::string YamlField::text() const {
   // !!binary) asks for a meaning nefbm does not give it.
   const std::string& tag = node_.Tag();
   if (tag != "?" && tag != "!" && tag != "tag:yaml.org,2002:str")
-    fail("expected a plain value, got '" + node_.Scalar() + "' with the tag " + tag + "; write it without a tag");
+    fail("expected a plain value, got '" + excerpt(node_.Scalar()) + "' with the tag " + excerpt(tag) +
+         "; write it without a tag");
   return node_.Scalar();
 }
 
 double YamlField::number() const {
   if (!node_.IsScalar()) fail("expected a number");
   const std::string& s = node_.Scalar();
-  if (node_.Tag() == "!") fail("expected a number, got the quoted string \"" + s + "\"");
-  if (!plain()) fail("expected a plain number, got '" + s + "' with the tag " + node_.Tag() + "; write it without a tag");
+  if (node_.Tag() == "!") fail("expected a number, got the quoted string \"" + excerpt(s) + "\"");
+  if (!plain())
+    fail("expected a plain number, got '" + excerpt(s) + "' with the tag " + excerpt(node_.Tag()) + "; write it without a tag");
   const std::optional<double> parsed = parse_number(s);
-  if (!parsed) fail("expected a number, got '" + s + "'");
+  if (!parsed) fail("expected a number, got '" + excerpt(s) + "'");
   const double v = *parsed;
-  if (!std::isfinite(v)) fail("must be a finite number, got '" + s + "'");
+  if (!std::isfinite(v)) fail("must be a finite number, got '" + excerpt(s) + "'");
   // A denormal keeps fewer than 53 bits and its reciprocal overflows: no input
   // may bring one into the computation.
   if (v != 0.0 && !std::isnormal(v))
-    fail("must not be a denormal number (nonzero, below 2.2250738585072014e-308 in magnitude), got '" + s + "'");
+    fail("must not be a denormal number (nonzero, below 2.2250738585072014e-308 in magnitude), got '" + excerpt(s) + "'");
   return v;
 }
 
@@ -165,9 +180,9 @@ int YamlField::integer(int lo, int hi) const {
   const char* last = s.data() + s.size();
   long long v = 0;
   const auto [ptr, ec] = std::from_chars(first, last, v);
-  if (ec == std::errc::invalid_argument || ptr != last) fail("must be an integer, got " + s);
+  if (ec == std::errc::invalid_argument || ptr != last) fail("must be an integer, got " + excerpt(s));
   const std::string range = "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  if (ec == std::errc::result_out_of_range || v < lo || v > hi) fail("must be an integer " + range + ", got " + s);
+  if (ec == std::errc::result_out_of_range || v < lo || v > hi) fail("must be an integer " + range + ", got " + excerpt(s));
   return static_cast<int>(v);
 }
 
@@ -216,27 +231,90 @@ int second_document_line(const std::string& text) {
   return 0;
 }
 
+// A first pass over the parser's events, before any node is built: refuses
+// nesting deeper than kMaxYamlDepth and more than kMaxYamlNodes nodes with
+// every alias counted as the whole of what it names (so "a billion laughs"
+// of aliases of aliases is refused, not walked by a reader), each at the
+// node that crosses the bound.
+class YamlBounds : public YAML::EventHandler {
+ public:
+  explicit YamlBounds(const std::string& file) : file_(file) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t anchor) override { leaf(m, anchor); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t anchor) override {
+    const auto it = sizes_.find(anchor);
+    add(m, it == sizes_.end() ? 1 : it->second);
+  }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor, const std::string&) override {
+    leaf(m, anchor);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(m, anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(m, anchor);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Open {
+    YAML::anchor_t anchor;
+    uint64_t nodes_before;
+  };
+  void add(const YAML::Mark& m, uint64_t n) {
+    nodes_ += n;
+    if (nodes_ > kMaxYamlNodes)
+      throw InputError(at(file_, m), "",
+                       "more than " + std::to_string(kMaxYamlNodes) +
+                           " YAML nodes, an alias counted as all it names (jobs/README.md, \"Limits\")");
+  }
+  void leaf(const YAML::Mark& m, YAML::anchor_t anchor) {
+    add(m, 1);
+    if (anchor != YAML::NullAnchor) sizes_[anchor] = 1;
+  }
+  void open(const YAML::Mark& m, YAML::anchor_t anchor) {
+    if (stack_.size() >= kMaxYamlDepth)
+      throw InputError(at(file_, m), "",
+                       "nested deeper than " + std::to_string(kMaxYamlDepth) + " levels (jobs/README.md, \"Limits\")");
+    stack_.push_back({anchor, nodes_});
+    add(m, 1);
+  }
+  void close() {
+    const Open o = stack_.back();
+    stack_.pop_back();
+    if (o.anchor != YAML::NullAnchor) sizes_[o.anchor] = nodes_ - o.nodes_before;
+  }
+
+  const std::string& file_;
+  std::vector<Open> stack_;
+  std::map<YAML::anchor_t, uint64_t> sizes_;
+  uint64_t nodes_ = 0;
+};
+
 }  // namespace
 
 YamlField parse_yaml(const std::string& text, const std::string& file) {
   auto source = std::make_shared<const YamlSource>(YamlSource{file, text});
+  if (text.size() > kMaxSpecFileBytes)
+    throw InputError({file, 0, 0}, "",
+                     "is " + std::to_string(text.size()) + " bytes; a YAML file is read up to " +
+                         std::to_string(kMaxSpecFileBytes >> 20) + " MiB (jobs/README.md, \"Limits\")");
   try {
     if (const int line = second_document_line(text))
       throw InputError({file, line, 1}, "", "a second YAML document; a file holds one");
+    {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      YamlBounds bounds(file);
+      parser.HandleNextDocument(bounds);
+    }
     return YamlField(YAML::Load(text), source, "");
   } catch (const YAML::Exception& e) {
     throw InputError(at(file, e.mark), "", "YAML syntax error: " + e.msg);
   }
-}
-
-std::string read_text_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError({path, 0, 0}, "", "is a folder, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "", "cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 YamlField load_yaml_file(const std::string& path) { return parse_yaml(read_text_file(path), path); }

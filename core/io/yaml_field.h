@@ -2,6 +2,7 @@
 // A YAML node that knows its file and its dotted field name, so every rule a
 // reader enforces can name file, line, column and field (exit status 2).
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include <yaml-cpp/node/impl.h>
 #include <yaml-cpp/node/node.h>
 
+#include "io/text_file.h"
 #include "util/error.h"
 
 namespace nefbm {
@@ -60,6 +62,11 @@ class YamlField {
   // showing kept extra keys.
   std::string dump() const;
 
+  // The root of a file of `kind` ("a scene file"): a mapping with at least
+  // one key of `known`. Refused otherwise at line 1, column 1, quoting
+  // nothing of the file, which may be anything a user named by mistake.
+  void expect_root(const std::vector<std::string>& known, const std::string& kind) const;
+
   // Shapes used by many readers: a map, a sequence (optionally non-empty), a
   // [x, y] pair of numbers.
   void expect_map() const;
@@ -72,12 +79,19 @@ class YamlField {
   std::string path_;
 };
 
-// Parse YAML text; a syntax error is an InputError at its line and column.
+// The bounds on a YAML file besides its size (kMaxSpecFileBytes): nesting,
+// and nodes with aliases expanded. With them the parser's memory stays under
+// about 256 MiB for any file (measured: 250 MiB for 1 MiB of "0,0,0,...",
+// the densest nodes YAML has; jobs/README.md, "Limits").
+inline constexpr size_t kMaxYamlDepth = 64;
+inline constexpr uint64_t kMaxYamlNodes = 1'000'000;
+
+// Parse YAML text; a syntax error is an InputError at its line and column;
+// text past the bounds above is refused before a node is built.
 YamlField parse_yaml(const std::string& text, const std::string& file);
-// Read and parse a file; an unreadable file is an InputError naming it.
+// Read (io/text_file.h, up to kMaxSpecFileBytes) and parse a file; an
+// unreadable file is an InputError naming it.
 YamlField load_yaml_file(const std::string& path);
-// A file's bytes; an unreadable file is an InputError naming it.
-std::string read_text_file(const std::string& path);
 
 // Whether an unknown key looks like a misspelling of a known one (case, a
 // missing unit suffix such as tau for tau_deg, or an edit or two); returns the

@@ -13,7 +13,7 @@
 
 #include <tiny_obj_loader.h>
 
-#include "io/yaml_field.h"
+#include "io/text_file.h"
 #include "util/error.h"
 #include "util/angle.h"
 #include "util/number_text.h"
@@ -154,7 +154,7 @@ class ObjTextCheck {
 
 ObjMesh load_obj_mesh(const MeshObject& m) {
   const auto fail = [&](const std::string& why) { throw InputError({m.file, 0, 0}, "file", why); };
-  const std::string text = read_text_file(m.file);
+  const std::string text = read_text_file(m.file, kMaxDataFileBytes);
   ObjTextCheck(m.file, text).run();
   tinyobj::ObjReader reader;
   tinyobj::ObjReaderConfig config;

@@ -41,14 +41,14 @@ std::string suggestion(const std::string& word, const std::vector<std::string>& 
 void only_keys(const YamlField& map, const std::vector<std::string>& known, const std::string& what) {
   for (const std::string& key : map.keys())
     if (std::find(known.begin(), known.end(), key) == known.end())
-      throw InputError(map.key_location(key), map.path().empty() ? key : map.path() + "." + key,
+      throw InputError(map.key_location(key), map.path().empty() ? excerpt(key) : map.path() + "." + excerpt(key),
                        "unknown key for " + what + " (known: " + join(known) + ")" + suggestion(key, known));
 }
 
 std::string one_of(const YamlField& f, const std::vector<std::string>& options, const std::string& what) {
   const std::string s = f.text();
   if (std::find(options.begin(), options.end(), s) == options.end())
-    f.fail("unknown " + what + " '" + s + "' (one of: " + join(options) + ")" + suggestion(s, options));
+    f.fail("unknown " + what + " '" + excerpt(s) + "' (one of: " + join(options) + ")" + suggestion(s, options));
   return s;
 }
 
@@ -123,7 +123,7 @@ class Reader {
   explicit Reader(const std::string& path) : folder_(fs::path(path).parent_path()) {}
 
   SceneSpec read(const YamlField& root) const {
-    if (!root.is_map()) root.fail("a scene file must be a mapping (camera, image, lights, objects)");
+    root.expect_root(kRootKeys, "a scene file");
     only_keys(root, kRootKeys, "a scene");
     SceneSpec s;
     s.file = root.file();
@@ -352,7 +352,7 @@ std::vector<std::string> scene_input_files(const SceneSpec& spec) {
 Hash128 scene_content_hash(const SceneSpec& spec) {
   Hasher h;
   h.add(std::string_view(read_text_file(spec.file)));
-  for (const std::string& f : scene_input_files(spec)) h.add(std::string_view(read_text_file(f)));
+  for (const std::string& f : scene_input_files(spec)) h.add(std::string_view(read_text_file(f, kMaxDataFileBytes)));
   return h.digest();
 }
 

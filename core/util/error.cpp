@@ -15,6 +15,13 @@ std::string FileLocation::str() const {
   return s;
 }
 
+std::string excerpt(const std::string& text) {
+  if (text.size() <= kMaxExcerptBytes) return text;
+  size_t n = kMaxExcerptBytes;
+  while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // not inside a UTF-8 character
+  return text.substr(0, n) + "...";
+}
+
 namespace {
 // A control character (a NUL, an escape sequence) in a name or value quoted
 // from the input would cut the message short or drive the terminal: each is
@@ -38,7 +45,8 @@ std::string printable(const std::string& text) {
 
 std::string compose(const FileLocation& loc, const std::string& field, const std::string& message) {
   std::string s = loc.str() + ": ";
-  if (!field.empty()) s += field + ": ";
+  // A field is a dotted path of keys, each an excerpt: longer is a key quoted whole by mistake.
+  if (!field.empty()) s += (field.size() > 4 * kMaxExcerptBytes ? field.substr(0, 4 * kMaxExcerptBytes) + "..." : field) + ": ";
   return printable(s + message);
 }
 }  // namespace

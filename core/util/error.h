@@ -19,6 +19,14 @@ struct FileLocation {
 };
 
 // Input that breaks a rule. what() reads "file:line:col: field: message".
+// A piece of input (a key, a value) quoted in a message: at most
+// kMaxExcerptBytes of it, cut at a character boundary and marked "...". Only
+// ever of a file that parsed as the kind of file expected (YamlField::
+// expect_root): a file named by mistake (/etc/shadow as a scene) is never
+// quoted. Control characters are shown as \xNN by InputError.
+inline constexpr size_t kMaxExcerptBytes = 40;
+std::string excerpt(const std::string& text);
+
 class InputError : public std::runtime_error {
  public:
   InputError(FileLocation location, std::string field, const std::string& message);

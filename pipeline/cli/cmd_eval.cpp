@@ -1,8 +1,6 @@
 // nefbm eval: the model at given geometries, one JSON object a line.
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -11,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "catalog.h"
+#include "io/text_file.h"
 #include "commands.h"
 #include "util/error.h"
 #include "util/number_text.h"
@@ -87,10 +86,13 @@ void run(const EvalOptions& o, const GlobalOptions& g) {
   } else if (o.geometry == "-") {
     geometries = read_geometries(std::cin, "<stdin>");
   } else if (!o.geometry.empty()) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(o.geometry, ec)) throw InputError({o.geometry, 0, 0}, "--geometry", "is a folder, not a file");
-    std::ifstream in(o.geometry);
-    if (!in) throw InputError({o.geometry, 0, 0}, "--geometry", "cannot open the file");
+    std::istringstream in([&] {
+      try {
+        return read_text_file(o.geometry, kMaxDataFileBytes);
+      } catch (const InputError& e) {
+        throw InputError(e.location(), "--geometry", e.message());
+      }
+    }());
     geometries = read_geometries(in, o.geometry);
   } else {
     throw InputError({"<command line>", 0, 0}, "--geometry", "give --geometry - (or a file), or --theta-i --theta-r --phi");

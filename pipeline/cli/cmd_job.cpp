@@ -5,7 +5,6 @@
 #include <charconv>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -18,6 +17,7 @@
 #include "job_check.h"
 #include "io/atomic_file.h"
 #include "io/path_rules.h"
+#include "io/text_file.h"
 #include "reports/html_report.h"
 #include "reports/report.h"
 #include "resource_caps.h"
@@ -173,9 +173,9 @@ int run(const JobOptions& o, const GlobalOptions& g) {
 
 int merge(const JobOptions& o, const GlobalOptions&) {
   const std::string info_path = o.run_dir + "/run.json";
-  std::ifstream in(info_path);
-  if (!in) throw InputError({info_path, 0, 0}, "run.json", "not a run folder (no run.json)");
-  const nlohmann::json info = nlohmann::json::parse(in, nullptr, false);
+  std::error_code ec;
+  if (!std::filesystem::exists(info_path, ec)) throw InputError({info_path, 0, 0}, "run.json", "not a run folder (no run.json)");
+  const nlohmann::json info = nlohmann::json::parse(read_text_file(info_path), nullptr, false);
   if (info.is_discarded() || !info.contains("job_file"))
     throw InputError({info_path, 0, 0}, "run.json", "unreadable run description");
   RunOptions ro;

@@ -35,7 +35,7 @@ void run(const TabulateOptions& o, const GlobalOptions& g) {
   const Material& m = lm.material;
   const TableArtifact a = TableCache(o.no_cache ? "" : g.cache_dir()).get(m, ch, res, true);
   if (!a.notes.empty()) std::cerr << "nefbm: " << a.notes << "\n";
-  if (!o.out.empty()) write_checked_file(o.out, "TABLE", kTableFormatVersion, serialize_table(*a.table));
+  if (!o.out.empty()) write_checked_file(o.out, "TABLE", kTableFormatVersion, serialize_table(*a.table), TableCache::table_key(m, ch, res));
   const TableError err = measure_table_error(m, m.weights_for(ch), *a.table);
   const size_t bytes = a.table->bytes() + a.sampler->bytes();
   nlohmann::ordered_json j = {{"build_s", a.build_seconds},

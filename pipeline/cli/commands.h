@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "io/atomic_file.h"
 #include "io/path_rules.h"
 #include "model/material.h"
 #include "tables/resolution.h"
@@ -27,11 +28,13 @@ struct GlobalOptions {
   // <results>/cache, for every command that reads or writes the cache: refused
   // (InputError: exit status 2, naming both resolved paths) when `..` or a
   // link named cache leads it out of the results root (io/path_rules.h).
+  // Writes below the root are confined from here on (io/atomic_file.h).
   std::string cache_dir() const {
     const std::string dir = results_dir + "/cache";
     require_folder_path(results_dir, {"<command line>", 0, 0}, "--results");
     contained_path(results_dir, dir, {"<command line>", 0, 0}, "--results");
     require_folder_path(dir, {"<command line>", 0, 0}, "--results");
+    confine_writes_to(results_dir);
     return dir;
   }
 };

@@ -5,6 +5,7 @@
 
 #include <csignal>
 #include <iostream>
+#include <new>
 
 #include "catalog.h"
 #include "commands.h"
@@ -62,6 +63,10 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const cli::ExternalCommandError& e) {  // sbatch refused the job, or is not there
     std::cerr << "nefbm: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {  // a request past the machine's memory, the caps raised: no internal error
+    std::cerr << "nefbm: out of memory: the request needs more than this machine can allocate (raise "
+                 "NEFBM_MAX_MEMORY_GB only as far as the machine's memory goes)\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "nefbm: internal error: " << e.what() << "\n";

@@ -89,3 +89,92 @@ TEST(AtomicFile, SweepsOnlyTheTemporariesOfThisMachinesEndedWriters) {
 }
 
 }  // namespace nefbm
+
+namespace nefbm {
+
+namespace {
+// Writes confined to `root` for one test.
+struct Confined {
+  explicit Confined(const std::string& root) { confine_writes_to(root); }
+  ~Confined() { confine_writes_to(""); }
+};
+}  // namespace
+
+// A symbolic link at any depth below the results root that leads out of it
+// stops a write, a folder or a link there; nothing appears where it points.
+// A link that stays below the root is followed; the root itself may be a
+// link, and a path outside the root is written as named.
+TEST(AtomicFile, NoWriteLeavesTheResultsRootThroughALink) {
+  namespace fs = std::filesystem;
+  test::TempDir d("atomic_confine");
+  const std::string outside = d.path + "/outside", real_root = d.path + "/real";
+  fs::create_directories(outside);
+  fs::create_directories(real_root);
+  fs::create_directory_symlink(real_root, d.path + "/root");
+  const std::string root = d.path + "/root";
+  const Confined confined(root);
+  for (const std::string level : {"job", "job/run", "job/run/scene", "cache", "cache/table"}) {
+    fs::create_directories(root + "/" + level);
+    fs::remove(root + "/" + level);
+    fs::create_directory_symlink(outside, root + "/" + level);
+    for (const std::string& below : {std::string("f.exr"), std::string("deeper/f.exr")}) {
+      try {
+        write_file_atomically(root + "/" + level + "/" + below, "x");
+        ADD_FAILURE() << level << "/" << below;
+      } catch (const WriteError& e) {
+        EXPECT_NE(std::string(e.what()).find(level + " is a symbolic link leading out of the results root"),
+                  std::string::npos)
+            << e.what();
+      }
+    }
+    EXPECT_THROW(create_folders(root + "/" + level + "/sub"), WriteError) << level;
+    EXPECT_THROW(point_link(root + "/" + level + "/latest", "run"), WriteError) << level;
+    EXPECT_THROW(write_file_once(root + "/" + level + "/x.spp", "1"), WriteError) << level;
+    // The same folder reached by its resolved path is confined too.
+    EXPECT_THROW(write_file_atomically(real_root + "/" + level + "/f.exr", "x"), WriteError) << level;
+    EXPECT_EQ(test::files_in(outside), 0) << level;
+    fs::remove(root + "/" + level);
+  }
+  write_file_atomically(root + "/job/run/scene/image.exr", "ok");
+  EXPECT_EQ(test::read_bytes(real_root + "/job/run/scene/image.exr"), "ok");
+  fs::create_directory_symlink("../run", root + "/job/run/inner");       // stays below the root
+  fs::create_directory_symlink(real_root + "/job", root + "/absolute");  // absolute, into the root
+  fs::create_directory_symlink("../../../outside", root + "/job/run/up");
+  write_file_atomically(root + "/job/run/inner/scene/b.exr", "b");
+  write_file_atomically(root + "/absolute/run/c.exr", "c");
+  EXPECT_EQ(test::read_bytes(real_root + "/job/run/scene/b.exr"), "b");
+  EXPECT_EQ(test::read_bytes(real_root + "/job/run/c.exr"), "c");
+  EXPECT_THROW(write_file_atomically(root + "/job/run/up/d.exr", "d"), WriteError);
+  EXPECT_EQ(test::files_in(outside), 0);
+  write_file_atomically(outside + "/chosen.exr", "mine");  // not below the root: as named
+  EXPECT_EQ(test::read_bytes(outside + "/chosen.exr"), "mine");
+}
+
+TEST(AtomicFile, PointLinkReplacesALinkButNotAFolder) {
+  namespace fs = std::filesystem;
+  test::TempDir d("atomic_link");
+  const Confined confined(d.path);
+  point_link(d.path + "/job/latest", "monday");
+  point_link(d.path + "/job/latest", "tuesday");
+  EXPECT_EQ(fs::read_symlink(d.path + "/job/latest"), "tuesday");
+  fs::remove(d.path + "/job/latest");
+  fs::create_directories(d.path + "/job/latest/kept");
+  try {
+    point_link(d.path + "/job/latest", "wednesday");
+    ADD_FAILURE();
+  } catch (const WriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a real folder"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_directory(d.path + "/job/latest/kept"));
+  EXPECT_EQ(test::files_in(d.path + "/job"), 1);  // no temporary link left
+}
+
+TEST(AtomicFile, WriteFileOnceKeepsTheFirstWriter) {
+  test::TempDir d("atomic_once");
+  EXPECT_TRUE(write_file_once(d.path + "/b/x.spp", "first"));
+  EXPECT_FALSE(write_file_once(d.path + "/b/x.spp", "second"));
+  EXPECT_EQ(test::read_bytes(d.path + "/b/x.spp"), "first");
+  EXPECT_EQ(test::files_in(d.path + "/b"), 1);
+}
+
+}  // namespace nefbm

@@ -4,6 +4,7 @@
 
 #include "io/material_file.h"
 #include "io/yaml_field.h"
+#include "render/scene_file.h"
 #include "util/error.h"
 
 namespace nefbm {
@@ -129,6 +130,87 @@ TEST(YamlField, AMergeKeyIsRefusedWhereItStands) {
 TEST(YamlField, ControlCharactersInMessagesAreEscaped) {
   const InputError e({"t.yaml", 2, 1}, std::string("a\0b", 3), "unknown key \x1b[2J");
   EXPECT_STREQ(e.what(), "t.yaml:2:1: a\\x00b: unknown key \\x1b[2J");
+}
+
+// A file named as a scene, job or material that is not one (a password
+// file) is refused at line 1, column 1 without quoting any of it; before,
+// its first line came back as an "unknown key".
+TEST(YamlField, AFileOfAnotherKindIsNotQuoted) {
+  const std::string shadow = "root:$y$j9T$secretsalt$secrethash:19000:0:99999:7:::\ndaemon:*:19000:0:99999:7:::\n";
+  for (const std::string& text : {shadow, std::string("just one secret line\n"), std::string("- secret\n")}) {
+    try {
+      parse_scene(text, "/etc/shadow");
+      ADD_FAILURE() << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.location().line, 1);
+      EXPECT_EQ(e.location().column, 1);
+      EXPECT_NE(e.message().find("not a scene file"), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find("secret"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    parse_material(shadow, "/etc/shadow");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("not a material file"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("secret"), std::string::npos) << e.what();
+  }
+}
+
+// In a file of the right kind a quoted key or value is a short excerpt, at
+// its line and column.
+TEST(YamlField, QuotedInputIsAShortExcerpt) {
+  const std::string long_key(300, 'k'), long_value(300, 'v');
+  try {
+    parse_scene("camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\n" + long_key + ": 1\n", "s.yaml");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.location().line, 2);
+    EXPECT_EQ(e.location().column, 1);
+    EXPECT_NE(e.field().find(std::string(kMaxExcerptBytes, 'k') + "..."), std::string::npos) << e.what();
+    EXPECT_EQ(e.field().find(std::string(kMaxExcerptBytes + 1, 'k')), std::string::npos) << e.what();
+  }
+  try {
+    parse_yaml("width: " + long_value + "\n", "s.yaml").require("width").number();
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.location().line, 1);
+    EXPECT_NE(e.message().find(std::string(kMaxExcerptBytes, 'v') + "..."), std::string::npos) << e.what();
+    EXPECT_EQ(e.message().find(std::string(kMaxExcerptBytes + 1, 'v')), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(excerpt("short"), "short");
+  EXPECT_EQ(excerpt(std::string(39, 'a') + "\xc3\xa9"), std::string(39, 'a') + "...");  // not cut inside the é
+}
+
+// The bounds on YAML (io/yaml_field.h), each refused where it is crossed and
+// before a node is built: size, nesting, and aliases counted as all they name.
+TEST(YamlField, SizeNestingAndAliasExpansionAreBounded) {
+  const auto refused = [](const std::string& text) -> InputError {
+    try {
+      parse_yaml(text, "t.yaml");
+    } catch (const InputError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "accepted: " << text.substr(0, 60);
+    return InputError({}, "", "");
+  };
+  std::string deep = "x: " + std::string(kMaxYamlDepth, '[') + std::string(kMaxYamlDepth, ']') + "\n";
+  const InputError d = refused(deep);
+  EXPECT_EQ(d.location().line, 1);
+  EXPECT_NE(d.message().find("nested deeper than 64 levels"), std::string::npos) << d.what();
+  EXPECT_NO_THROW(parse_yaml("x: " + std::string(kMaxYamlDepth - 1, '[') + std::string(kMaxYamlDepth - 1, ']') + "\n", "t.yaml"));
+  // 1001 nodes named 1000 times over: a million and more, in a few KiB.
+  std::string laughs = "a: &a [0";
+  for (int i = 0; i < 999; ++i) laughs += ",0";
+  laughs += "]\nb: [*a";
+  for (int i = 0; i < 999; ++i) laughs += ",*a";
+  laughs += "]\n";
+  const InputError l = refused(laughs);
+  EXPECT_EQ(l.location().line, 2);
+  EXPECT_NE(l.message().find("more than 1000000 YAML nodes"), std::string::npos) << l.what();
+  EXPECT_NO_THROW(parse_yaml("a: &a [0, 0]\nb: [*a, *a]\n", "t.yaml"));
+  const InputError big = refused("x: 1\n#" + std::string(kMaxSpecFileBytes, ' ') + "\n");
+  EXPECT_NE(big.message().find("a YAML file is read up to 1 MiB"), std::string::npos) << big.what();
 }
 
 }  // namespace nefbm

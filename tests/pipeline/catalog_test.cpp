@@ -91,4 +91,25 @@ TEST(Catalog, AnIdThatIsNotAPlainNameIsRefusedAtItsLine) {
   EXPECT_FALSE(std::filesystem::exists(d.path + "/results"));
 }
 
+// A catalog entry the system cannot look up (a symbolic-link loop) is bad
+// input named by its path, not an internal error; so is a catalog folder
+// that is itself a loop.
+TEST(Catalog, ASymbolicLinkLoopIsBadInputNamingIt) {
+  namespace fs = std::filesystem;
+  const test::TempDir d("catalog_loop");
+  fs::create_directories(d.path + "/catalog");
+  fs::copy_file(std::string(NEFBM_SOURCE_DIR) + "/configs/materials/0221-red-dirt.yaml", d.path + "/catalog/0221.yaml");
+  fs::create_symlink("loop.yaml", d.path + "/catalog/loop.yaml");
+  const auto listed = test::run_nefbm("--catalog " + d.path + "/catalog materials");
+  EXPECT_EQ(listed.status, 2) << listed.err;
+  EXPECT_NE(listed.err.find(d.path + "/catalog/loop.yaml: catalog: cannot be read: Too many levels of symbolic links"),
+            std::string::npos)
+      << listed.err;
+  EXPECT_EQ(listed.err.find("internal error"), std::string::npos) << listed.err;
+  fs::create_directory_symlink("self", d.path + "/self");
+  const auto self = test::run_nefbm("--catalog " + d.path + "/self materials");
+  EXPECT_EQ(self.status, 2) << self.err;
+  EXPECT_EQ(self.err.find("internal error"), std::string::npos) << self.err;
+}
+
 }  // namespace nefbm

@@ -255,6 +255,12 @@ TEST(Cli, RequestsOverTheResourceCapsAreRefusedUpFront) {
   const auto t = test::run_nefbm("tabulate --material 0221 --channel G --resolution 4096x4096x4096");
   EXPECT_EQ(t.status, 2);
   EXPECT_NE(t.err.find("GiB of memory"), std::string::npos) << t.err;
+  // Both caps raised past the machine: a named failure (exit 1), no internal error.
+  const auto raised = test::run_nefbm("tabulate --material 0221 --channel G --resolution 4096x4096x4096 --no-cache",
+                                      "", "NEFBM_MAX_MEMORY_GB=1e9 NEFBM_MAX_SAMPLES=1e30");
+  EXPECT_EQ(raised.status, 1) << raised.err;
+  EXPECT_NE(raised.err.find("nefbm: out of memory"), std::string::npos) << raised.err;
+  EXPECT_EQ(raised.err.find("internal error"), std::string::npos) << raised.err;
   // A 65536 x 65536 image.
   const std::string scene = "/tmp/nefbm_huge_" + std::to_string(::getpid()) + ".yaml";
   std::ofstream(scene) << "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 65536, height: 65536}\n"

@@ -53,6 +53,15 @@ using Files = std::map<std::string, std::string>;
 
 bool temporary(const fs::path& p) { return p.filename().string().find(".tmp.") != std::string::npos; }
 
+// The key a cache file's header carries: a table's or alias file's is its
+// name (hi then lo in hex), a tile group's the hash of its name (tile_store.h).
+Hash128 key_of(const fs::path& p) {
+  const std::string name = p.filename().string(), stem = p.stem().string();
+  if (p.extension() == ".tile") return hash_bytes(name.data(), name.size());
+  if (stem.size() != 32) return {};
+  return {std::stoull(stem.substr(16), nullptr, 16), std::stoull(stem.substr(0, 16), nullptr, 16)};
+}
+
 // Files whose content is the run's own (times, statuses, paths): checked for
 // form, never compared byte for byte.
 bool run_specific(const fs::path& p) {
@@ -105,13 +114,13 @@ Census inspect(const std::string& root, const Files& reference) {
     const std::string bytes = test::read_bytes(p.string());
     if (ext == ".table") {
       ++c.tables;
-      EXPECT_TRUE(read_checked_file(p.string(), "TABLE", kTableFormatVersion).payload) << rel;
+      EXPECT_TRUE(read_checked_file(p.string(), "TABLE", kTableFormatVersion, key_of(p)).payload) << rel;
     } else if (ext == ".alias") {
       ++c.alias;
-      EXPECT_TRUE(read_checked_file(p.string(), "ALIAS", kAliasFormatVersion).payload) << rel;
+      EXPECT_TRUE(read_checked_file(p.string(), "ALIAS", kAliasFormatVersion, key_of(p)).payload) << rel;
     } else if (ext == ".tile") {
       ++c.tiles;
-      EXPECT_TRUE(read_checked_file(p.string(), "TILE", kTileFormatVersion).payload) << rel;
+      EXPECT_TRUE(read_checked_file(p.string(), "TILE", kTileFormatVersion, key_of(p)).payload) << rel;
     } else if (ext == ".exr") {
       ++c.images;
       EXPECT_NO_THROW(read_exr_rgb(p.string())) << rel;
@@ -521,12 +530,12 @@ TEST_F(Faults, DamagedCacheEntriesAndCheckpointsAreRebuilt) {
       {{"tile furnace #0", "tile furnace #1", "tile standard-object-0221 #0", "tile standard-object-0221 #1",
         "tile standard-object-0901 #0", "tile lambert #0", "table 0901 B 32x32x64", "alias 0221 G 24x24x48",
         "report energy"},
-       {[&] { flip_byte(at("tile furnace #0"), 48 + (size_of(at("tile furnace #0")) - 48) / 2); },  // payload
+       {[&] { flip_byte(at("tile furnace #0"), 64 + (size_of(at("tile furnace #0")) - 64) / 2); },  // payload
         [&] { truncate_to(at("tile furnace #1"), size_of(at("tile furnace #1")) / 2); },
-        [&] { flip_byte(at("tile standard-object-0221 #0"), 40); },  // the header's checksum
+        [&] { flip_byte(at("tile standard-object-0221 #0"), 56); },  // the header's checksum
         [&] { truncate_to(at("tile standard-object-0221 #1"), 0); },
         [&] { test::write_bytes(at("tile standard-object-0901 #0"), test::read_bytes(at("tile standard-object-0901 #0")) + "x"); },
-        // Another group's checkpoint: a valid checksum, the wrong tiles.
+        // Another group's checkpoint: a valid checksum, made for another key.
         [&] { fs::copy_file(at("tile lambert #1"), at("tile lambert #0"), fs::copy_options::overwrite_existing); },
         [&] { truncate_to(at("table 0901 B 32x32x64"), size_of(at("table 0901 B 32x32x64")) / 2); },
         [&] { flip_byte(at("alias 0221 G 24x24x48"), size_of(at("alias 0221 G 24x24x48")) / 2); },
@@ -535,12 +544,12 @@ TEST_F(Faults, DamagedCacheEntriesAndCheckpointsAreRebuilt) {
        true},
       {{"tile standard-object-0901 #1", "table 0221 R 24x24x48", "alias 0901 R 24x24x48", "report energy"},
        {[&] { flip_byte(at("tile standard-object-0901 #1"), 100); },
-        [&] { flip_byte(at("table 0221 R 24x24x48"), 60); },
-        [&] { truncate_to(at("alias 0901 R 24x24x48"), 47); },
+        [&] { flip_byte(at("table 0221 R 24x24x48"), 76); },
+        [&] { truncate_to(at("alias 0901 R 24x24x48"), 63); },
         [&] { truncate_to(report_dir + "/energy.csv", size_of(report_dir + "/energy.csv") - 1); },
         [&] { truncate_to(budget, size_of(budget) - 1); }},
        true},
-      {{"report energy"}, {[&] { flip_byte(report_dir + "/complete", 60); }}, false},
+      {{"report energy"}, {[&] { flip_byte(report_dir + "/complete", 76); }}, false},
   };
   for (size_t i = 0; i < rounds.size(); ++i) {
     SCOPED_TRACE("damage round " + std::to_string(i + 1));

@@ -107,7 +107,7 @@ TEST(Job, EveryKindOfMistakeIsRefusedWithItsPlace) {
       {"unknown report", head + "    spp: 1\nreports: [enrgy]\n", "did you mean 'energy'"},
       {"bad job name", "job: a/b\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n", ":1:6: job: must be a name"},
       {"job name too long for a folder", "job: " + std::string(65, 'j') + "\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n",
-       ":1:6: job: must be a name of letters, digits, '-' and '_', at most 64 of them"},
+       ":1:6: job: must be a name of letters, digits, '-' and '_', not starting with '-', at most 64 of them"},
       {"empty value", head + "    spp:\n", ":4:8: scenes[0].spp: has no value"},
       {"report of an unknown scene", head + "    spp: 1\nreports:\n  - {kind: convergence, scenes: [lambert, nope]}\n",
        ":6:43: reports[0].scenes[1]: no scene 'nope' in this job"},

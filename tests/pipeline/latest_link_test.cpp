@@ -54,4 +54,22 @@ TEST(LatestLink, PointsAtTheLastRunWithoutFailures) {
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
 }
 
+// A real folder where the link goes is left alone: the run says so and
+// exits 1 (it exited 0 and left a temporary link beside it).
+TEST(LatestLink, ARealFolderNamedLatestIsSaidAndFailsTheRun) {
+  test::SpecDir d("latest_folder");
+  d.write("scene.yaml", std::string(kCamera) +
+                            "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: {lambert: [0.5, 0.5, 0.5]}}]\n");
+  const std::string job = d.write("job.yaml", "job: nightly\nscenes:\n  - scene: scene.yaml\n    spp: 1\n");
+  const std::string results = d.path + "/results";
+  fs::create_directories(results + "/nightly/latest/mine");
+  const auto r = run_nefbm("--results " + results + " run " + job + " --run-id monday");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find(results + "/nightly/latest is a real folder"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_directory(results + "/nightly/latest/mine"));
+  EXPECT_TRUE(fs::exists(results + "/nightly/monday/scene/image.exr"));
+  for (const auto& e : fs::directory_iterator(results + "/nightly"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+}
+
 }  // namespace nefbm

@@ -4,6 +4,8 @@
 // a broken rule is exit status 2 with a message naming the place and the rule,
 // and nothing is written.
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -150,6 +152,67 @@ TEST(PathRulesCli, SpecPathsStayWithinTheSpecsRepository) {
   const std::string dots = d.write("...yaml", Dir::kScene);
   expect_refused("validate " + d.write("dots.yaml", "job: dots\nscenes:\n  - scene: " + dots + "\n    spp: 1\n"),
                  {"dots.yaml:3:12: scenes[0].scene: ", "('..'), names its output folder"});
+}
+
+// A symbolic link put below the results root after the checks (at a
+// scene's folder, the reports folder, a cache kind's folder) fails the run
+// with its name (exit 1), and nothing appears where it points.
+TEST(PathRulesCli, NoWriteFollowsALinkOutOfTheResultsRootAtAnyDepth) {
+  Dir d;
+  d.write("report-job.yaml", "job: small\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n"
+                             "reports:\n  - kind: stability\n");
+  for (const std::string level : {"small/r/lambert", "small/r/reports", "cache/tile", "cache/report"}) {
+    fs::remove_all(d.results);
+    fs::create_directories(fs::path(d.results + "/" + level).parent_path());
+    fs::create_directory_symlink(d.outside, d.results + "/" + level);
+    const auto r = run_nefbm("--results " + d.results + " run " + d.path + "/report-job.yaml --run-id r");
+    EXPECT_EQ(r.status, 1) << level << "\n" << r.err;
+    EXPECT_NE(r.err.find(d.results + "/" + level + " is a symbolic link leading out of the results root"), std::string::npos)
+        << level << "\n" << r.err;
+    EXPECT_TRUE(d.outside_empty()) << level;
+  }
+}
+
+// Names the results layout uses itself, and run ids no tool reads as a name.
+TEST(PathRulesCli, NamesThatCollideWithTheLayoutAreRefused) {
+  Dir d;
+  expect_refused("validate " + d.write("cache-job.yaml", "job: cache\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n"),
+                 {"cache-job.yaml:1:6: job: ", "'cache' is the name of the results' own cache folder"});
+  for (const char* name : {"reports", "budget", "slurm"}) {
+    expect_refused("validate " + d.write("named.yaml", std::string("job: j\nscenes:\n  - scene: lambert.yaml\n    name: ") +
+                                                          name + "\n    spp: 1\n"),
+                   {"named.yaml:4:11: scenes[0].name: ", std::string("'") + name + "' is the name of the results' own"});
+    d.write(std::string(name) + ".yaml", Dir::kScene);
+    expect_refused("validate " + d.write("stem.yaml", std::string("job: j\nscenes:\n  - scene: ") + name + ".yaml\n    spp: 1\n"),
+                   {"stem.yaml:3:12: scenes[0].scene: ", "file name less .yaml"});
+  }
+  expect_refused("validate " + d.write("dash.yaml", "job: -x\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n"),
+                 {"dash.yaml:1:6: job: ", "not starting with '-'"});
+  const std::string run = "--results " + d.results + " run " + d.path + "/job.yaml";
+  for (const char* id : {"-x", " ", " a", "a "})
+    expect_refused(run + " --run-id='" + id + "'", {"<command line>: --run-id: ", "must be a plain name"});
+  EXPECT_TRUE(fs::is_empty(d.results));
+}
+
+// Inputs named by a path are regular files read up to a stated size: a
+// device or a FIFO is refused at once (it ended in std::bad_alloc or hung).
+TEST(PathRulesCli, OnlyRegularFilesOfABoundedSizeAreRead) {
+  Dir d;
+  expect_refused("validate /dev/zero", {"/dev/zero: ", "is not a regular file (it is a device)"});
+  const std::string fifo = d.path + "/fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_refused("validate " + fifo, {fifo + ": ", "is not a regular file (it is a FIFO)"});
+  expect_refused("eval --material 0221 --wavelength 0.55 --geometry " + fifo, {fifo + ": ", "FIFO"});
+  std::string big = "job: big\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n";
+  big += "# " + std::string(size_t{1} << 20, 'x') + "\n";
+  expect_refused("validate " + d.write("big.yaml", big), {"big.yaml: ", "is read up to 1 MiB"});
+  // A scene that is not a scene (a password file) is refused without a word of it.
+  d.write("shadow", "root:$y$j9T$secretsalt$secrethash:19000:0:99999:7:::\n");
+  const std::string job = d.write("shadow-job.yaml", "job: j\nscenes:\n  - scene: shadow\n    spp: 1\n");
+  const auto r = run_nefbm("validate " + job);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(d.path + "/shadow:1:1: not a scene file"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("secret"), std::string::npos) << r.err;
 }
 
 }  // namespace nefbm

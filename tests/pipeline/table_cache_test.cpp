@@ -9,6 +9,7 @@
 
 #include "io/material_file.h"
 #include "support/temp_files.h"
+#include "util/error.h"
 
 namespace nefbm {
 
@@ -79,6 +80,56 @@ TEST(TableCache, KeyCoversBytesChannelAndResolution) {
   EXPECT_NE(k, TableCache::table_key(a, r, {8, 8, 16}));
   EXPECT_NE(k, TableCache::table_key(a, g, {8, 8, 17}));
   EXPECT_NE(TableCache::alias_key(k), k);
+}
+
+// A valid table and alias file of one material copied over another's: a
+// miss, rebuilt and said, never served. Before the key was in the header
+// both were trusted and images changed silently.
+TEST(TableCache, AnotherKeysFileIsAMissAndRebuilt) {
+  CacheDir dir;
+  const Material a = parse_material(kMaterial, "a.yaml").material;
+  const Material b = parse_material(std::string(kMaterial) + "# another material\n", "b.yaml").material;
+  const TableCache cache(dir.path);
+  const Channel& g = *find_default_channel("G");
+  const TableArtifact ta = cache.get(a, g, {8, 8, 16}, true);
+  const TableArtifact tb = cache.get(b, g, {8, 8, 16}, true);
+  std::filesystem::copy_file(ta.table_path, tb.table_path, std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(ta.alias_path, tb.alias_path, std::filesystem::copy_options::overwrite_existing);
+  const TableArtifact again = cache.get(b, g, {8, 8, 16}, true);
+  EXPECT_FALSE(again.table_cached);
+  EXPECT_FALSE(again.alias_cached);
+  EXPECT_NE(again.notes.find(tb.table_path + ": table rebuilt: made for another key"), std::string::npos) << again.notes;
+  EXPECT_NE(again.notes.find(tb.alias_path + ": alias maps rebuilt: made for another key"), std::string::npos) << again.notes;
+  const TableArtifact healed = cache.get(b, g, {8, 8, 16}, true);
+  EXPECT_TRUE(healed.table_cached && healed.alias_cached);
+  EXPECT_TRUE(healed.notes.empty()) << healed.notes;  // said once
+}
+
+// A cache file or folder another user could write is refused unless the
+// cache is declared shared.
+TEST(TableCache, ACacheWritableByOthersIsRefusedUnlessShared) {
+  namespace fs = std::filesystem;
+  CacheDir dir;
+  const Material m = parse_material(kMaterial, "m.yaml").material;
+  const TableCache cache(dir.path);
+  const Channel& g = *find_default_channel("G");
+  const TableArtifact first = cache.get(m, g, {8, 8, 16}, false);
+  for (const std::string& path : {first.table_path, fs::path(first.table_path).parent_path().string(), dir.path}) {
+    const fs::perms before = fs::status(path).permissions();
+    fs::permissions(path, fs::perms::others_write, fs::perm_options::add);
+    try {
+      cache.get(m, g, {8, 8, 16}, false);
+      ADD_FAILURE() << path;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.location().file, path);
+      EXPECT_NE(e.message().find("is writable by every user"), std::string::npos) << e.what();
+      EXPECT_NE(e.message().find("NEFBM_SHARED_CACHE=1"), std::string::npos) << e.what();
+    }
+    ::setenv("NEFBM_SHARED_CACHE", "1", 1);
+    EXPECT_TRUE(cache.get(m, g, {8, 8, 16}, false).table_cached) << path;
+    ::unsetenv("NEFBM_SHARED_CACHE");
+    fs::permissions(path, before);
+  }
 }
 
 }  // namespace nefbm

@@ -24,11 +24,12 @@ inline std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-// `args` is appended to the binary's path as shell words; `input` is its stdin.
-inline CommandResult run_nefbm(const std::string& args, const std::string& input = "") {
+// `args` is appended to the binary's path as shell words; `input` is its
+// stdin; `env` (shell assignments, "A=1 B=2") is set for it alone.
+inline CommandResult run_nefbm(const std::string& args, const std::string& input = "", const std::string& env = "") {
   const std::string base = "/tmp/nefbm_test_" + std::to_string(::getpid());
   { std::ofstream(base + ".in") << input; }
-  const std::string cmd = std::string(NEFBM_BIN) + " " + args + " <" + base + ".in >" + base + ".out 2>" + base + ".err";
+  const std::string cmd = (env.empty() ? "" : env + " ") + std::string(NEFBM_BIN) + " " + args + " <" + base + ".in >" + base + ".out 2>" + base + ".err";
   const int raw = std::system(cmd.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
