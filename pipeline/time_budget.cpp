@@ -4,7 +4,6 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -114,8 +113,7 @@ void resolve_time_budgets(JobSpec& job, const BudgetOptions& o) {
       std::cerr << "nefbm: " << path
                 << (stored.state == Stored::damaged ? " is damaged (bad checksum)" : " was chosen for other inputs")
                 << ": choosing the spp again\n";
-      std::error_code ec;
-      std::filesystem::remove(path, ec);
+      remove_file(path);
     }
     const double per_spp = seconds_per_spp(sj, o, job);
     const int spp = static_cast<int>(std::clamp(std::floor(sj.time_budget_s / std::max(per_spp, 1e-9)), 1.0, double(1 << 24)));

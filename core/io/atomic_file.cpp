@@ -290,6 +290,12 @@ bool write_file_once(const std::string& path, std::string_view bytes) {
 
 void create_folders(const std::string& path) { open_folder(path, path); }
 
+void remove_file(const std::string& path) {
+  const std::string name = leaf_name(path);
+  const Fd dir = open_folder(fs::path(path).parent_path(), path);
+  if (::unlinkat(dir.get(), name.c_str(), 0) != 0 && errno != ENOENT) fail("remove", path, errno);
+}
+
 void point_link(const std::string& link, const std::string& target) {
   const std::string name = leaf_name(link);
   const Fd dir = open_folder(fs::path(link).parent_path(), link);

@@ -69,6 +69,10 @@ void point_link(const std::string& link, const std::string& target);
 // writing nothing, when another writer got there first.
 bool write_file_once(const std::string& path, std::string_view bytes);
 
+// Removes the file `path` if it is there (confined as above: never a file
+// reached through a link out of the results root).
+void remove_file(const std::string& path);
+
 int remove_stale_temporaries(const std::string& dir);
 
 }  // namespace nefbm

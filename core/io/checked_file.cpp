@@ -41,6 +41,12 @@ static_assert(sizeof(Header) == 64);
 
 constexpr uint32_t kSealVersion = 1;
 
+// A sealed folder's key: its name, which in the cache is the report's key.
+Hash128 folder_key(const std::string& dir) {
+  const std::string name = std::filesystem::path(dir).lexically_normal().filename().string();
+  return hash_bytes(name.data(), name.size());
+}
+
 Hash128 checksum(const Hash128& key, std::string_view payload) {
   Hasher h;
   h.add(key.lo).add(key.hi).add(payload);
@@ -161,11 +167,11 @@ void seal_folder(const std::string& dir) {
     if (!bytes) throw std::runtime_error("cannot read " + dir + "/" + name + " back to seal it");
     listing += name + "\t" + hash_bytes(bytes->data(), bytes->size()).hex() + "\n";
   }
-  write_checked_file(dir + "/complete", "FOLDER", kSealVersion, listing, Hash128{});
+  write_checked_file(dir + "/complete", "FOLDER", kSealVersion, listing, folder_key(dir));
 }
 
 bool folder_sealed(const std::string& dir) {
-  const CheckedRead r = read_checked_file(dir + "/complete", "FOLDER", kSealVersion, Hash128{});
+  const CheckedRead r = read_checked_file(dir + "/complete", "FOLDER", kSealVersion, folder_key(dir));
   if (!r.payload) return false;
   std::istringstream lines(*r.payload);
   std::string name, sum;

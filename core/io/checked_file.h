@@ -43,7 +43,8 @@ void require_trusted(const std::string& path);
 
 // A folder of files as one cache entry (a report's files): `complete`, written
 // last, is a checked file listing every other file's name and checksum (not
-// temporaries). A folder whose listing or any listed file fails the check is
+// temporaries), keyed by the folder's name (a report's key), so a folder
+// copied over another's is not sealed. A folder whose listing or any listed file fails the check is
 // not sealed: its producer runs again.
 void seal_folder(const std::string& dir);
 bool folder_sealed(const std::string& dir);

@@ -83,6 +83,7 @@ void submit(const SubmitOptions& o, const GlobalOptions& g) {
   s.mem = o.mem;
   s.cpus_per_task = o.cpus_per_task;
 
+  confine_writes_to(s.results_dir);  // the scripts and submit.json: no link out (io/atomic_file.h)
   const std::string dir = slurm_dir(s.run_dir);
   const std::string shards_script = dir + "/shards.sbatch", merge_sbatch = dir + "/merge.sbatch";
   write_file_atomically(shards_script, shard_array_script(s));

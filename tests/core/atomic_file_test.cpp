@@ -130,6 +130,9 @@ TEST(AtomicFile, NoWriteLeavesTheResultsRootThroughALink) {
     EXPECT_THROW(create_folders(root + "/" + level + "/sub"), WriteError) << level;
     EXPECT_THROW(point_link(root + "/" + level + "/latest", "run"), WriteError) << level;
     EXPECT_THROW(write_file_once(root + "/" + level + "/x.spp", "1"), WriteError) << level;
+    test::write_bytes(outside + "/kept.spp", "outside");
+    EXPECT_THROW(remove_file(root + "/" + level + "/kept.spp"), WriteError) << level;
+    fs::remove(outside + "/kept.spp");
     // The same folder reached by its resolved path is confined too.
     EXPECT_THROW(write_file_atomically(real_root + "/" + level + "/f.exr", "x"), WriteError) << level;
     EXPECT_EQ(test::files_in(outside), 0) << level;

@@ -64,4 +64,18 @@ TEST(CheckedFile, AFileMadeForAnotherKeyIsAMiss) {
   std::filesystem::remove_all(dir);
 }
 
+// A sealed folder copied whole over another's name (another report's key)
+// is not sealed there.
+TEST(CheckedFile, ASealedFolderIsSealedOnlyUnderItsOwnName) {
+  namespace fs = std::filesystem;
+  const std::string dir = temp_dir();
+  fs::create_directories(dir + "/report/a");
+  std::ofstream(dir + "/report/a/energy.json") << "{}";
+  seal_folder(dir + "/report/a");
+  EXPECT_TRUE(folder_sealed(dir + "/report/a"));
+  fs::copy(dir + "/report/a", dir + "/report/b");
+  EXPECT_FALSE(folder_sealed(dir + "/report/b"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace nefbm
