@@ -141,7 +141,7 @@ Fd open_folder(const fs::path& dir, const std::string& path) {
     std::lock_guard<std::mutex> lock(g_root_mutex);
     root = g_root;
   }
-  const fs::path d = normal_absolute(dir);
+  const fs::path d = normal_absolute(dir.empty() ? fs::path(".") : dir);  // "x.exr": the working folder
   std::optional<fs::path> rel = below(root.given, d);
   fs::path base = root.given;
   if (!rel) {

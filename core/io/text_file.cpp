@@ -20,16 +20,23 @@ std::string mib(size_t bytes) {
 class Closer {
  public:
   explicit Closer(int fd) : fd_(fd) {}
-  ~Closer() { ::close(fd_); }
+  ~Closer() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  int release() {
+    const int fd = fd_;
+    fd_ = -1;
+    return fd;
+  }
   Closer(const Closer&) = delete;
   Closer& operator=(const Closer&) = delete;
 
  private:
   int fd_;
 };
-}  // namespace
 
-std::string read_text_file(const std::string& path, size_t max_bytes) {
+// `path` opened for reading once it is known to be a regular file; its size in `size`.
+int open_regular(const std::string& path, off_t& size) {
   const FileLocation where{path, 0, 0};
   // Non-blocking: opening a FIFO with no writer returns at once instead of waiting.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
@@ -38,7 +45,7 @@ std::string read_text_file(const std::string& path, size_t max_bytes) {
     if (err == EISDIR) throw InputError(where, "", "is a folder, not a file");
     throw InputError(where, "", std::string("cannot open the file: ") + std::strerror(err));
   }
-  const Closer closer(fd);
+  Closer closer(fd);
   struct stat st;
   if (::fstat(fd, &st) != 0) throw InputError(where, "", std::string("cannot read the file: ") + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw InputError(where, "", "is a folder, not a file");
@@ -46,13 +53,29 @@ std::string read_text_file(const std::string& path, size_t max_bytes) {
     throw InputError(where, "", std::string("is not a regular file (it is a ") +
                                     (S_ISFIFO(st.st_mode) ? "FIFO" : S_ISSOCK(st.st_mode) ? "socket" : "device") +
                                     "); only a regular file is read");
-  const auto too_big = [&](const std::string& size) {
-    return InputError(where, "", "is " + size + "; a file of this kind is read up to " + mib(max_bytes) +
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  size = st.st_size;
+  return closer.release();
+}
+
+}  // namespace
+
+void require_regular_file(const std::string& path) {
+  off_t size = 0;
+  ::close(open_regular(path, size));
+}
+
+std::string read_text_file(const std::string& path, size_t max_bytes) {
+  const FileLocation where{path, 0, 0};
+  off_t size = 0;
+  const int fd = open_regular(path, size);
+  const Closer closer(fd);
+  const auto too_big = [&](const std::string& how_big) {
+    return InputError(where, "", "is " + how_big + "; a file of this kind is read up to " + mib(max_bytes) +
                                      " (jobs/README.md, \"Limits\")");
   };
-  if (static_cast<unsigned long long>(st.st_size) > max_bytes) throw too_big(std::to_string(st.st_size) + " bytes");
-  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
-  std::string bytes(static_cast<size_t>(st.st_size), '\0');
+  if (static_cast<unsigned long long>(size) > max_bytes) throw too_big(std::to_string(size) + " bytes");
+  std::string bytes(static_cast<size_t>(size), '\0');
   size_t done = 0;
   for (;;) {
     if (done == bytes.size()) {

@@ -23,4 +23,8 @@ inline constexpr size_t kMaxDataFileBytes = size_t{1} << 30;
 // it is missing, unreadable, not a regular file, or over `max_bytes`.
 std::string read_text_file(const std::string& path, size_t max_bytes = kMaxSpecFileBytes);
 
+// The same checks, for a file the caller streams in bounded memory (eval
+// --geometry FILE): an InputError unless `path` is a regular file it can open.
+void require_regular_file(const std::string& path);
+
 }  // namespace nefbm

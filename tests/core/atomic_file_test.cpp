@@ -151,6 +151,11 @@ TEST(AtomicFile, NoWriteLeavesTheResultsRootThroughALink) {
   EXPECT_EQ(test::files_in(outside), 0);
   write_file_atomically(outside + "/chosen.exr", "mine");  // not below the root: as named
   EXPECT_EQ(test::read_bytes(outside + "/chosen.exr"), "mine");
+  const fs::path cwd = fs::current_path();
+  fs::current_path(outside);
+  write_file_atomically("bare.exr", "here");  // a bare name: the working folder
+  fs::current_path(cwd);
+  EXPECT_EQ(test::read_bytes(outside + "/bare.exr"), "here");
 }
 
 TEST(AtomicFile, PointLinkReplacesALinkButNotAFolder) {
