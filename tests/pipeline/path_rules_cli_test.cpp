@@ -223,7 +223,11 @@ TEST(PathRulesCli, OnlyRegularFilesOfABoundedSizeAreRead) {
   const std::string fifo = d.path + "/fifo.yaml";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   expect_refused("validate " + fifo, {fifo + ": ", "is not a regular file (it is a FIFO)"});
-  expect_refused("eval --material 0221 --wavelength 0.55 --geometry " + fifo, {fifo + ": ", "FIFO"});
+  expect_refused("eval --material 0221 --wavelength 0.55 --geometry " + fifo, {fifo + ": --geometry: ", "FIFO"});
+  expect_refused("eval --material /dev/zero --wavelength 0.55 --theta-i 10 --theta-r 10 --phi 180", {"/dev/zero: ", "device"});
+  fs::create_directories(d.results + "/j/r");
+  ASSERT_EQ(::mkfifo((d.results + "/j/r/run.json").c_str(), 0600), 0);
+  expect_refused("merge " + d.results + "/j/r", {d.results + "/j/r/run.json: ", "FIFO"});
   std::string big = "job: big\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n";
   big += "# " + std::string(size_t{1} << 20, 'x') + "\n";
   expect_refused("validate " + d.write("big.yaml", big), {"big.yaml: ", "is read up to 1 MiB"});
