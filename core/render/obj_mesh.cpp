@@ -96,8 +96,9 @@ class ObjTextCheck {
                              " numbers, got " + std::to_string(args.size()));
     for (const Token& t : args) {
       const std::optional<double> v = parse_number(t.text);
-      if (!v) fail(key, t.column, "expected a number, got '" + std::string(t.text) + "'");
-      if (!std::isfinite(*v)) fail(key, t.column, "must be a finite number within double range, got '" + std::string(t.text) + "'");
+      if (!v) fail(key, t.column, "expected a number, got '" + excerpt(std::string(t.text)) + "'");
+      if (!std::isfinite(*v))
+        fail(key, t.column, "must be a finite number within double range, got '" + excerpt(std::string(t.text)) + "'");
     }
   }
 
@@ -109,7 +110,7 @@ class ObjTextCheck {
     long long v = 0;
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
     if (ec == std::errc::invalid_argument || ptr != text.data() + text.size() || text.empty())
-      fail(key, column, std::string("expected a ") + kNames[kind] + " index, got '" + std::string(text) + "'");
+      fail(key, column, std::string("expected a ") + kNames[kind] + " index, got '" + excerpt(std::string(text)) + "'");
     const long long total = totals_[kind], so_far = counted_[kind];
     if (ec == std::errc::result_out_of_range || v == 0 || v > total || v < -so_far)
       fail(key, column,
