@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -95,9 +96,12 @@ const Artifact::Table& table_of(const Artifact& a) {
   return *a.as<Artifact::Table>();
 }
 
+// A cache entry rebuilt (damaged, or made for another key) is said here, once.
 TableArtifact cached_table(const RunContext& run, const Artifact::Table& t, bool alias) {
-  return TableCache(run.cache_dir).get(run.state->material(t.material_file).material,
-                                       default_channels()[t.channel_index], t.resolution, alias);
+  TableArtifact built = TableCache(run.cache_dir).get(run.state->material(t.material_file).material,
+                                                      default_channels()[t.channel_index], t.resolution, alias);
+  if (!built.notes.empty()) std::cerr << "nefbm: " << built.notes << "\n";
+  return built;
 }
 
 // The report's files, from the cache into <run>/reports/<kind>/.
@@ -113,7 +117,7 @@ void copy_cached_report(const RunContext& run, const Artifact& a, const Artifact
   std::sort(files.begin(), files.end());
   for (const std::filesystem::path& f : files) {
     const std::string out = out_dir + "/" + f.filename().string();
-    write_file_atomically(out, read_text_file(f.string()));
+    write_file_atomically(out, read_text_file(f.string(), kMaxDataFileBytes));
     rec.outputs.push_back(out);
   }
 }
@@ -210,7 +214,7 @@ void ImageMerger::operator()(const Artifact& a, const Artifact::Merge& m, Artifa
     nlohmann::ordered_json tiles = nlohmann::ordered_json::array();
     for (int d : a.deps) {
       const nlohmann::ordered_json j = nlohmann::ordered_json::parse(
-          read_text_file(tile_convergence_path(tile_path(run->cache_dir, run->plan->nodes[d].key))));
+          read_text_file(tile_convergence_path(tile_path(run->cache_dir, run->plan->nodes[d].key)), kMaxDataFileBytes));
       for (const auto& t : j) tiles.push_back(t);
     }
     write_file_atomically(beside(out, "tiles.json"), tiles.dump(1) + "\n");

@@ -2,7 +2,6 @@
 
 #include <filesystem>
 
-#include "io/yaml_field.h"
 #include "util/error.h"
 
 namespace nefbm {
@@ -45,10 +44,10 @@ const char* type_name(const nlohmann::json& v) {
 
 }  // namespace
 
-std::optional<JsonFile> JsonFile::read(const std::string& path) {
+std::optional<JsonFile> JsonFile::read(const std::string& path, size_t max_bytes) {
   std::error_code ec;
   if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec)) || ec) return std::nullopt;
-  return JsonFile(path, read_text_file(path));
+  return JsonFile(path, read_text_file(path, max_bytes));
 }
 
 JsonFile::JsonFile(const std::string& path, const std::string& text) : path_(path), text_(text) {

@@ -12,12 +12,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/text_file.h"
+
 namespace nefbm {
 
 class JsonFile {
  public:
-  // std::nullopt when nothing is at `path`.
-  static std::optional<JsonFile> read(const std::string& path);
+  // std::nullopt when nothing is at `path`; read as io/text_file.h reads
+  // (a regular file, at most max_bytes).
+  static std::optional<JsonFile> read(const std::string& path, size_t max_bytes = kMaxSpecFileBytes);
   // From text already read, `path` naming it in messages.
   JsonFile(const std::string& path, const std::string& text);
 

@@ -161,9 +161,8 @@ RunReport execute(const JobSpec& job, const Plan& plan, const RunOptions& o, boo
   RunReport report;
   report.run_dir = run_dir(o, job);
   report.records.resize(plan.nodes.size());
-  std::error_code ec;
-  std::filesystem::create_directories(report.run_dir, ec);
-  if (ec) throw WriteError("cannot create the folder " + report.run_dir + ": " + ec.message());  // stops the run
+  confine_writes_to(o.results_root);
+  create_folders(report.run_dir);  // a WriteError: stops the run
   // Only this machine's dead writers' temporaries: shards on other machines
   // sharing the cache keep theirs.
   remove_stale_temporaries(o.results_root);
@@ -216,11 +215,7 @@ RunReport merge_run(const JobSpec& job, const Plan& plan, const RunOptions& o) {
 
 void point_latest(const RunOptions& o, const JobSpec& job) {
   const std::string link = o.results_root + "/" + job.job + "/latest";
-  const std::string tmp = temporary_name(link);  // swept like any temporary if we are killed here
-  std::error_code ec;
-  std::filesystem::remove(tmp, ec);
-  std::filesystem::create_directory_symlink(o.run_id, tmp, ec);
-  if (!ec) std::filesystem::rename(tmp, link, ec);
+  point_link(link, o.run_id);
 }
 
 void write_manifest(const JobSpec& job, const Plan& plan, const RunReport& r, const RunOptions& o) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <set>
 
@@ -12,6 +11,7 @@
 #include "auto_resolution.h"
 #include "io/atomic_file.h"
 #include "json_file.h"
+#include "io/text_file.h"
 #include "plan.h"
 #include "tile_store.h"
 #include "time_budget.h"
@@ -180,7 +180,7 @@ void write_submit_record(const SlurmSubmission& s, const std::vector<std::string
 namespace {
 
 std::optional<ManifestSummary> summarize_manifest(const std::string& run_dir, const std::string& name) {
-  const std::optional<JsonFile> m = JsonFile::read(run_dir + "/" + name);
+  const std::optional<JsonFile> m = JsonFile::read(run_dir + "/" + name, kMaxDataFileBytes);  // a manifest lists every artifact
   if (!m) return std::nullopt;
   ManifestSummary s;
   s.file = name;

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "catalog.h"
+#include "io/text_file.h"
 #include "commands.h"
 #include "util/error.h"
 #include "util/number_text.h"
@@ -120,8 +121,13 @@ void run(const EvalOptions& o, const GlobalOptions& g) {
   }
   std::ifstream file;
   if (!single && o.geometry != "-") {
-    std::error_code ec;
-    if (std::filesystem::is_directory(o.geometry, ec)) throw InputError({o.geometry, 0, 0}, "--geometry", "is a folder, not a file");
+    // Streamed in bounded memory, so no size limit; but a regular file only
+    // (a FIFO would hang the open).
+    try {
+      require_regular_file(o.geometry);
+    } catch (const InputError& e) {
+      throw InputError(e.location(), "--geometry", e.message());
+    }
     file.open(o.geometry);
     if (!file) throw InputError({o.geometry, 0, 0}, "--geometry", "cannot open the file");
   }

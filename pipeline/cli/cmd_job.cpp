@@ -18,6 +18,7 @@
 #include "json_file.h"
 #include "io/atomic_file.h"
 #include "io/path_rules.h"
+#include "io/text_file.h"
 #include "reports/html_report.h"
 #include "text_format.h"
 #include "resource_caps.h"

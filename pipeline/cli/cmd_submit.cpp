@@ -160,6 +160,7 @@ void submit(const SubmitOptions& o, const GlobalOptions& g) {
                          " are queued: use at most " + std::to_string(std::max(0LL, limits.max_submit_jobs - limits.queued - 1)) +
                          " shards, or wait");
 
+  confine_writes_to(s.results_dir);  // the scripts and submit.json: no link out (io/atomic_file.h)
   const std::string dir = slurm_dir(s.run_dir);
   std::vector<std::string> scripts;
   for (size_t k = 0; k < s.arrays.size(); ++k) {
