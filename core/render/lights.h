@@ -48,7 +48,7 @@ class Light {
   // Quad: unit normal (the emitting side), cross(edge_u, edge_v) and its area.
   Vec3 normal_, cross_;
   double area_ = 0.0;
-  // Sun
+  // Sun: toward it, the cosine of its angular radius, the density of its cone (1/sr), its radiance.
   Vec3 sun_dir_;
   double cos_half_ = 1.0, sun_pdf_ = 0.0;
   Rgb sun_radiance_{0, 0, 0};
