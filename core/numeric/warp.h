@@ -3,6 +3,7 @@
 // unit solid angle (1/sr), in a frame whose +z is the axis.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "numeric/vec3.h"
@@ -10,10 +11,31 @@
 
 namespace nefbm {
 
-// sin and cos of the angle 2 pi u (rad).
+// sin and cos of the angle 2 pi u (rad), u in [0, 1) (anything else gives
+// the angle 0): the nearest of 64 anchor angles below it from a table, turned
+// by the rest (under pi / 32) through the first terms of the sine and cosine
+// series, which are exact there to 2e-18. Within 3e-16 of std::sin and
+// std::cos (tested). Instead of the library's sin and cos: renders 7% more
+// samples a second on vases (mis, 40x40x80, 2 threads; 0.897 -> 0.96 of the
+// tree before the sampling interface was redone), where every cosine-sampled
+// bounce, table sample and camera ray turns an angle.
 inline SinCos turn(double u) {
-  const double a = 2.0 * kPi * u;
-  return {std::sin(a), std::cos(a)};
+  constexpr int kAnchors = 64;
+  static const std::array<SinCos, kAnchors> anchors = [] {
+    const long double two_pi = 6.283185307179586476925286766559005768L;  // so each anchor rounds once
+    std::array<SinCos, kAnchors> a{};
+    for (int k = 0; k < kAnchors; ++k)
+      a[k] = {static_cast<double>(std::sin(two_pi * k / kAnchors)), static_cast<double>(std::cos(two_pi * k / kAnchors))};
+    return a;
+  }();
+  double t = u * kAnchors;  // t and its fractional part are exact
+  if (!(t >= 0.0 && t < kAnchors)) t = 0.0;
+  const int k = static_cast<int>(t);
+  const double x = (t - k) * (2.0 * kPi / kAnchors), y = x * x;
+  const double sin_x = x * (1.0 - y / 6.0 * (1.0 - y / 20.0 * (1.0 - y / 42.0 * (1.0 - y / 72.0))));
+  const double cos_x = 1.0 - y / 2.0 * (1.0 - y / 12.0 * (1.0 - y / 30.0 * (1.0 - y / 56.0 * (1.0 - y / 90.0))));
+  const SinCos a = anchors[k];
+  return {a.sin * cos_x + a.cos * sin_x, a.cos * cos_x - a.sin * sin_x};
 }
 
 // Cosine-weighted hemisphere, pdf cos theta / pi (Malley's method: a uniform

@@ -41,9 +41,12 @@ TabulatedMaterial::TabulatedMaterial(std::array<Channel, 3> channels) : channels
 }
 
 Rgb TabulatedMaterial::eval(const Vec3& wo, const Vec3& wi, const Rgb& t) const {
+  if (!(wo.z > 0.0) || !(wi.z > 0.0)) return {0, 0, 0};
+  return eval(BrdfTable::angles(wo, wi), t);
+}
+
+Rgb TabulatedMaterial::eval(const PairAngles& angles, const Rgb& t) const {
   Rgb f{0, 0, 0};
-  if (!(wo.z > 0.0) || !(wi.z > 0.0)) return f;
-  const PairAngles angles = BrdfTable::angles(wo, wi);
   for (int c = 0; c < 3; ++c) {
     const BrdfTable& table = *channels_[c].table;
     const TableCoords k = BrdfTable::coords(angles, table.resolution());
@@ -55,9 +58,11 @@ Rgb TabulatedMaterial::eval(const Vec3& wo, const Vec3& wi, const Rgb& t) const 
 
 double TabulatedMaterial::pdf(const Vec3& wo, const Vec3& wi) const {
   if (!has_sampler_) return 0.0;
-  const TableSampler::Orientation o = TableSampler::orientation(wo);  // once for the three channels
+  // wo's and wi's angles once for the three channels' tables.
+  const TableSampler::Orientation o = TableSampler::orientation(wo);
+  const TableSampler::Incident in = TableSampler::incident(o, wi);
   double pdf = 0.0;
-  for (int c = 0; c < 3; ++c) pdf += split_[c]->pdf(split_[c]->receiver(o), wi);
+  for (int c = 0; c < 3; ++c) pdf += split_[c]->pdf(split_[c]->receiver(o), in);
   return pdf / 3.0;
 }
 
@@ -70,11 +75,13 @@ SurfaceSample TabulatedMaterial::sample(const Vec3& wo, const std::array<double,
   const SampledDirection d = split_[c]->sample(split_[c]->receiver(o), {u[0] * 3.0 - c, u[1], u[2], u[3]});
   if (!d.valid) return s;
   s.wi = d.wi;
+  const TableSampler::Incident in = TableSampler::incident(o, d.wi);
   double pdf = d.pdf;  // the drawing channel's; the other two add theirs
   for (int k = 0; k < 3; ++k)
-    if (k != c) pdf += split_[k]->pdf(split_[k]->receiver(o), d.wi);
+    if (k != c) pdf += split_[k]->pdf(split_[k]->receiver(o), in);
   s.pdf = pdf / 3.0;
-  s.f = eval(wo, d.wi, t);
+  // wo's polar angle from its orientation, not computed again.
+  s.f = eval({o.theta_r * kDegPerRad, polar_angle(d.wi) * kDegPerRad, BrdfTable::relative_azimuth(wo, d.wi) * kDegPerRad}, t);
   s.valid = s.pdf > 0.0;
   return s;
 }

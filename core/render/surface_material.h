@@ -86,6 +86,8 @@ class TabulatedMaterial final : public SurfaceMaterial {
   Rgb diffuse_albedo(const Vec3& wo, const Rgb& texture) const override;
 
  private:
+  Rgb eval(const PairAngles& angles, const Rgb& texture) const;
+
   std::array<Channel, 3> channels_;
   std::array<std::unique_ptr<SplitSampler>, 3> split_;
   bool has_sampler_;

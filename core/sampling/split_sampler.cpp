@@ -13,9 +13,9 @@ SplitSampler::Receiver SplitSampler::receiver(const TableSampler::Orientation& o
   return r;
 }
 
-double SplitSampler::pdf(const Receiver& r, const Vec3& wi) const {
-  if (!r.table.o.valid || !(wi.z > 0.0)) return 0.0;
-  return r.diffuse * cosine_pdf(wi) + (1.0 - r.diffuse) * specular_->pdf(r.table, wi);
+double SplitSampler::pdf(const Receiver& r, const TableSampler::Incident& wi) const {
+  if (!r.table.o.valid || !(wi.wi.z > 0.0)) return 0.0;
+  return r.diffuse * cosine_pdf(wi.wi) + (1.0 - r.diffuse) * specular_->pdf(r.table, wi);
 }
 
 SampledDirection SplitSampler::sample(const Receiver& r, const std::array<double, 4>& u) const {

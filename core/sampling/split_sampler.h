@@ -25,7 +25,8 @@ class SplitSampler {
   // u[0] picks the branch (what is left of it goes on to the residual's row
   // choice); u[1..3] drive the chosen branch.
   SampledDirection sample(const Receiver& r, const std::array<double, 4>& u) const;
-  double pdf(const Receiver& r, const Vec3& wi) const;
+  double pdf(const Receiver& r, const TableSampler::Incident& wi) const;
+  double pdf(const Receiver& r, const Vec3& wi) const { return pdf(r, TableSampler::incident(r.table.o, wi)); }
 
   const BrdfTable& table() const { return specular_->table(); }
   // The table's BRDF at (wr, wi), 1/sr: what this sampler's densities follow.

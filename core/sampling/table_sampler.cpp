@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "numeric/quadrature.h"
+#include "numeric/warp.h"
 #include "util/angle.h"
 
 namespace nefbm {
@@ -113,6 +114,7 @@ TableSampler::TableSampler(const BrdfTable& table, std::vector<AliasMap> rows)
 void TableSampler::init_geometry() {
   const Resolution& res = table_->resolution();
   d_phi_rad_ = kPi / res.r;
+  half_turns_per_cell_ = 0.5 / res.r;
   rows_per_rad_ = res.m / (kPi / 2);
   std::vector<double> sin2_edges(res.n + 1);
   for (int j = 0; j <= res.n; ++j) {
@@ -200,8 +202,8 @@ SampledDirection TableSampler::sample(const Receiver& r, const std::array<double
   const double step = u[2] * col.sin2_width;
   const double sin_t = std::sqrt(col.sin2_lo + step), cos_t = std::sqrt(std::max(0.0, col.cos2_lo - step));
   // phi_i = phi_r - dphi for the positive sign, phi_r + dphi for the negative.
-  const double dphi = (k + u[3]) * d_phi_rad_;
-  const double c = std::cos(dphi), sn = negative ? std::sin(dphi) : -std::sin(dphi);
+  const SinCos dphi = turn((k + u[3]) * half_turns_per_cell_);  // dphi = (k + u[3]) d_phi
+  const double c = dphi.cos, sn = negative ? dphi.sin : -dphi.sin;
   const Orientation& o = r.o;
   s.wi = {sin_t * (o.cos_phi * c - o.sin_phi * sn), sin_t * (o.sin_phi * c + o.cos_phi * sn), cos_t};
   s.pdf = cos_t * col.inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell.index) + mix.w1 * rows_[mix.i1].pmf(cell.index));
@@ -209,16 +211,19 @@ SampledDirection TableSampler::sample(const Receiver& r, const std::array<double
   return s;
 }
 
-double TableSampler::pdf(const Receiver& r, const Vec3& wi) const {
-  if (!r.samplable || !(wi.z > 0.0)) return 0.0;
-  const RowMix& mix = r.mix;
-  // The cell by sin^2 theta_i and by the cosine of |dphi|, compared with the
-  // cells' edges: the same cell as sample() drew, up to rounding on an edge.
+TableSampler::Incident TableSampler::incident(const Orientation& o, const Vec3& wi) {
+  // |dphi| by its cosine, compared with the cells' edge cosines (no atan2).
   const double sin2 = wi.x * wi.x + wi.y * wi.y, sxy = std::sqrt(sin2);
-  const double minus_cos_dphi = sxy > 0.0 ? -(r.o.cos_phi * wi.x + r.o.sin_phi * wi.y) / sxy : -1.0;
-  const int j = theta_cells_.find(sin2);
-  const size_t cell = static_cast<size_t>(j) * table_->resolution().r + phi_cells_.find(minus_cos_dphi);
-  return wi.z * columns_[j].inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell) + mix.w1 * rows_[mix.i1].pmf(cell));
+  return {wi, sin2, sxy > 0.0 ? -(o.cos_phi * wi.x + o.sin_phi * wi.y) / sxy : -1.0};
+}
+
+double TableSampler::pdf(const Receiver& r, const Incident& in) const {
+  if (!r.samplable || !(in.wi.z > 0.0)) return 0.0;
+  const RowMix& mix = r.mix;
+  // The same cell as sample() drew, up to rounding on an edge.
+  const int j = theta_cells_.find(in.sin2_theta);
+  const size_t cell = static_cast<size_t>(j) * table_->resolution().r + phi_cells_.find(in.minus_cos_dphi);
+  return in.wi.z * columns_[j].inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell) + mix.w1 * rows_[mix.i1].pmf(cell));
 }
 
 void TableSampler::self_check() const {

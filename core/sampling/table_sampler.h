@@ -65,8 +65,17 @@ class TableSampler {
   // u[1] the cell by its row's alias map, u[2] and u[3] the point inside it.
   // The direction and the mixture pdf over both rows.
   SampledDirection sample(const Receiver& r, const std::array<double, 4>& u) const;
+  // wi as its cell is found by every table at one receiver direction: a
+  // material of three channels computes it once for all three.
+  struct Incident {
+    Vec3 wi;
+    double sin2_theta = 0.0;       // sin^2 theta_i
+    double minus_cos_dphi = -1.0;  // -cos of the relative azimuth |phi_r - phi_i|
+  };
+  static Incident incident(const Orientation& o, const Vec3& wi);
   // The density sample() has at wi given the receiver, 1/sr.
-  double pdf(const Receiver& r, const Vec3& wi) const;
+  double pdf(const Receiver& r, const Incident& wi) const;
+  double pdf(const Receiver& r, const Vec3& wi) const { return pdf(r, incident(r.o, wi)); }
 
   const BrdfTable& table() const { return *table_; }
   const std::vector<AliasMap>& rows() const { return rows_; }
@@ -101,6 +110,7 @@ class TableSampler {
   IntervalIndex theta_cells_;    // theta_i cell of sin^2 theta_i
   IntervalIndex phi_cells_;      // |dphi| cell of -cos dphi
   double d_phi_rad_ = 0.0;       // width of a |dphi| cell
+  double half_turns_per_cell_ = 0.0;  // the same in turns (2 pi rad): 1 / (2 r)
   double rows_per_rad_ = 0.0;    // theta_r rows a radian: m / (pi / 2)
 };
 

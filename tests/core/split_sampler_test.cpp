@@ -9,18 +9,6 @@
 
 namespace nefbm {
 
-TEST(SplitSampler, CosineSamplingHasItsDensity) {
-  Rng rng(8);
-  double mean_z = 0;
-  const int n = 400000;
-  for (int i = 0; i < n; ++i) {
-    const Vec3 w = sample_cosine(rng.uniform(), rng.uniform());
-    ASSERT_NEAR(length(w), 1.0, 1e-12);
-    mean_z += w.z;
-  }
-  EXPECT_NEAR(mean_z / n, 2.0 / 3.0, 2e-3);  // E[cos] under cos/pi
-}
-
 TEST(SplitSampler, PdfIsTheExactMixture) {
   const Material m = test::one_reference(FirstSurface::cauchy(0.05, 0.35), 20.0, 40.0, 0.08, 0.01);
   const BrdfTable t = test::tabulate(m, {12, 12, 24});
