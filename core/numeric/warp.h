@@ -15,10 +15,11 @@ namespace nefbm {
 // the angle 0): the nearest of 64 anchor angles below it from a table, turned
 // by the rest (under pi / 32) through the first terms of the sine and cosine
 // series, which are exact there to 2e-18. Within 3e-16 of std::sin and
-// std::cos (tested). Instead of the library's sin and cos: renders 7% more
-// samples a second on vases (mis, 40x40x80, 2 threads; 0.897 -> 0.96 of the
-// tree before the sampling interface was redone), where every cosine-sampled
-// bounce, table sample and camera ray turns an angle.
+// std::cos (tested). Instead of the library's sin and cos: 5% more samples a
+// second on vases (mis, 40x40x80, 32 spp, 2 threads, median of 7 rounds of
+// tests/bench/render_ab.sh: 0.897 -> 0.944 of the tree before the sampling
+// interface was redone), where every cosine-sampled bounce, table sample and
+// camera lens turns an angle.
 inline SinCos turn(double u) {
   constexpr int kAnchors = 64;
   static const std::array<SinCos, kAnchors> anchors = [] {

@@ -66,7 +66,9 @@ class TableSampler {
   // The direction and the mixture pdf over both rows.
   SampledDirection sample(const Receiver& r, const std::array<double, 4>& u) const;
   // wi as its cell is found by every table at one receiver direction: a
-  // material of three channels computes it once for all three.
+  // material of three channels computes it once for all three (with wo's
+  // polar angle taken from its orientation: 0.944 -> 0.957 of the old tree's
+  // samples a second on vases, measured as for numeric/warp.h's turn()).
   struct Incident {
     Vec3 wi;
     double sin2_theta = 0.0;       // sin^2 theta_i
