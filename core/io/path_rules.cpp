@@ -96,23 +96,6 @@ void require_no_folder_at(const fs::path& resolved, const FileLocation& where, c
 
 }  // namespace
 
-fs::path output_file_path(const fs::path& root, const fs::path& candidate, const FileLocation& where,
-                          const std::string& field) {
-  contained_path(root, candidate, where, field);
-  // A path that can only name a folder (the results root or its cache folder,
-  // which the command itself creates) is refused before any work, not found
-  // out at the final rename.
-  require_file_name(candidate, where, field);
-  const fs::path c = resolved_path(candidate, where, field);
-  const fs::path r = resolved_path(root, where, field);
-  if (c == r || c == r / "cache")
-    throw InputError(where, field, candidate.string() + " is the results " + (c == r ? "root" : "cache folder") +
-                                       " (--results); give a file name");
-  require_no_folder_at(c, where, field);
-  require_folder_ancestor(c, where, field);
-  return candidate;
-}
-
 fs::path named_output_file_path(const fs::path& candidate, const FileLocation& where, const std::string& field) {
   require_file_name(candidate, where, field);
   require_no_folder_at(resolved_path(candidate, where, field), where, field);

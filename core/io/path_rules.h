@@ -5,8 +5,8 @@
 // followed, a dangling one too), so neither can be used to get around it; a
 // broken rule is an InputError naming the file, line, column and field given.
 //
-// - Outputs (run folders, the cache, tabulate --out) stay within the results
-//   root; a file the user names for render --out goes where it is named.
+// - Outputs (run folders, the cache) stay within the results
+//   root; a file the user names for render or tabulate --out goes where it is named.
 // - A relative path in a spec (job spec or scene file) is resolved against the
 //   spec's own folder and must stay within the spec's repository (the nearest
 //   folder at or above the spec's that holds .git); an absolute path is taken
@@ -35,18 +35,11 @@ bool lies_within(const std::filesystem::path& root, const std::filesystem::path&
 std::filesystem::path contained_path(const std::filesystem::path& root, const std::filesystem::path& candidate,
                                      const FileLocation& where, const std::string& field);
 
-// An output file: contained_path(), and then refused unless a file can stand
-// there: not an existing folder (or anything but a regular file), and its
-// nearest existing ancestor a folder. Checked before any work, so that a
-// render does not run only to fail at its last rename.
-std::filesystem::path output_file_path(const std::filesystem::path& root, const std::filesystem::path& candidate,
-                                       const FileLocation& where, const std::string& field);
-
-// A file the user names on the command line (render --out): the user's own
-// choice, so not confined to the results root, but only a file: refused (as
-// output_file_path() refuses) when the path names a folder or something other
-// than a regular file stands there, and when its folder does not exist, which
-// is never created. Returns `candidate` as given.
+// A file the user names on the command line (render or tabulate --out): the
+// user's own choice, so not confined to the results root, but only a file:
+// refused when the path can only name a folder (a trailing '/', '.' or
+// '..'), when something other than a regular file stands there, and when its
+// folder does not exist, which is never created. Returns `candidate` as given.
 std::filesystem::path named_output_file_path(const std::filesystem::path& candidate, const FileLocation& where,
                                              const std::string& field);
 

@@ -29,7 +29,7 @@ void run(const TabulateOptions& o, const GlobalOptions& g) {
   const Channel& ch = channel_option(o.channel);
   check_caps(estimate_table(res), ResourceCaps::from_environment(), {"<command line>", 0, 0}, "--resolution");
   // The table file and the cache stay within the results root (io/path_rules.h).
-  if (!o.out.empty()) output_file_path(g.results_dir, o.out, {"<command line>", 0, 0}, "--out");
+  if (!o.out.empty()) named_output_file_path(o.out, {"<command line>", 0, 0}, "--out");  // the user's choice
   const LoadedMaterial lm = resolve_material(o.material, g.catalog_dir);
   for (const std::string& w : lm.warnings) std::cerr << "nefbm: " << w << "\n";
   const Material& m = lm.material;

@@ -171,19 +171,15 @@ TEST(PathRules, FolderNamesArePlain) {
                  "has 65 characters; at most 64");
 }
 
-// An output that can only name a folder is refused before any work: a
-// trailing '/', '.', the results root itself or its cache folder (which the
-// command creates before it writes the file).
-TEST(PathRules, AnOutputFileMustNameAFile) {
+// A named output that can only name a folder is refused before any work: a
+// trailing '/', '.' or '..'.
+TEST(PathRules, ANamedOutputFileMustNameAFile) {
   Tree t;
-  EXPECT_NO_THROW(output_file_path(t.root, t.root / "job/t.table", kWhere, "--out"));
-  for (const fs::path& folder : {t.root / "new/", t.root / "new/.", t.root / "job/..", t.root / ""})
-    expect_refused([&] { output_file_path(t.root, folder, kWhere, "--out"); }, "--out", "names a folder; give a file name");
-  for (const fs::path& ours : {t.root, t.root / "cache", t.root / "x/../cache"})
-    expect_refused([&] { output_file_path(t.root, ours, kWhere, "--out"); }, "--out", "is the results ");
+  for (const fs::path& folder : {t.root / "job/", t.root / "job/.", t.root / "job/..", t.root / ""})
+    expect_refused([&] { named_output_file_path(folder, kWhere, "--out"); }, "--out", "names a folder; give a file name");
 }
 
-// A file named on the command line (render --out) goes where it is named, the
+// A file named on the command line (render or tabulate --out) goes where it is named, the
 // results root or not, but only into a folder that exists, and only as a file.
 TEST(PathRules, ANamedOutputFileGoesWhereItIsNamedIntoAnExistingFolder) {
   Tree t;

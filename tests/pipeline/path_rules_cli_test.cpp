@@ -127,15 +127,19 @@ TEST(PathRulesCli, RenderOutGoesWhereTheUserNamesIt) {
   EXPECT_TRUE(fs::exists(d.results + "/y.exr") && fs::exists(d.results + "/y.png"));
 }
 
-TEST(PathRulesCli, TabulateOutStaysWithinTheResultsRoot) {
+// tabulate --out is typed on the command line too: written where it is named,
+// the table alone, into a folder that exists.
+TEST(PathRulesCli, TabulateOutGoesWhereTheUserNamesIt) {
   Dir d;
-  fs::create_directory_symlink(d.outside, d.results + "/link");
   const std::string tabulate = "--results " + d.results + " tabulate --material 0221 --channel G --resolution 4x4x8 --out ";
-  expect_refused(tabulate + d.outside + "/t.table", {"<command line>: --out: ", "outside the results root"});
-  expect_refused(tabulate + d.results + "/link/t.table", {"--out: ", "outside the results root"});
-  EXPECT_TRUE(d.outside_empty());
-  const auto t = run_nefbm(tabulate + d.results + "/t.table --no-cache");
-  EXPECT_EQ(t.status, 0) << t.err;
+  const auto t = run_nefbm(tabulate + d.outside + "/t.table");
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_EQ(test::files_in(d.outside), 1);
+  EXPECT_TRUE(fs::is_regular_file(d.outside + "/t.table"));
+  expect_refused(tabulate + d.outside + "/new/t.table", {"<command line>: --out: ", "the folder " + d.outside + "/new does not exist"});
+  EXPECT_FALSE(fs::exists(d.outside + "/new"));
+  fs::create_directories(d.outside + "/dir.table");
+  expect_refused(tabulate + d.outside + "/dir.table", {"--out: ", "is a folder"});
 }
 
 TEST(PathRulesCli, SpecPathsStayWithinTheSpecsRepository) {
