@@ -48,12 +48,6 @@ void confine_writes_to(const std::string& root);
 // name is untouched and the temporary is removed.
 void write_file_atomically(const std::string& path, std::string_view bytes, Durability d = Durability::flush);
 
-// Removes, under `dir` (recursively), the temporaries of this machine's
-// writers that are no longer running (their process id is gone): what a
-// kill -9 left behind. A pid says nothing of a process on another machine, so
-// other machines' temporaries are left alone; a name from before hosts were
-// named (<path>.tmp.<pid>[.<n>]) is taken as this machine's. Returns how many
-// were removed.
 // Creates the folder `path` and its missing parents, confined as above;
 // WriteError naming what is in the way (a file, a symbolic link below the
 // results root) or the system's reason.
@@ -73,6 +67,12 @@ bool write_file_once(const std::string& path, std::string_view bytes);
 // reached through a link out of the results root).
 void remove_file(const std::string& path);
 
+// Removes, under `dir` (recursively), the temporaries of this machine's
+// writers that are no longer running (their process id is gone): what a
+// kill -9 left behind. A pid says nothing of a process on another machine, so
+// other machines' temporaries are left alone; a name from before hosts were
+// named (<path>.tmp.<pid>[.<n>]) is taken as this machine's. Returns how many
+// were removed.
 int remove_stale_temporaries(const std::string& dir);
 
 }  // namespace nefbm
