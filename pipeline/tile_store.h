@@ -14,13 +14,13 @@
 
 namespace nefbm {
 
-inline constexpr uint32_t kTileFormatVersion = 2;  // 2: clamp, energy-balance and max-luminance counters
-// Part of every tile's key: bumped when the renderer's code draws other bits
-// from the same inputs, so that a cache never mixes tiles of two versions in
-// one image (tables and alias maps carry their own format versions). 1: an
-// alias map's slot is exact in integers, which moves an environment map's
-// remapped u in its last bits.
-inline constexpr uint32_t kRenderVersion = 1;
+// Raised whenever a tile file's layout changes.
+inline constexpr uint32_t kTileFormatVersion = 2;
+// Part of every tile's key: raised whenever the renderer's code draws other
+// bits from the same inputs (a sampler's or a light's arithmetic), so that a
+// cache never mixes tiles of two versions in one image (tables and alias maps
+// carry their own format versions).
+inline constexpr uint32_t kRenderVersion = 2;
 
 std::string tile_path(const std::string& cache_dir, const Hash128& key);
 // Beside an error-targeted tile group's checkpoint: each tile's convergence

@@ -10,6 +10,7 @@
 #include "io/checked_file.h"
 #include "render/film.h"
 #include "tile_store.h"
+#include "util/hash.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 2) return 0;
@@ -20,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (data[1] & 0x80)
     nefbm_fuzz::write_file(path, payload);
   else
-    nefbm::write_checked_file(path, "TILE", nefbm::kTileFormatVersion, payload);
+    nefbm::write_checked_file(path, "TILE", nefbm::kTileFormatVersion, payload,
+                              nefbm::hash_bytes("tiles.tile", 10));  // a tile file's key is its name
   return nefbm_fuzz::guarded([&] {
     std::string problem;
     const auto tiles = nefbm::read_tiles(path, expected, &problem);

@@ -132,4 +132,27 @@ TEST(TableCache, ACacheWritableByOthersIsRefusedUnlessShared) {
   }
 }
 
+// A cache file owned by another user is refused the same way. Changing a
+// file's owner takes root, which the suite runs as (CI, tests/run as root).
+TEST(TableCache, ACacheFileOwnedByAnotherUserIsRefusedUnlessShared) {
+  if (::geteuid() != 0) GTEST_SKIP() << "giving a file to another user takes root";
+  CacheDir dir;
+  const Material m = parse_material(kMaterial, "m.yaml").material;
+  const TableCache cache(dir.path);
+  const Channel& g = *find_default_channel("G");
+  const TableArtifact first = cache.get(m, g, {8, 8, 16}, false);
+  constexpr uid_t kNobody = 65534;
+  ASSERT_EQ(::chown(first.table_path.c_str(), kNobody, static_cast<gid_t>(-1)), 0);
+  try {
+    cache.get(m, g, {8, 8, 16}, false);
+    ADD_FAILURE() << "a file of user " << kNobody << " was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.location().file, first.table_path);
+    EXPECT_NE(e.message().find("is owned by user 65534, not by you"), std::string::npos) << e.what();
+  }
+  ::setenv("NEFBM_SHARED_CACHE", "1", 1);
+  EXPECT_TRUE(cache.get(m, g, {8, 8, 16}, false).table_cached);
+  ::unsetenv("NEFBM_SHARED_CACHE");
+}
+
 }  // namespace nefbm
