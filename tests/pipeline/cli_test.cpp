@@ -119,15 +119,26 @@ TEST(Cli, EvalAnswersEachLineBeforeTheNextArrives) {
 }
 
 // However long the input, eval's memory stays that of one line: a million
-// lines (which took about 280 MB when all were read first) in under 100 MB.
+// lines (which took about 280 MB when all were read first) peak no higher
+// than a thousand do, and under 100 MB. ASan's quarantine would hold every
+// freed line (up to 256 MB), so it is kept small here; its other overhead is
+// why the absolute bound holds only in the plain build.
 TEST(Cli, EvalStreamsLongInputInBoundedMemory) {
-  const auto r = test::run_shell("yes '30 30 180' | head -n 1000000 | " + std::string(NEFBM_BIN) +
+  const auto peak_kib = [](int lines) {
+    const auto r = test::run_shell("yes '30 30 180' | head -n " + std::to_string(lines) +
+                                   " | ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:quarantine_size_mb=1\" " + std::string(NEFBM_BIN) +
                                    " eval --material 0221 --channel G --geometry - | wc -l");
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(std::stol(r.out), 1000000);
-  rusage children{};
-  ASSERT_EQ(::getrusage(RUSAGE_CHILDREN, &children), 0);
-  EXPECT_LT(children.ru_maxrss, 100 * 1024) << "KiB";  // the largest child's peak, in KiB
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(std::stol(r.out), lines);
+    rusage children{};
+    EXPECT_EQ(::getrusage(RUSAGE_CHILDREN, &children), 0);
+    return children.ru_maxrss;  // the largest child's peak so far, in KiB
+  };
+  const long few = peak_kib(1000), many = peak_kib(1000000);
+  EXPECT_LT(many - few, 20 * 1024) << "KiB: " << few << " for a thousand lines, " << many << " for a million";
+#if !defined(__SANITIZE_ADDRESS__)
+  EXPECT_LT(many, 100 * 1024) << "KiB";
+#endif
   // A line that never ends is refused at its length, not read into memory.
   const auto endless = test::run_shell("head -c 10000000 /dev/zero | tr '\\0' ' ' | " + std::string(NEFBM_BIN) +
                                          " eval --material 0221 --channel G --geometry -");
@@ -372,12 +383,16 @@ TEST(Cli, RequestsOverTheResourceCapsAreRefusedUpFront) {
   const auto t = test::run_nefbm("tabulate --material 0221 --channel G --resolution 4096x4096x4096");
   EXPECT_EQ(t.status, 2);
   EXPECT_NE(t.err.find("GiB of memory"), std::string::npos) << t.err;
-  // Both caps raised past the machine: a named failure (exit 1), no internal error.
+  // Both caps raised past the machine: a named failure (exit 1), no internal
+  // error. (Under ASan an allocation that large is the sanitizer's to report:
+  // its operator new stops the process rather than throw std::bad_alloc.)
+#if !defined(__SANITIZE_ADDRESS__)
   const auto raised = test::run_shell("NEFBM_MAX_MEMORY_GB=1e9 NEFBM_MAX_SAMPLES=1e30 " + std::string(NEFBM_BIN) +
                                       " tabulate --material 0221 --channel G --resolution 4096x4096x4096 --no-cache");
   EXPECT_EQ(raised.status, 1) << raised.err;
   EXPECT_NE(raised.err.find("nefbm: out of memory"), std::string::npos) << raised.err;
   EXPECT_EQ(raised.err.find("internal error"), std::string::npos) << raised.err;
+#endif
   // A 65536 x 65536 image.
   const std::string scene = "/tmp/nefbm_huge_" + std::to_string(::getpid()) + ".yaml";
   std::ofstream(scene) << "camera: {position: [0, -4, 0], look_at: [0, 0, 0]}\nimage: {width: 65536, height: 65536}\n"
