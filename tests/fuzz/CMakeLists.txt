@@ -54,7 +54,10 @@ target_compile_options(nefbm_fuzz_code PRIVATE -fsanitize=fuzzer-no-link,${NEFBM
 # every TU here gets it.
 target_compile_options(nefbm_fuzz_code PRIVATE -include yaml-cpp/yaml.h)
 target_include_directories(nefbm_fuzz_code PUBLIC ${NEFBM_ROOT}/core ${NEFBM_ROOT}/pipeline)
-target_compile_definitions(nefbm_fuzz_code PRIVATE NEFBM_SOURCE_DIR="${NEFBM_ROOT}")
+# The harnesses are never installed: the catalog beside an installed binary
+# (pipeline/catalog.cpp) is not there, and the source tree's is read.
+target_compile_definitions(nefbm_fuzz_code PRIVATE NEFBM_SOURCE_DIR="${NEFBM_ROOT}"
+                           NEFBM_INSTALLED_CATALOG="../share/nefbm/configs/materials")
 target_link_libraries(nefbm_fuzz_code PUBLIC yaml-cpp TBB::tbb embree OpenEXR::OpenEXR PNG::PNG
                       PRIVATE xxhash tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
 
