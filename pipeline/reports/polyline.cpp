@@ -36,18 +36,18 @@ std::vector<Point> simplify(const std::vector<Point>& line, double tol) {
   if (line.size() < 3) return line;
   std::vector<bool> keep(line.size(), false);
   keep.front() = keep.back() = true;
-  std::vector<std::pair<size_t, size_t>> todo{{0, line.size() - 1}};
-  while (!todo.empty()) {
-    const auto [a, b] = todo.back();
-    todo.pop_back();
+  std::vector<std::pair<size_t, size_t>> pending{{0, line.size() - 1}};
+  while (!pending.empty()) {
+    const auto [a, b] = pending.back();
+    pending.pop_back();
     double worst = 0;
     size_t at = a;
     for (size_t i = a + 1; i < b; ++i)
       if (const double d = segment_distance(line[i], line[a], line[b]); d > worst) worst = d, at = i;
     if (worst > tol) {
       keep[at] = true;
-      todo.push_back({a, at});
-      todo.push_back({at, b});
+      pending.push_back({a, at});
+      pending.push_back({at, b});
     }
   }
   std::vector<Point> out;
