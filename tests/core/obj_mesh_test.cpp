@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "render/obj_mesh.h"
+#include "support/temp_files.h"
 #include "util/error.h"
 
 namespace nefbm {
@@ -16,8 +17,10 @@ namespace {
 const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 
 ObjMesh load(const std::string& text) {
+  // A folder of this process's own: ctest runs these tests side by side.
+  static const test::TempDir dir("obj_mesh");
   MeshObject m;
-  m.file = ::testing::TempDir() + "obj_mesh_test.obj";
+  m.file = dir.path + "/obj_mesh_test.obj";
   std::ofstream(m.file, std::ios::binary) << text;
   return load_obj_mesh(m);
 }
