@@ -7,7 +7,7 @@ nefbm_packages=(
   cmake g++ make pkg-config ccache
   libembree-dev libopenexr-dev libtbb-dev libyaml-cpp-dev
   libcli11-dev nlohmann-json3-dev libpng-dev libxxhash-dev libtinyobjloader-dev
-  libcairo2-dev fonts-dejavu-core
+  libcairo2-dev fonts-dejavu-core libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 # Added by tests/run (not ./nefbm) and tests/fuzz/run.sh: clang and compiler-rt

@@ -9,6 +9,9 @@ target_link_libraries(nefbm_pipeline PUBLIC nefbm_core PRIVATE nlohmann_json::nl
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # labels and heat maps (reports/)
 target_link_libraries(nefbm_pipeline PRIVATE PkgConfig::CAIRO)
+# Ceres Solver: the least squares of `nefbm fit`, included by reference_fit.cpp only.
+find_package(Ceres REQUIRED)
+target_link_libraries(nefbm_pipeline PRIVATE Ceres::ceres)
 # The installed catalog relative to the installed binary (../share/nefbm/configs/materials
 # under the default layout), so that it holds whatever prefix the files are installed under.
 file(RELATIVE_PATH NEFBM_INSTALLED_CATALOG ${CMAKE_INSTALL_FULL_BINDIR}

@@ -76,5 +76,7 @@ void add_job_commands(CLI::App& app, const std::shared_ptr<GlobalOptions>& globa
 void add_submit_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& global);
 // status: a run's per-shard progress.
 void add_status_command(CLI::App& app);
+// fit: a material file from measured BRDF rows.
+void add_fit_command(CLI::App& app);
 
 }  // namespace nefbm::cli

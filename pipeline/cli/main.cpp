@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   cli::add_job_commands(app, global, exit_code);
   cli::add_submit_command(app, global);
   cli::add_status_command(app);
+  cli::add_fit_command(app);
   cli::require_decimal_numbers(app);
   // CLI11's own refusals (a missing or malformed option) in the form of the
   // others: the command line as the place, then what is wrong.
