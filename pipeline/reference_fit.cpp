@@ -38,9 +38,11 @@ double angle_deg(const Vec3& a, const Vec3& b) {
 
 RowClass classify_row(const SignedGeometry& s) {
   const Vec3 wi = s.wi(), wr = s.wr();
-  if (angle_deg(wi, wr) <= RowClassThresholds::max_bistatic_deg) return RowClass::near_zero_bistatic;
+  // The limits themselves belong to the class, whatever the rounding of the
+  // directions (1e-9 deg).
+  if (angle_deg(wi, wr) <= RowClassThresholds::max_bistatic_deg + 1e-9) return RowClass::near_zero_bistatic;
   const Vec3 mirror{-wi.x, -wi.y, wi.z};
-  if (angle_deg(mirror, wr) <= RowClassThresholds::max_mirror_offset_deg) return RowClass::specular;
+  if (angle_deg(mirror, wr) <= RowClassThresholds::max_mirror_offset_deg + 1e-9) return RowClass::specular;
   return RowClass::other;
 }
 
@@ -104,13 +106,15 @@ struct Layout {
     return is_log(i) ? std::log(std::max(value, i >= shape_size() + 2 ? kMinAngle : kMinValue)) : value;
   }
 
-  ReferenceParams params(const double* x) const {
+  // The parameters of x; a table f0 from nodes [lo, hi] only (all by
+  // default): a row between two nodes sees only those two.
+  ReferenceParams params(const double* x, size_t lo = 0, size_t hi = SIZE_MAX) const {
     ReferenceParams p;
     p.wavelength_um = wavelength_um;
     const size_t b = shape_size();
     if (form == FirstSurface::Form::table) {
       std::vector<std::pair<double, double>> samples;
-      for (size_t i = 0; i < b; ++i) samples.emplace_back(nodes_deg[i], value(x, i));
+      for (size_t i = lo; i < b && i <= hi; ++i) samples.emplace_back(nodes_deg[i], value(x, i));
       p.first_surface = FirstSurface::table(std::move(samples));
     } else if (form == FirstSurface::Form::gaussian) {
       p.first_surface = FirstSurface::gaussian(value(x, 0), value(x, 1));
@@ -133,33 +137,62 @@ struct Row {
   double inv_sigma;  // 1 / standard error of log y
 };
 
-struct RowResidual {
+// A parameter block of Ceres: x[first, first + size).
+struct Block {
+  size_t first, size;
+};
+
+// Table nodes one block each (a row touches two), the other parameters of the
+// f0 shape one block, the remaining six one block.
+std::vector<Block> blocks_of(const Layout& layout) {
+  std::vector<Block> b;
+  if (layout.form == FirstSurface::Form::table)
+    for (size_t i = 0; i < layout.shape_size(); ++i) b.push_back({i, 1});
+  else
+    b.push_back({0, 2});
+  b.push_back({layout.shape_size(), 6});
+  return b;
+}
+
+// A cost over some blocks: `blocks` are those it is given, in order; the rest
+// of x comes from `background` (and does not affect the value).
+struct BlockCost {
   const Layout* layout;
+  const std::vector<double>* background;
+  std::vector<Block> blocks;
+  size_t node_lo = 0, node_hi = SIZE_MAX;
+
+  ReferenceParams params(double const* const* p) const {
+    std::vector<double> x = *background;
+    for (size_t j = 0; j < blocks.size(); ++j) std::copy(p[j], p[j] + blocks[j].size, x.begin() + blocks[j].first);
+    return layout->params(x.data(), node_lo, node_hi);
+  }
+};
+
+struct RowResidual : BlockCost {
   const Row* row;
-  bool operator()(double const* const* x, double* r) const {
-    const double m = Reference(layout->params(x[0])).eval(row->g).total();
+  bool operator()(double const* const* p, double* r) const {
+    const double m = Reference(params(p)).eval(row->g).total();
     if (!(m > 0) || !std::isfinite(m)) return false;
     r[0] = (std::log(m) - row->log_y) * row->inv_sigma;
     return true;
   }
 };
 
+// ln f0 at three neighbouring nodes, one block each.
 struct SmoothResidual {
-  size_t k;  // the middle node
   double h0, h1;
-  bool operator()(double const* const* x, double* r) const {
-    const double* v = x[0];
-    const double curvature = ((v[k + 1] - v[k]) / h1 - (v[k] - v[k - 1]) / h0) * 0.5 * (h0 + h1);
+  bool operator()(double const* const* v, double* r) const {
+    const double curvature = ((v[2][0] - v[1][0]) / h1 - (v[1][0] - v[0][0]) / h0) * 0.5 * (h0 + h1);
     r[0] = curvature / kSmoothLogCurvature;
     return true;
   }
 };
 
-struct DhrResidual {
-  const Layout* layout;
+struct DhrResidual : BlockCost {
   double log_target, incidence_deg;
-  bool operator()(double const* const* x, double* r) const {
-    const double a = directional_albedo(Reference(layout->params(x[0])), Degrees(incidence_deg)).total();
+  bool operator()(double const* const* p, double* r) const {
+    const double a = directional_albedo(Reference(params(p)), Degrees(incidence_deg)).total();
     if (!(a > 0) || !std::isfinite(a)) return false;
     r[0] = (std::log(a) - log_target) / kDhrLogTolerance;
     return true;
@@ -212,7 +245,8 @@ namespace {
 // beta = 3 deg, where SO < 1). The near-zero-bistatic rows are that set when
 // there are three or more (there SO is nearly 1 and the form reduces to
 // f0 + rho_d + rho_v / cos theta_N); else all rows.
-std::vector<double> seed(const Layout& layout, const std::vector<Row>& rows, const ReferenceFitOptions& o) {
+std::vector<double> seed(const Layout& layout, const std::vector<Row>& rows, const ReferenceFitOptions& o, double tau0,
+                         double omega0) {
   std::vector<double> x(layout.size(), 0.0);
   const size_t b = layout.shape_size();
   auto held_or = [&](const std::string& name, double v) {
@@ -227,8 +261,8 @@ std::vector<double> seed(const Layout& layout, const std::vector<Row>& rows, con
   const double floor = percentile(far, 0.2);
   x[b] = layout.internal(b, held_or("rho_d", 0.6 * floor));
   x[b + 1] = layout.internal(b + 1, held_or("rho_v", 0.2 * floor));
-  x[b + 2] = layout.internal(b + 2, held_or("tau", 30.0));
-  x[b + 3] = layout.internal(b + 3, held_or("omega", 50.0));
+  x[b + 2] = layout.internal(b + 2, held_or("tau", tau0));
+  x[b + 3] = layout.internal(b + 3, held_or("omega", omega0));
   x[b + 4] = held_or("n", 1.5);
   x[b + 5] = held_or("k", 0.0);
   for (auto& [i, v] : layout.held) x[i] = layout.internal(i, v);
@@ -245,6 +279,9 @@ std::vector<double> seed(const Layout& layout, const std::vector<Row>& rows, con
     const double y = std::exp(r.log_y);
     const double fs = std::max(y - t.diffuse - t.volumetric, 0.05 * y);
     const double f0 = fs * r.g.cos_i * r.g.cos_r / (std::max(r.g.cos2_n, 1e-12) * base.fresnel_so(r.g));
+    // A parametric lobe is seeded from the rows the lobe dominates (the
+    // others hold mostly the floor's noise); a table from every row.
+    if (layout.form != FirstSurface::Form::table && fs < 0.5 * y) continue;
     theta.push_back(r.g.theta_n_deg);
     log_f0.push_back(std::log(std::max(f0, kMinValue)));
   }
@@ -274,6 +311,7 @@ std::vector<double> seed(const Layout& layout, const std::vector<Row>& rows, con
     }
     double bval = 0, sval = 0.3;
     const auto line = line_fit(t2, yv);
+    if (log_f0.empty()) log_f0.push_back(*std::max_element(far.begin(), far.end()));
     if (layout.form == FirstSurface::Form::gaussian && line && line->first < 0) {
       sval = 1.0 / std::sqrt(-line->first);
       bval = 4.0 * M_PI * sval * sval * std::exp(line->second);
@@ -291,11 +329,14 @@ std::vector<double> seed(const Layout& layout, const std::vector<Row>& rows, con
   return x;
 }
 
-void set_bounds(ceres::Problem& problem, double* x, const Layout& layout) {
+void set_bounds(ceres::Problem& problem, double* x, const std::vector<Block>& blocks, const Layout& layout) {
   const size_t b = layout.shape_size();
   auto bound = [&](size_t i, double lo, double hi) {
-    problem.SetParameterLowerBound(x, static_cast<int>(i), lo);
-    problem.SetParameterUpperBound(x, static_cast<int>(i), hi);
+    for (const Block& k : blocks)
+      if (i >= k.first && i < k.first + k.size && !problem.IsParameterBlockConstant(x + k.first)) {
+        if (std::isfinite(lo)) problem.SetParameterLowerBound(x + k.first, static_cast<int>(i - k.first), lo);
+        if (std::isfinite(hi)) problem.SetParameterUpperBound(x + k.first, static_cast<int>(i - k.first), hi);
+      }
   };
   if (layout.form == FirstSurface::Form::table) {
     for (size_t i = 0; i < b; ++i) bound(i, std::log(kMinValue), std::log(MaterialBounds::max_value));
@@ -307,13 +348,14 @@ void set_bounds(ceres::Problem& problem, double* x, const Layout& layout) {
   bound(b + 1, std::log(kMinValue), std::log(MaterialBounds::max_value));
   bound(b + 2, std::log(kMinAngle), std::log(kMaxAngle));
   bound(b + 3, std::log(kMinAngle), std::log(kMaxAngle));
-  problem.SetParameterLowerBound(x, static_cast<int>(b + 4), kMinIndex);
-  problem.SetParameterLowerBound(x, static_cast<int>(b + 5), 0.0);
+  bound(b + 4, kMinIndex, HUGE_VAL);
+  bound(b + 5, 0.0, HUGE_VAL);
 }
 
 struct Solved {
   std::vector<double> x;
   int iterations = 0;
+  double cost = 0;
   Eigen::MatrixXd covariance;  // over the free parameters, internal coordinates
   std::vector<size_t> free;
   std::vector<bool> undetermined;  // per free parameter
@@ -322,40 +364,63 @@ struct Solved {
 Solved solve(const Layout& layout, const std::vector<Row>& rows, std::vector<double> x, const ReferenceFitOptions& o,
              bool with_dhr, bool scale_covariance) {
   ceres::Problem problem;
-  double* px = x.data();
-  const int size = static_cast<int>(layout.size());
-  ceres::NumericDiffOptions fine;
-  for (const Row& r : rows) {
-    auto* cost = new ceres::DynamicNumericDiffCostFunction<RowResidual, ceres::CENTRAL>(
-        new RowResidual{&layout, &r}, ceres::TAKE_OWNERSHIP, fine);
-    cost->AddParameterBlock(size);
+  const std::vector<double> background = x;
+  const std::vector<Block> blocks = blocks_of(layout);
+  const size_t shape_blocks = blocks.size() - 1;
+  auto ptr = [&](const Block& b) { return x.data() + b.first; };
+  std::vector<double*> free_blocks;
+  for (const Block& b : blocks) {
+    problem.AddParameterBlock(ptr(b), static_cast<int>(b.size));
+    std::vector<int> held;
+    for (size_t i = 0; i < b.size; ++i)
+      if (layout.held.count(b.first + i)) held.push_back(static_cast<int>(i));
+    if (held.size() == b.size) {
+      problem.SetParameterBlockConstant(ptr(b));
+      continue;
+    }
+    if (!held.empty()) problem.SetManifold(ptr(b), new ceres::SubsetManifold(static_cast<int>(b.size), held));
+    free_blocks.push_back(ptr(b));
+  }
+  set_bounds(problem, x.data(), blocks, layout);
+  auto add = [&](auto* functor, ceres::LossFunction* loss, const ceres::NumericDiffOptions& diff) {
+    using F = std::remove_pointer_t<decltype(functor)>;
+    auto* cost = new ceres::DynamicNumericDiffCostFunction<F, ceres::CENTRAL>(functor, ceres::TAKE_OWNERSHIP, diff);
+    std::vector<double*> ps;
+    for (const Block& b : functor->blocks) cost->AddParameterBlock(static_cast<int>(b.size)), ps.push_back(ptr(b));
     cost->SetNumResiduals(1);
-    problem.AddResidualBlock(cost, new ceres::HuberLoss(kHuberScale), px);
+    problem.AddResidualBlock(cost, loss, ps);
+  };
+  const ceres::NumericDiffOptions fine;
+  const auto& nodes = layout.nodes_deg;
+  for (const Row& r : rows) {
+    auto* f = new RowResidual{{&layout, &background, {}}, &r};
+    if (layout.form == FirstSurface::Form::table) {
+      size_t k = 0;
+      while (k + 2 < nodes.size() && r.g.theta_n_deg >= nodes[k + 1]) ++k;
+      f->node_lo = k;
+      f->node_hi = std::min(k + 1, nodes.size() - 1);
+      for (size_t i = f->node_lo; i <= f->node_hi; ++i) f->blocks.push_back(blocks[i]);
+    } else {
+      f->blocks.push_back(blocks[0]);
+    }
+    f->blocks.push_back(blocks[shape_blocks]);
+    add(f, new ceres::HuberLoss(kHuberScale), fine);
   }
   if (layout.form == FirstSurface::Form::table)
-    for (size_t k = 1; k + 1 < layout.nodes_deg.size(); ++k) {
-      const auto& n = layout.nodes_deg;
+    for (size_t k = 1; k + 1 < nodes.size(); ++k) {
       auto* cost = new ceres::DynamicNumericDiffCostFunction<SmoothResidual, ceres::CENTRAL>(
-          new SmoothResidual{k, n[k] - n[k - 1], n[k + 1] - n[k]}, ceres::TAKE_OWNERSHIP, fine);
-      cost->AddParameterBlock(size);
+          new SmoothResidual{nodes[k] - nodes[k - 1], nodes[k + 1] - nodes[k]}, ceres::TAKE_OWNERSHIP, fine);
+      for (int j = 0; j < 3; ++j) cost->AddParameterBlock(1);
       cost->SetNumResiduals(1);
-      problem.AddResidualBlock(cost, nullptr, px);
+      problem.AddResidualBlock(cost, nullptr, ptr(blocks[k - 1]), ptr(blocks[k]), ptr(blocks[k + 1]));
     }
   if (with_dhr) {
     // The albedo quadrature is accurate to about 1e-7 relative, so its
     // derivative takes steps far larger than that.
     ceres::NumericDiffOptions coarse;
     coarse.relative_step_size = 1e-3;
-    auto* cost = new ceres::DynamicNumericDiffCostFunction<DhrResidual, ceres::CENTRAL>(
-        new DhrResidual{&layout, std::log(*o.dhr_target), o.dhr_incidence_deg}, ceres::TAKE_OWNERSHIP, coarse);
-    cost->AddParameterBlock(size);
-    cost->SetNumResiduals(1);
-    problem.AddResidualBlock(cost, nullptr, px);
+    add(new DhrResidual{{&layout, &background, blocks}, std::log(*o.dhr_target), o.dhr_incidence_deg}, nullptr, coarse);
   }
-  std::vector<int> held;
-  for (const auto& [i, v] : layout.held) held.push_back(static_cast<int>(i));
-  if (!held.empty()) problem.SetManifold(px, new ceres::SubsetManifold(size, held));
-  set_bounds(problem, px, layout);
 
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
@@ -371,12 +436,14 @@ Solved solve(const Layout& layout, const std::vector<Row>& rows, std::vector<dou
   Solved out;
   out.x = x;
   out.iterations = static_cast<int>(summary.iterations.size());
+  out.cost = summary.final_cost;
   for (size_t i = 0; i < layout.size(); ++i)
     if (!layout.held.count(i)) out.free.push_back(i);
   // Covariance (J^T J)^-1 of the plain least-squares residuals at the
   // solution, scaled by the reduced chi-square when the rows give no sigma.
   ceres::Problem::EvaluateOptions eo;
   eo.apply_loss_function = false;
+  eo.parameter_blocks = free_blocks;  // columns: the free parameters in index order
   double cost = 0;
   ceres::CRSMatrix jac;
   std::vector<double> residuals;
@@ -457,7 +524,25 @@ ReferenceFit fit_reference(const std::vector<MeasurementRow>& measured, double w
                          " free parameters (" + names + "): add rows or hold some with --fix");
   }
 
-  Solved s = solve(layout, rows, seed(layout, rows, o), o, false, !all_sigma);
+  // Each start is refined in two stages, the f0 shape and the reflectances
+  // first with n, k, tau and Omega held at their seeds, then everything: the
+  // index and the shadowing trade off against the lobe, and released at once
+  // from a poor lobe they wander to a local minimum (n below 1, Omega at 0).
+  // Three shadowing starts cover the catalog's range; the lowest cost wins.
+  std::optional<Solved> best;
+  for (auto [tau0, omega0] : std::vector<std::pair<double, double>>{{30, 50}, {10, 15}, {60, 90}}) {
+    std::vector<double> x0 = seed(layout, rows, o, tau0, omega0);
+    Layout staged = layout;
+    for (const char* name : {"tau", "omega", "n", "k"}) {
+      const size_t i = layout.index_of(name);
+      if (!staged.held.count(i)) staged.held[i] = layout.value(x0.data(), i);
+    }
+    const Solved a = solve(staged, rows, x0, o, false, !all_sigma);
+    Solved b = solve(layout, rows, a.x, o, false, !all_sigma);
+    b.iterations += a.iterations;
+    if (!best || b.cost < best->cost) best = std::move(b);
+  }
+  Solved s = std::move(*best);
   fit.rms_log_free = rms_log(layout, rows, s.x.data());
   if (o.dhr_target) {
     fit.dhr_free = directional_albedo(Reference(layout.params(s.x.data())), Degrees(o.dhr_incidence_deg)).total();
