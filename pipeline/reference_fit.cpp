@@ -67,8 +67,8 @@ constexpr double kHuberScale = 3.0;
 // Smoothness of a table f0: a second difference of ln f0 of 0.5 between
 // neighbouring nodes costs as much as a row 1 sigma off.
 constexpr double kSmoothLogCurvature = 0.5;
-// The DHR constraint holds A_j to the target within 0.5% (one residual unit).
-constexpr double kDhrLogTolerance = 0.005;
+// The DHR constraint holds A_j to the target within 0.1% (one residual unit).
+constexpr double kDhrLogTolerance = 1e-3;
 
 // Internal coordinates: the f0 shape (ln B, ln s, or ln f0 at each node), then
 // ln rho_d, ln rho_v, ln tau, ln Omega, n, k.
@@ -549,6 +549,16 @@ ReferenceFit fit_reference(const std::vector<MeasurementRow>& measured, double w
     const int first = s.iterations;
     s = solve(layout, rows, s.x, o, true, !all_sigma);
     s.iterations += first;
+    // Eq. 10 is linear in f0, rho_d and rho_v together, and so is A_j: scaling
+    // the three by target / A_j makes the constraint exact (the solve above
+    // leaves a residual of order its tolerance). Not when one is held.
+    std::vector<size_t> linear{layout.index_of("rho_d"), layout.index_of("rho_v")};
+    for (size_t i = 0; i < layout.shape_size(); ++i)
+      if (layout.form == FirstSurface::Form::table || i == 0) linear.push_back(i);
+    if (std::none_of(linear.begin(), linear.end(), [&](size_t i) { return layout.held.count(i) > 0; })) {
+      const double a = directional_albedo(Reference(layout.params(s.x.data())), Degrees(o.dhr_incidence_deg)).total();
+      for (size_t i : linear) s.x[i] += std::log(*o.dhr_target / a);
+    }
     fit.dhr_constrained = directional_albedo(Reference(layout.params(s.x.data())), Degrees(o.dhr_incidence_deg)).total();
   }
   fit.iterations = s.iterations;

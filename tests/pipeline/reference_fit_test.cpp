@@ -8,24 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include "support/make_reference.h"
 #include "support/measurement_protocol.h"
 #include "util/error.h"
 
 namespace nefbm {
 
 namespace {
-
-ReferenceParams params(ComplexIndex index, FirstSurface f, double rho_d, double rho_v, double tau, double omega) {
-  ReferenceParams p;
-  p.wavelength_um = 0.55;
-  p.index = index;
-  p.first_surface = std::move(f);
-  p.rho_d = rho_d;
-  p.rho_v = rho_v;
-  p.tau_deg = tau;
-  p.omega_deg = omega;
-  return p;
-}
 
 // The three kinds: a paint with a narrow lobe, a metal with a complex
 // index, a rough dielectric with tau and Omega far from the seeds (30, 50).
@@ -37,11 +26,11 @@ struct Case {
 
 std::vector<Case> cases() {
   return {
-      {"narrow-lobe paint", params({1.5, 0.0}, FirstSurface::gaussian(0.05, 0.04), 0.05, 0.01, 35, 60), FirstSurface::Form::gaussian},
-      {"narrow-lobe paint, table f0", params({1.5, 0.0}, FirstSurface::gaussian(0.05, 0.04), 0.05, 0.01, 35, 60),
+      {"narrow-lobe paint", test::params(FirstSurface::gaussian(0.05, 0.04), 1.5, 0.0, 0.05, 0.01, 35, 60), FirstSurface::Form::gaussian},
+      {"narrow-lobe paint, table f0", test::params(FirstSurface::gaussian(0.05, 0.04), 1.5, 0.0, 0.05, 0.01, 35, 60),
        FirstSurface::Form::table},
-      {"metal", params({1.0, 6.6}, FirstSurface::cauchy(0.9, 0.15), 0.012, 0.0, 20, 60), FirstSurface::Form::cauchy},
-      {"rough dielectric", params({1.6, 0.0}, FirstSurface::gaussian(0.2, 0.45), 0.03, 0.02, 8, 15), FirstSurface::Form::gaussian},
+      {"metal", test::params(FirstSurface::cauchy(0.9, 0.15), 1.0, 6.6, 0.012, 0.0, 20, 60), FirstSurface::Form::cauchy},
+      {"rough dielectric", test::params(FirstSurface::gaussian(0.2, 0.45), 1.6, 0.0, 0.03, 0.02, 8, 15), FirstSurface::Form::gaussian},
   };
 }
 
