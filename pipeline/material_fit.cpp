@@ -1,5 +1,6 @@
 #include "material_fit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -50,6 +51,7 @@ std::string reference_yaml(const ReferenceParams& p) {
 std::string body_yaml(const MaterialFitOptions& o, const std::vector<ReferenceSummary>& refs, const std::optional<DhrFile>& dhr,
                       double incidence) {
   std::string y = "id: " + quoted(o.id) + "\nname: " + quoted(o.name) + "\ncategory: " + quoted(o.category) + "\n";
+  if (!o.description.empty()) y += "description: " + quoted(o.description) + "\n";
   if (dhr) {
     y += "dhr_incidence_deg: " + num(incidence) + "\ndhr:\n";
     for (const DhrSample& s : dhr->samples) y += "  - [" + num(s.wavelength_um) + ", " + num(s.dhr) + "]\n";
@@ -81,6 +83,12 @@ std::string source_yaml(const MeasurementFile& m, const std::optional<DhrFile>& 
     y += "  fixed: {";
     bool first = true;
     for (const auto& [k, v] : o.fixed) y += (first ? "" : ", ") + k + ": " + num(v), first = false;
+    y += "}\n";
+  }
+  if (!o.ranges.empty()) {
+    y += "  ranges: {";
+    bool first = true;
+    for (const auto& [k, r] : o.ranges) y += (first ? "" : ", ") + k + ": [" + num(r.first) + ", " + num(r.second) + "]", first = false;
     y += "}\n";
   }
   if (!o.note.empty()) y += "  note: " + quoted(o.note) + "\n";
@@ -122,11 +130,16 @@ void check_identity(const MaterialFitOptions& o) {
 
 }  // namespace
 
-std::map<std::string, double> parse_fix_option(const std::string& text) {
-  std::map<std::string, double> out;
+namespace {
+
+// NAME=VALUE items, comma-separated, NAME one of fit_parameter_names(), each
+// at most once; `value` reads the text after '='.
+template <class T, class Read>
+std::map<std::string, T> parse_named(const std::string& text, const std::string& option, const std::string& form, Read value) {
+  std::map<std::string, T> out;
   const FileLocation cl{"<command line>", 0, 0};
   size_t start = 0;
-  while (start <= text.size() && !text.empty()) {
+  while (!text.empty()) {
     const size_t end = std::min(text.find(',', start), text.size());
     const std::string item = text.substr(start, end - start);
     const size_t eq = item.find('=');
@@ -135,17 +148,41 @@ std::map<std::string, double> parse_fix_option(const std::string& text) {
     if (eq == std::string::npos || std::find(names.begin(), names.end(), name) == names.end()) {
       std::string list;
       for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-      throw InputError(cl, "--fix", "expected NAME=VALUE with NAME one of " + list + "; got '" + excerpt(item) + "'");
+      throw InputError(cl, option, "expected " + form + " with NAME one of " + list + "; got '" + excerpt(item) + "'");
     }
-    const std::optional<double> v = parse_number(item.substr(eq + 1));
-    if (!v || !std::isfinite(*v)) throw InputError(cl, "--fix", name + ": expected a finite decimal number");
-    const bool strict = name == "n" || name == "B" || name == "s";
-    if (strict ? !(*v > 0) : !(*v >= 0)) throw InputError(cl, "--fix", name + std::string(strict ? " must be > 0" : " must be >= 0"));
-    if (!out.emplace(name, *v).second) throw InputError(cl, "--fix", name + " given twice");
-    start = end + 1;
+    if (!out.emplace(name, value(name, item.substr(eq + 1))).second) throw InputError(cl, option, name + " given twice");
     if (end == text.size()) break;
+    start = end + 1;
   }
   return out;
+}
+
+// A value --fix or --range may give `name`: finite, > 0 for n, B and s, >= 0 otherwise.
+double parameter_value(const std::string& option, const std::string& name, const std::string& text) {
+  const FileLocation cl{"<command line>", 0, 0};
+  const std::optional<double> v = parse_number(text);
+  if (!v || !std::isfinite(*v)) throw InputError(cl, option, name + ": expected a finite decimal number");
+  const bool strict = name == "n" || name == "B" || name == "s";
+  if (strict ? !(*v > 0) : !(*v >= 0)) throw InputError(cl, option, name + std::string(strict ? " must be > 0" : " must be >= 0"));
+  return *v;
+}
+
+}  // namespace
+
+std::map<std::string, std::pair<double, double>> parse_range_option(const std::string& text) {
+  return parse_named<std::pair<double, double>>(text, "--range", "NAME=LO..HI", [](const std::string& name, const std::string& v) {
+    const size_t dots = v.find("..");
+    if (dots == std::string::npos)
+      throw InputError({"<command line>", 0, 0}, "--range", name + ": expected LO..HI, got '" + excerpt(v) + "'");
+    const double lo = parameter_value("--range", name, v.substr(0, dots)), hi = parameter_value("--range", name, v.substr(dots + 2));
+    if (!(lo <= hi)) throw InputError({"<command line>", 0, 0}, "--range", name + ": LO must not exceed HI");
+    return std::make_pair(lo, hi);
+  });
+}
+
+std::map<std::string, double> parse_fix_option(const std::string& text) {
+  return parse_named<double>(text, "--fix", "NAME=VALUE",
+                             [](const std::string& name, const std::string& v) { return parameter_value("--fix", name, v); });
 }
 
 MaterialFit fit_material(const MeasurementFile& m, const std::optional<DhrFile>& dhr, const MaterialFitOptions& o,
@@ -167,7 +204,7 @@ MaterialFit fit_material(const MeasurementFile& m, const std::optional<DhrFile>&
     spectrum = PiecewiseLinear(std::move(s), PiecewiseLinear::Outside::hold);
   }
   for (const auto& [lambda, rows] : by_wavelength) {
-    ReferenceFitOptions ro{o.form, o.fixed, std::nullopt, incidence};
+    ReferenceFitOptions ro{o.form, o.fixed, o.ranges, std::nullopt, incidence};
     if (spectrum) {
       if (lambda < spectrum->front() || lambda > spectrum->back())
         out.warnings.push_back(dhr->base_name + ": does not cover the reference at " + shortest_text(lambda) +
@@ -200,6 +237,21 @@ MaterialFit fit_material(const MeasurementFile& m, const std::optional<DhrFile>&
     s.figures = figures_of(mine);
   }
   out.yaml = body + source_yaml(m, dhr, o, out.references);
+  return out;
+}
+
+std::vector<double> leave_one_out(const MeasurementFile& m, const std::optional<DhrFile>& dhr, const MaterialFitOptions& o,
+                                  const std::string& where) {
+  std::vector<double> out;
+  for (size_t i = 0; i < m.rows.size(); ++i) {
+    MeasurementFile rest = m;
+    rest.rows.erase(rest.rows.begin() + static_cast<std::ptrdiff_t>(i));
+    const Material fitted = parse_material(fit_material(rest, dhr, o, where).yaml, o.id + ".yaml").material;
+    const MeasurementRow& r = m.rows[i];
+    const SignedGeometry sg{Degrees(r.theta_i), Degrees(r.theta_r), Degrees(r.phi)};
+    out.push_back(std::log(fitted.eval(fitted.weights_at(r.wavelength_um), BrdfGeometry::from_directions(sg.wi(), sg.wr())).total() /
+                           r.brdf));
+  }
   return out;
 }
 

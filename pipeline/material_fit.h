@@ -17,7 +17,9 @@ struct MaterialFitOptions {
   std::string id, name, category;
   FirstSurface::Form form = FirstSurface::Form::table;
   std::map<std::string, double> fixed;
+  std::map<std::string, std::pair<double, double>> ranges;
   std::string note;  // kept in source.note: what was chosen, and why
+  std::string description;  // the file's description: key, when given
 };
 
 // One row as the written material reproduces it (eq. 11 at the row's
@@ -54,8 +56,18 @@ struct MaterialFit {
 MaterialFit fit_material(const MeasurementFile& m, const std::optional<DhrFile>& dhr, const MaterialFitOptions& o,
                          const std::string& where);
 
+// Leave-one-out: for each fitted row, the material fitted to all the other
+// rows (same files otherwise, same options), evaluated at that row:
+// ln(model / measured) per row, in file order. Rows whose wavelength then has
+// too few rows are refused as fit_material refuses them.
+std::vector<double> leave_one_out(const MeasurementFile& m, const std::optional<DhrFile>& dhr, const MaterialFitOptions& o,
+                                  const std::string& where);
+
 // "n=1.52,k=0" as name -> value; an InputError naming --fix for an unknown
 // name, a repeated one or a value the material reader would refuse.
 std::map<std::string, double> parse_fix_option(const std::string& text);
+// "tau=3..40,omega=20..80" as name -> [lo, hi], lo <= hi, refused as --range
+// by the same rules.
+std::map<std::string, std::pair<double, double>> parse_range_option(const std::string& text);
 
 }  // namespace nefbm

@@ -92,11 +92,16 @@ std::string content_hash(const std::string& text) { return hash_bytes(text.data(
 
 MeasurementFile parse_measurements(const std::string& text, const std::string& path) {
   const std::vector<std::string> base{"wavelength_um", "theta_i", "theta_r", "phi", "brdf"};
-  std::vector<std::string> with_sigma = base, with_weight = base;
-  with_sigma.push_back("sigma");
-  with_weight.push_back("weight");
+  std::vector<std::vector<std::string>> headers;
+  for (const char* error : {"", "sigma", "weight"})
+    for (const char* other : {"", "other_model"}) {
+      std::vector<std::string> h = base;
+      if (*error) h.push_back(error);
+      if (*other) h.push_back(other);
+      headers.push_back(h);
+    }
   MeasurementFile out{base_name(path), content_hash(text), {}, {}};
-  read_numeric_csv(text, path, {base, with_sigma, with_weight},
+  read_numeric_csv(text, path, headers,
                    [&](const std::vector<std::string>& header, const std::vector<double>& v,
                        const std::vector<Field>& f, int line) {
                      MeasurementRow r{line, v[0], v[1], v[2], v[3], v[4]};
@@ -105,9 +110,9 @@ MeasurementFile parse_measurements(const std::string& text, const std::string& p
                        if (std::fabs(v[c]) > 90.0)
                          throw InputError({path, line, f[c].column}, header[c],
                                           "must lie in [-90, 90] deg (a negative angle is on the far side of the normal)");
-                     if (header.size() == 6) {
-                       if (!(v[5] > 0)) throw InputError({path, line, f[5].column}, header[5], "must be > 0");
-                       (header[5] == "sigma" ? r.sigma : r.weight) = v[5];
+                     for (size_t c = 5; c < header.size(); ++c) {
+                       if (!(v[c] > 0)) throw InputError({path, line, f[c].column}, header[c], "must be > 0");
+                       (header[c] == "sigma" ? r.sigma : header[c] == "weight" ? r.weight : r.other_model) = v[c];
                      }
                      (r.brdf > 0 ? out.rows : out.left_out).push_back(r);
                    });

@@ -2,6 +2,7 @@
 // The measurement files `nefbm fit` reads: measured BRDF rows and an optional
 // DHR spectrum, as strict numeric CSV (docs/model.md section 7).
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,10 @@ struct MeasurementRow {
   double brdf = 0;
   double sigma = 0;
   double weight = 1;
+  // The optional other_model column: another model's value for the row
+  // (1/sr; a published fit, say), not fitted, carried into the report
+  // beside ours. NaN when absent.
+  double other_model = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct MeasurementFile {
@@ -40,10 +45,10 @@ struct DhrFile {
 };
 
 // Header `wavelength_um,theta_i,theta_r,phi,brdf`, then optionally `sigma` or
-// `weight` (not both), in that order; one row a line, fields separated by a
+// `weight` (not both), then optionally `other_model`, in that order; one row a line, fields separated by a
 // comma (blanks around a field allowed), blank lines and lines starting with
 // '#' skipped. Every field must be a finite decimal number: wavelength > 0,
-// polar angles in [-90, 90], sigma > 0, weight > 0. Anything else is an
+// polar angles in [-90, 90], sigma > 0, weight > 0, other_model > 0. Anything else is an
 // InputError at file:line:column naming the column.
 MeasurementFile parse_measurements(const std::string& text, const std::string& path);
 MeasurementFile read_measurements(const std::string& path);

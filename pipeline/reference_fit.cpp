@@ -77,6 +77,7 @@ struct Layout {
   std::vector<double> nodes_deg;  // table form
   std::map<size_t, double> held;  // index -> value (fixed parameters, value space)
   double wavelength_um = 0.55;
+  std::map<size_t, std::pair<double, double>> ranges;  // index -> [lo, hi], value space
 
   size_t shape_size() const { return form == FirstSurface::Form::table ? nodes_deg.size() : 2; }
   size_t size() const { return shape_size() + 6; }
@@ -326,6 +327,7 @@ std::vector<double> seed(const Layout& layout, const std::vector<Row>& rows, con
     x[1] = layout.internal(1, held_or("s", sval));
   }
   for (auto& [i, v] : layout.held) x[i] = layout.internal(i, v);
+  for (const auto& [i, r] : layout.ranges) x[i] = layout.internal(i, std::clamp(layout.value(x.data(), i), r.first, r.second));
   return x;
 }
 
@@ -350,6 +352,8 @@ void set_bounds(ceres::Problem& problem, double* x, const std::vector<Block>& bl
   bound(b + 3, std::log(kMinAngle), std::log(kMaxAngle));
   bound(b + 4, kMinIndex, HUGE_VAL);
   bound(b + 5, 0.0, HUGE_VAL);
+  for (const auto& [i, r] : layout.ranges)
+    bound(i, layout.is_log(i) ? std::log(std::max(r.first, 1e-300)) : r.first, layout.is_log(i) ? std::log(r.second) : r.second);
 }
 
 struct Solved {
@@ -501,7 +505,7 @@ ReferenceFit fit_reference(const std::vector<MeasurementRow>& measured, double w
   for (RowClass c : {RowClass::near_zero_bistatic, RowClass::specular, RowClass::other}) fit.rows_per_class[c] = 0;
   for (const Row& r : rows) ++fit.rows_per_class[r.cls];
 
-  Layout layout{o.form, {}, {}, wavelength_um};
+  Layout layout{o.form, {}, {}, wavelength_um, {}};
   if (o.form == FirstSurface::Form::table) {
     std::vector<double> theta;
     for (const Row& r : rows) theta.push_back(r.g.theta_n_deg);
@@ -512,6 +516,11 @@ ReferenceFit fit_reference(const std::vector<MeasurementRow>& measured, double w
     if ((name == "B" || name == "s") && o.form == FirstSurface::Form::table)
       throw InputError({"<command line>", 0, 0}, "--fix", name + " is a parameter of a gaussian or cauchy f0, not of a table");
     layout.held[layout.index_of(name)] = value;
+  }
+  for (const auto& [name, range] : o.ranges) {
+    if ((name == "B" || name == "s") && o.form == FirstSurface::Form::table)
+      throw InputError({"<command line>", 0, 0}, "--range", name + " is a parameter of a gaussian or cauchy f0, not of a table");
+    layout.ranges[layout.index_of(name)] = range;
   }
   const size_t free = layout.size() - layout.held.size();
   const size_t constraints = rows.size() + (o.dhr_target ? 1 : 0);

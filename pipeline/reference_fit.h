@@ -34,6 +34,9 @@ const std::vector<std::string>& fit_parameter_names();
 struct ReferenceFitOptions {
   FirstSurface::Form form = FirstSurface::Form::table;
   std::map<std::string, double> fixed;  // name -> value held
+  // name -> [lo, hi]: a range the parameter is kept in (within the reader's
+  // bounds), e.g. tau and Omega within the catalog's.
+  std::map<std::string, std::pair<double, double>> ranges;
   // eq. 11: constrain the model's DHR A_j at this incidence to the target.
   std::optional<double> dhr_target;
   double dhr_incidence_deg = 10.0;

@@ -1,158 +1,93 @@
 id: "0902"
-name: Fine Metallic Flake Paint
-category: paint
-description: Silver automotive metallic basecoat with fine aluminium flake under a clear coat.
+name: "Fine Metallic Flake Paint"
+category: "paint"
+description: "Silver automotive metallic basecoat with fine aluminium flake under a clear coat."
 dhr_incidence_deg: 8
 dhr:
-  - [0.38, 0.3000]
-  - [0.39, 0.3132]
-  - [0.40, 0.3270]
-  - [0.41, 0.3397]
-  - [0.42, 0.3500]
-  - [0.43, 0.3582]
-  - [0.44, 0.3652]
-  - [0.45, 0.3700]
-  - [0.46, 0.3732]
-  - [0.47, 0.3762]
-  - [0.48, 0.3788]
-  - [0.49, 0.3812]
-  - [0.50, 0.3833]
-  - [0.51, 0.3851]
-  - [0.52, 0.3866]
-  - [0.53, 0.3880]
-  - [0.54, 0.3891]
-  - [0.55, 0.3900]
-  - [0.56, 0.3908]
-  - [0.57, 0.3915]
-  - [0.58, 0.3923]
-  - [0.59, 0.3929]
-  - [0.60, 0.3935]
-  - [0.61, 0.3940]
-  - [0.62, 0.3944]
-  - [0.63, 0.3947]
-  - [0.64, 0.3949]
-  - [0.65, 0.3950]
-  - [0.66, 0.3949]
-  - [0.67, 0.3948]
-  - [0.68, 0.3945]
-  - [0.69, 0.3942]
-  - [0.70, 0.3938]
-  - [0.71, 0.3934]
-  - [0.72, 0.3929]
-  - [0.73, 0.3924]
-  - [0.74, 0.3919]
-  - [0.75, 0.3914]
-  - [0.76, 0.3909]
-  - [0.77, 0.3904]
-  - [0.78, 0.3900]
-  - [0.79, 0.3896]
-  - [0.80, 0.3892]
-  - [0.81, 0.3887]
-  - [0.82, 0.3883]
-  - [0.83, 0.3878]
-  - [0.84, 0.3874]
-  - [0.85, 0.3870]
-  - [0.86, 0.3865]
-  - [0.87, 0.3860]
-  - [0.88, 0.3856]
-  - [0.89, 0.3851]
-  - [0.90, 0.3846]
-  - [0.91, 0.3842]
-  - [0.92, 0.3837]
-  - [0.93, 0.3832]
-  - [0.94, 0.3828]
-  - [0.95, 0.3823]
-  - [0.96, 0.3818]
-  - [0.97, 0.3814]
-  - [0.98, 0.3809]
-  - [0.99, 0.3805]
-  - [1.00, 0.3800]
+  - [0.38, 0.4035]
+  - [0.39, 0.4212]
+  - [0.4, 0.4398]
+  - [0.41, 0.4568]
+  - [0.42, 0.4707]
+  - [0.43, 0.4817]
+  - [0.44, 0.4911]
+  - [0.45, 0.4976]
+  - [0.46, 0.5019]
+  - [0.47, 0.5059]
+  - [0.48, 0.5094]
+  - [0.49, 0.5127]
+  - [0.5, 0.5155]
+  - [0.51, 0.5179]
+  - [0.52, 0.5199]
+  - [0.53, 0.5218]
+  - [0.54, 0.5233]
+  - [0.55, 0.5245]
+  - [0.56, 0.5256]
+  - [0.57, 0.5265]
+  - [0.58, 0.5276]
+  - [0.59, 0.5284]
+  - [0.6, 0.5292]
+  - [0.61, 0.5299]
+  - [0.62, 0.5304]
+  - [0.63, 0.5308]
+  - [0.64, 0.5311]
+  - [0.65, 0.5312]
+  - [0.66, 0.5311]
+  - [0.67, 0.531]
+  - [0.68, 0.5305]
+  - [0.69, 0.5301]
+  - [0.7, 0.5296]
+  - [0.71, 0.5291]
+  - [0.72, 0.5284]
+  - [0.73, 0.5277]
+  - [0.74, 0.5271]
+  - [0.75, 0.5264]
+  - [0.76, 0.5257]
+  - [0.77, 0.525]
+  - [0.78, 0.5245]
+  - [0.79, 0.524]
+  - [0.8, 0.5234]
+  - [0.81, 0.5227]
+  - [0.82, 0.5222]
+  - [0.83, 0.5215]
+  - [0.84, 0.521]
+  - [0.85, 0.5205]
+  - [0.86, 0.5198]
+  - [0.87, 0.5191]
+  - [0.88, 0.5186]
+  - [0.89, 0.5179]
+  - [0.9, 0.5172]
+  - [0.91, 0.5167]
+  - [0.92, 0.516]
+  - [0.93, 0.5154]
+  - [0.94, 0.5148]
+  - [0.95, 0.5141]
+  - [0.96, 0.5135]
+  - [0.97, 0.5129]
+  - [0.98, 0.5123]
+  - [0.99, 0.5117]
+  - [1, 0.511]
 reference:
-  - wavelength_um: 0.45
-    n: 1.505
-    k: 0.0
+  - wavelength_um: 0.5441
+    n: 1.5
+    k: 0
     first_surface:
-      table:
-        - [0, 5.56]
-        - [0.5, 5.26]
-        - [1, 4.49]
-        - [1.5, 3.55]
-        - [2, 2.71]
-        - [3, 1.72]
-        - [4, 1.27]
-        - [5, 0.964]
-        - [6, 0.694]
-        - [8, 0.299]
-        - [10, 0.1]
-        - [12, 0.0266]
-        - [15, 0.00306]
-        - [20, 8.70e-04]
-        - [25, 6.45e-04]
-        - [30, 4.96e-04]
-        - [35, 3.99e-04]
-    rho_d: 0.02
-    rho_v: 0.005
-    tau_deg: 35
-    omega_deg: 60
-  - wavelength_um: 0.55
-    n: 1.498
-    k: 0.0
-    first_surface:
-      table:
-        - [0, 5.72]
-        - [0.5, 5.42]
-        - [1, 4.65]
-        - [1.5, 3.7]
-        - [2, 2.86]
-        - [3, 1.85]
-        - [4, 1.38]
-        - [5, 1.04]
-        - [6, 0.75]
-        - [8, 0.323]
-        - [10, 0.108]
-        - [12, 0.0286]
-        - [15, 0.00322]
-        - [20, 8.70e-04]
-        - [25, 6.45e-04]
-        - [30, 4.96e-04]
-        - [35, 3.99e-04]
-    rho_d: 0.02
-    rho_v: 0.005
-    tau_deg: 35
-    omega_deg: 60
-  - wavelength_um: 0.65
-    n: 1.494
-    k: 0.0
-    first_surface:
-      table:
-        - [0, 5.77]
-        - [0.5, 5.46]
-        - [1, 4.69]
-        - [1.5, 3.74]
-        - [2, 2.9]
-        - [3, 1.88]
-        - [4, 1.4]
-        - [5, 1.06]
-        - [6, 0.764]
-        - [8, 0.329]
-        - [10, 0.11]
-        - [12, 0.0291]
-        - [15, 0.00326]
-        - [20, 8.70e-04]
-        - [25, 6.45e-04]
-        - [30, 4.96e-04]
-        - [35, 3.99e-04]
-    rho_d: 0.02
-    rho_v: 0.005
-    tau_deg: 35
-    omega_deg: 60
-source: |
-  n,k: acrylic/polyurethane clear coat, n ~1.49-1.51 (cf. PMMA, Sultanova et al. 2009,
-    Acta Phys. Pol. A 116, 585); k taken as 0.
-  f0 tables: sum of a clear-coat Beckmann lobe (B = 0.04, s = 0.03), a fine-flake Beckmann
-    lobe (s = 0.10, weight solved for energy) and a weak haze; sampled, then rounded.
-  DHR: hand-shaped, nearly flat silver-metallic curve; not a measurement.
-  Energy: B (or the table scale), rho_d and rho_v were chosen so that the model's
-  directional-hemispherical reflectance at each reference wavelength, computed by
-  quadrature at dhr_incidence_deg, matches the dhr value there to within a few percent.
-  BRDF parameters are representative, not NEFDS records.
+      gaussian: {B: 0.530935, s: 0.389103}
+    rho_d: 0.0434593
+    rho_v: 3.95302e-25
+    tau_deg: 40
+    omega_deg: 20.2424
+source:
+  fitted_by: nefbm fit
+  measurements: {file: "0902-fine-metallic-flake-paint.csv", xxh3_128: "dfb1edf1966d15172ec9bd8666532c98", rows: 9, left_out: 0}
+  dhr: {file: "0902-fine-metallic-flake-paint-dhr.csv", xxh3_128: "dbc916f164cc73f1c144b6f520ff7242"}
+  f0: gaussian
+  fixed: {k: 0, n: 1.5}
+  ranges: {omega: [20, 80], tau: [3, 40]}
+  note: "From the paper (Westlund and Meyer, Tables 1 and 2): the nine out-of-plane rows (geometry, measured BRDF) and its model's values, carried for comparison only. Chosen: the reference wavelength (where the catalog DHR shape equals its green-channel mean, so the green channel shows the fitted reference), a gaussian f0, the clear-coat index n = 1.5, k = 0 held, tau and Omega kept within the catalog's 3..40 and 20..80 deg, the DHR spectrum's shape (the catalog's hand-shaped one, for the hue) scaled to the DHR the rows give alone."
+  references:
+    - wavelength_um: 0.5441
+      residuals:
+        other: {rows: 9, rms_log: 0.0928495, worst_rel: 0.175171}
+        all: {rows: 9, rms_log: 0.0928495, worst_rel: 0.175171}
+      dhr: {target: 0.523792, rows_alone: 0.523782, tension_log: -1.99609e-05}

@@ -20,8 +20,9 @@ namespace nefbm::cli {
 namespace {
 
 struct FitOptions {
-  std::string measurements, dhr, f0 = "table", fix, id, name, category, out, report, note;
+  std::string measurements, dhr, f0 = "table", fix, range, id, name, category, out, report, note, description;
   bool json = false;
+  bool leave_one_out = false;
 };
 
 FirstSurface::Form form_option(const std::string& s) {
@@ -34,6 +35,26 @@ FirstSurface::Form form_option(const std::string& s) {
 nlohmann::ordered_json figures_json(const std::map<std::string, ClassFigures>& f) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const auto& [k, c] : f) j[k] = {{"rows", c.rows}, {"rms_log", c.rms_log}, {"worst_rel", c.worst_rel}};
+  return j;
+}
+
+bool in_plane(const MeasurementRow& r) {
+  const double s = std::fabs(std::remainder(r.phi, 180.0));
+  return s < 1e-9;
+}
+
+// The RMS of ln(model / measured) over the out-of-plane rows (those of Tables
+// 1 and 2), ours and the other model's where the file gives it.
+nlohmann::ordered_json out_of_plane_json(const MaterialFit& fit) {
+  double sum = 0, other_sum = 0;
+  int count = 0, other_count = 0;
+  for (const RowResidual& r : fit.residuals) {
+    if (in_plane(r.row)) continue;
+    sum += r.log_ratio() * r.log_ratio(), ++count;
+    if (std::isfinite(r.row.other_model)) other_sum += std::pow(std::log(r.row.other_model / r.row.brdf), 2), ++other_count;
+  }
+  nlohmann::ordered_json j = {{"rows", count}, {"rms_log", count ? std::sqrt(sum / count) : 0.0}};
+  if (other_count) j["other_model_rows"] = other_count, j["other_model_rms_log"] = std::sqrt(other_sum / other_count);
   return j;
 }
 
@@ -54,13 +75,9 @@ nlohmann::ordered_json summary_json(const MaterialFit& fit, const std::string& o
   }
   j["left_out_lines"] = nlohmann::ordered_json::array();
   for (const MeasurementRow& r : fit.left_out) j["left_out_lines"].push_back(r.line);
+  j["out_of_plane"] = out_of_plane_json(fit);
   j["warnings"] = fit.warnings;
   return j;
-}
-
-bool in_plane(const MeasurementRow& r) {
-  const double s = std::fabs(std::remainder(r.phi, 180.0));
-  return s < 1e-9;
 }
 
 std::string csv_number(double v) { return shortest_text(v); }
@@ -72,14 +89,19 @@ void write_report(const std::string& dir, const MaterialFit& fit, const std::str
                   const nlohmann::ordered_json& summary) {
   create_folders(dir);
   std::string rows = "line,wavelength_um,theta_i,theta_r,phi,class,measured,model,rel_residual\n";
-  std::string table = "wavelength_um,theta_i,theta_r,phi,measured,model,log_ratio\n";
+  std::string table = "wavelength_um,theta_i,theta_r,phi,measured,other_model,model,log_ratio,other_log_ratio\n";
+
   for (const RowResidual& r : fit.residuals) {
     const MeasurementRow& m = r.row;
     const std::string geo = csv_number(m.wavelength_um) + "," + csv_number(m.theta_i) + "," + csv_number(m.theta_r) + "," +
                             csv_number(m.phi);
     rows += std::to_string(m.line) + "," + geo + "," + row_class_name(r.cls) + "," + csv_number(m.brdf) + "," +
             csv_number(r.model) + "," + csv_number(r.model / m.brdf - 1.0) + "\n";
-    if (!in_plane(m)) table += geo + "," + csv_number(m.brdf) + "," + csv_number(r.model) + "," + csv_number(r.log_ratio()) + "\n";
+    if (in_plane(m)) continue;
+    const bool other = std::isfinite(m.other_model);
+    const double other_log = other ? std::log(m.other_model / m.brdf) : 0.0;
+    table += geo + "," + csv_number(m.brdf) + "," + (other ? csv_number(m.other_model) : "") + "," + csv_number(r.model) + "," +
+             csv_number(r.log_ratio()) + "," + (other ? csv_number(other_log) : "") + "\n";
   }
   write_table(dir, "rows", rows, {"class"});
   write_table(dir, "out_of_plane", table, {});
@@ -126,11 +148,13 @@ void run(const FitOptions& o) {
   MaterialFitOptions mo;
   mo.form = form_option(o.f0);
   mo.fixed = parse_fix_option(o.fix);
+  mo.ranges = parse_range_option(o.range);
   const std::string stem = std::filesystem::path(o.measurements).stem().string();
   mo.id = o.id.empty() ? stem : o.id;
   mo.name = o.name.empty() ? stem : o.name;
   mo.category = o.category;
   mo.note = o.note;
+  mo.description = o.description;
   const MeasurementFile m = read_measurements(o.measurements);
   std::optional<DhrFile> dhr;
   if (!o.dhr.empty()) dhr = read_dhr(o.dhr);
@@ -138,6 +162,16 @@ void run(const FitOptions& o) {
   write_file_atomically(o.out, fit.yaml);
   for (const std::string& w : fit.warnings) std::cerr << "nefbm: " << w << "\n";
   nlohmann::ordered_json j = summary_json(fit, o.out);
+  if (o.leave_one_out) {
+    const std::vector<double> loo = leave_one_out(m, dhr, mo, o.measurements);
+    double sum = 0;
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (size_t i = 0; i < loo.size(); ++i) {
+      sum += loo[i] * loo[i];
+      rows.push_back({{"line", m.rows[i].line}, {"log_ratio", loo[i]}});
+    }
+    j["leave_one_out"] = {{"rms_log", std::sqrt(sum / static_cast<double>(loo.size()))}, {"rows", rows}};
+  }
   if (!o.report.empty()) write_report(o.report, fit, o.out, j);
   j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.json) {
@@ -164,13 +198,17 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("--dhr", o->dhr, "CSV: wavelength_um,dhr[,incidence_deg]: eq. 11's spectrum, each reference's DHR held to it");
   cmd->add_option("--f0", o->f0, "f0 form: table, gaussian or cauchy")->capture_default_str();
   cmd->add_option("--fix", o->fix, "Parameters held, NAME=VALUE comma-separated (n, k, rho_d, rho_v, tau, omega, B, s)");
+  cmd->add_option("--range", o->range, "Ranges parameters are kept in, NAME=LO..HI comma-separated (tau=3..40,omega=20..80)");
   cmd->add_option("--id", o->id, "Catalog id (default: the measurement file's stem)");
   cmd->add_option("--name", o->name, "Material name (default: the measurement file's stem)");
   cmd->add_option("--category", o->category, "NEF category (paint, metal, ...)")->required();
   cmd->add_option("--note", o->note, "Text kept in the file's source.note: what was chosen, and why");
+  cmd->add_option("--description", o->description, "Text kept as the file's description");
   cmd->add_option("--out", o->out, "The material file written")->required();
   cmd->add_option("--report", o->report, "Folder for the report: rows, out-of-plane table, plots, summary");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
+  cmd->add_flag("--leave-one-out", o->leave_one_out,
+                "Also fit once without each row and report its prediction (ln(model / measured), and their RMS)");
   cmd->callback([o] { run(*o); });
 }
 
