@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "catalog.h"
+#include "measurement_file.h"
 #include "support/run_command.h"
 #include "support/temp_files.h"
 
@@ -44,13 +45,24 @@ TEST(Catalog, EveryMaterialIsSourcedAndHonestAboutItsParameters) {
     for (const auto& [k, v] : m.info().extra)
       if (k == "source") source = v;
     EXPECT_FALSE(source.empty()) << e.path << " has no source";
-    EXPECT_NE(source.find("representative"), std::string::npos) << e.path;
+    // Either representative parameters, said so, or fitted by nefbm fit to
+    // measurement files shipped in configs/measurements/ (issue 28), with one
+    // reference for each wavelength they measure.
+    const bool fitted = source.find("fitted_by: nefbm fit") != std::string::npos;
+    if (!fitted) EXPECT_NE(source.find("representative"), std::string::npos) << e.path;
     ASSERT_TRUE(m.dhr().has_value()) << e.path;
     EXPECT_LE(m.dhr()->front(), 0.38) << e.path;
     EXPECT_GE(m.dhr()->back(), 0.78) << e.path;
     const auto& s = m.dhr()->samples();
     for (size_t i = 1; i < s.size(); ++i) EXPECT_LE(s[i].first - s[i - 1].first, 0.010 + 1e-9) << e.path;
-    if (e.category == "metal" || e.category == "paint") {
+    if (fitted) {
+      const std::string csv = std::filesystem::path(e.path).stem().string() + ".csv";
+      EXPECT_NE(source.find(csv), std::string::npos) << e.path;
+      std::set<double> wavelengths;
+      for (const MeasurementRow& r : read_measurements(std::string(NEFBM_SOURCE_DIR) + "/configs/measurements/" + csv).rows)
+        wavelengths.insert(r.wavelength_um);
+      EXPECT_EQ(m.references().size(), wavelengths.size()) << e.path;
+    } else if (e.category == "metal" || e.category == "paint") {
       EXPECT_GE(m.references().size(), 3u) << e.path;
     }
     // The catalog id is the file's own.
