@@ -194,7 +194,7 @@ void run(const FitOptions& o) {
 void add_fit_command(CLI::App& app) {
   auto o = std::make_shared<FitOptions>();
   CLI::App* cmd = app.add_subcommand("fit", "Fit a material file to measured BRDF rows");
-  cmd->add_option("--measurements", o->measurements, "CSV: wavelength_um,theta_i,theta_r,phi,brdf[,sigma|weight]")->required();
+  cmd->add_option("--measurements", o->measurements, "CSV: wavelength_um,theta_i,theta_r,phi,brdf[,sigma|weight][,other_model]")->required();
   cmd->add_option("--dhr", o->dhr, "CSV: wavelength_um,dhr[,incidence_deg]: eq. 11's spectrum, each reference's DHR held to it");
   cmd->add_option("--f0", o->f0, "f0 form: table, gaussian or cauchy")->capture_default_str();
   cmd->add_option("--fix", o->fix, "Parameters held, NAME=VALUE comma-separated (n, k, rho_d, rho_v, tau, omega, B, s)");

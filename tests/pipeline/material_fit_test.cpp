@@ -123,12 +123,46 @@ TEST(MaterialFit, FixedParametersAreWrittenAsGiven) {
   EXPECT_NE(fit.yaml.find("fixed: {k: 0, n: 1.52, tau: 25}"), std::string::npos);
 }
 
+TEST(MaterialFit, RangesKeepParametersWithinThem) {
+  MaterialFitOptions o = options();
+  o.ranges = parse_range_option("tau=40..60,omega=10..12");  // the truth (30, 50) lies outside both
+  const MaterialFit fit = fit_material(parse_measurements(csv(), "paint.csv"), std::nullopt, o, "paint.csv");
+  const LoadedMaterial back = parse_material(fit.yaml, "f.yaml");
+  const ReferenceParams& p = back.material.references().at(0).params();
+  EXPECT_GE(p.tau_deg, 40.0);
+  EXPECT_LE(p.tau_deg, 60.0);
+  EXPECT_GE(p.omega_deg, 10.0);
+  EXPECT_LE(p.omega_deg, 12.0);
+  EXPECT_NE(fit.yaml.find("ranges: {omega: [10, 12], tau: [40, 60]}"), std::string::npos);
+}
+
+TEST(MaterialFit, LeaveOneOutPredictsEachRowFromTheOthers) {
+  // Twelve rows of a smooth lobe: every row is predicted from the other
+  // eleven about as well as the 2% noise allows.
+  std::vector<SignedGeometry> geos;
+  for (double ti : {-20.0, -40.0, -60.0})
+    for (double phi : {30.0, 70.0, 110.0, 150.0}) geos.push_back({Degrees(ti), Degrees(40), Degrees(phi)});
+  const MeasurementFile m = parse_measurements(test::protocol_csv(kTruth, geos, 0.02, 5), "oop.csv");
+  MaterialFitOptions o = options();
+  o.fixed = parse_fix_option("n=1.5,k=0,tau=30,omega=50");
+  const std::vector<double> loo = leave_one_out(m, std::nullopt, o, "oop.csv");
+  ASSERT_EQ(loo.size(), 12u);
+  double sum = 0;
+  for (double d : loo) sum += d * d;
+  EXPECT_LT(std::sqrt(sum / 12), 0.06);
+  EXPECT_GT(std::sqrt(sum / 12), 0.005) << "a left-out row's own noise is not fitted";
+}
+
 TEST(MaterialFit, FixOptionAndIdentityRefusals) {
   EXPECT_EQ(fix_refusal("n=1.5,x=2").rfind("<command line>: --fix: expected NAME=VALUE with NAME one of n, k, rho_d", 0), 0u);
   EXPECT_EQ(fix_refusal("n=-1"), "<command line>: --fix: n must be > 0");
   EXPECT_EQ(fix_refusal("n=1.5,n=1.6"), "<command line>: --fix: n given twice");
   EXPECT_EQ(fix_refusal("tau=abc"), "<command line>: --fix: tau: expected a finite decimal number");
   EXPECT_TRUE(fix_refusal("").empty());
+  const auto ranges = parse_range_option("tau=3..40,omega=20..80");
+  EXPECT_EQ(ranges.at("tau"), std::make_pair(3.0, 40.0));
+  EXPECT_EQ(ranges.at("omega"), std::make_pair(20.0, 80.0));
+  for (const char* bad : {"tau=40..3", "tau=3", "tau=a..4", "x=1..2"}) EXPECT_THROW(parse_range_option(bad), InputError) << bad;
   MaterialFitOptions o = options();
   o.category = "paints";
   try {

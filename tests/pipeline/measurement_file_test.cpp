@@ -3,6 +3,8 @@
 
 #include "measurement_file.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "util/error.h"
@@ -48,6 +50,13 @@ TEST(MeasurementFile, ReadsRowsWithOptionalSigmaOrWeight) {
   EXPECT_EQ(s.rows.at(0).sigma, 0.01);
   const MeasurementFile w = parse_measurements("wavelength_um,theta_i,theta_r,phi,brdf,weight\n0.55,0,10,0,1,4", "w.csv");
   EXPECT_EQ(w.rows.at(0).weight, 4.0);
+  EXPECT_TRUE(std::isnan(w.rows.at(0).other_model));
+  const MeasurementFile o =
+      parse_measurements("wavelength_um,theta_i,theta_r,phi,brdf,sigma,other_model\n0.55,0,10,0,1,0.01,0.9\n", "o.csv");
+  EXPECT_EQ(o.rows.at(0).sigma, 0.01);
+  EXPECT_EQ(o.rows.at(0).other_model, 0.9);
+  EXPECT_EQ(refusal("wavelength_um,theta_i,theta_r,phi,brdf,other_model\n0.55,0,10,0,1,0\n"), "m.csv:2:15: other_model: must be > 0");
+  EXPECT_EQ(refusal("wavelength_um,theta_i,theta_r,phi,brdf,other_model,sigma\n").rfind("m.csv:1:1: header:", 0), 0u);
 }
 
 TEST(MeasurementFile, ContentHashFollowsTheBytesNotThePath) {
