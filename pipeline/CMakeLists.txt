@@ -3,7 +3,19 @@
 # and under reports/ belongs to the library; the CLI is its own target.
 file(GLOB NEFBM_PIPELINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reports/*.cpp)
-add_library(nefbm_pipeline STATIC ${NEFBM_PIPELINE_SOURCES})
+# The build's identity (build_identity.h), generated at every build from the
+# sources themselves, so that an edit without a reconfigure still changes it.
+set(NEFBM_BUILD_IDENTITY_CPP ${CMAKE_CURRENT_BINARY_DIR}/build_identity.cpp)
+add_custom_target(nefbm_build_identity
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${NEFBM_BUILD_IDENTITY_CPP}
+          -DVERSION=${PROJECT_VERSION}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          "-DSANITIZE=${NEFBM_SANITIZE}" -P ${PROJECT_SOURCE_DIR}/cmake/build_identity.cmake
+  BYPRODUCTS ${NEFBM_BUILD_IDENTITY_CPP}
+  COMMENT "Build identity"
+  VERBATIM)
+add_library(nefbm_pipeline STATIC ${NEFBM_PIPELINE_SOURCES} ${NEFBM_BUILD_IDENTITY_CPP})
+add_dependencies(nefbm_pipeline nefbm_build_identity)
 target_include_directories(nefbm_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nefbm_pipeline PUBLIC nefbm_core PRIVATE nlohmann_json::nlohmann_json)
 find_package(PkgConfig REQUIRED)

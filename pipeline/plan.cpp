@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "build_identity.h"
 #include "catalog.h"
 #include "render/scene_file.h"
 #include "table_cache.h"
@@ -205,7 +206,7 @@ class Builder {
       tile.payload = Artifact::TileGroup{s, p, bvh_id, static_cast<int>(t), groups[t]};
       tile.deps = {bvh_id};
       Hasher th;
-      th.add(std::string_view("tile")).add(static_cast<uint64_t>(kRenderVersion));
+      th.add(std::string_view("tile")).add(static_cast<uint64_t>(kRenderVersion)).add(build_identity());
       th.add(plan_.nodes[bvh_id].key.lo).add(plan_.nodes[bvh_id].key.hi);
       th.add(static_cast<uint64_t>(spp)).add(static_cast<uint64_t>(sj.sampling)).add(static_cast<uint64_t>(sj.max_depth));
       th.add(job_.seed).add(sj.target_rel_error).add(static_cast<uint64_t>(sj.max_spp)).add(sj.clamp_luminance);

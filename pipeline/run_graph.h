@@ -41,7 +41,8 @@ RunReport merge_run(const JobSpec& job, const Plan& plan, const RunOptions& o);
 std::string run_dir(const RunOptions& o, const JobSpec& job);
 
 // manifest.json (or manifest.shard-I-of-N.json for a shard): every artifact
-// with its key, inputs, seconds, status and output paths.
+// with its key, inputs, seconds, status and output paths, and what a
+// comparison of two runs reads (run_inputs.h).
 void write_manifest(const JobSpec& job, const Plan& plan, const RunReport& r, const RunOptions& o);
 
 // Points <results>/<job>/latest at this run. Called only for a run (unsharded,

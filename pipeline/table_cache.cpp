@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "build_identity.h"
 #include "io/checked_file.h"
 #include "sampling/alias_file.h"
 #include "tables/table_file.h"
@@ -16,7 +17,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 Hash128 TableCache::table_key(const Material& m, const Channel& channel, Resolution res) {
   Hasher h;
-  h.add(std::string_view("nefbm-table")).add(static_cast<uint64_t>(kTableFormatVersion));
+  // The build's identity: a table's bytes are the model's and the builder's
+  // code, which no format version follows (its alias maps' key holds it too).
+  h.add(std::string_view("nefbm-table")).add(static_cast<uint64_t>(kTableFormatVersion)).add(build_identity());
   h.add(std::string_view(m.info().content_hash));
   h.add(static_cast<uint64_t>(channel.weight.samples().size()));
   for (const auto& [lambda, w] : channel.weight.samples()) h.add(lambda).add(w);

@@ -1,7 +1,7 @@
 #pragma once
 // Content-addressed tables and alias maps under <results>/cache/. A table's
 // key covers the material file's bytes, the channel's spectral weights, the
-// resolution and the format version; its alias maps' key covers the table's
+// resolution, the format version and the build's identity; its alias maps' key covers the table's
 // key and the alias format version. A cached file is checked (header, size,
 // checksum, extents) and a corrupt one rebuilt, never trusted. Writers are
 // atomic (write, then rename), so concurrent processes may share a cache.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "build_identity.h"
 #include "catalog.h"
 #include "commands.h"
 #include "io/atomic_file.h"
@@ -21,6 +22,9 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"nefbm: NEF Beard-Maxwell BRDF tables and batch renders", "nefbm"};
   app.require_subcommand(1);
+  // The identity every run's manifest records, so a run can be traced to its build.
+  app.set_version_flag("--version", "nefbm " + std::string(build_version()) + " (build " + std::string(build_identity()) + ")",
+                       "Print the version and the build's identity, and exit");
   // --catalog and --results are read after the subcommand too (run JOB
   // --results DIR): an option a subcommand does not know falls through to the
   // app's. Subcommands inherit this when they are added.

@@ -1,0 +1,28 @@
+#pragma once
+// What a run's manifest records so that two runs can be compared
+// (`nefbm compare`, pipeline/run_compare.h): the build, every input file by
+// content hash, each render's settings and cost, and seconds per artifact kind.
+
+#include <nlohmann/json.hpp>
+
+#include "run_graph.h"
+
+namespace nefbm {
+
+// Members added to manifest.json beside "artifacts":
+//   "build":   {"version", "identity"} (build_identity.h);
+//   "inputs":  [{"kind": job|material|scene|mesh|texture|environment, "name", "file", "hash"}],
+//              name the file's own name (the job's name for the job file:
+//              what a comparison matches on), hash
+//              XXH3-128 hex of its bytes;
+//   "renders": [{"scene", "point", "width", "height", "spp" (null when
+//              error-targeted), "seed", "sampling", "max_depth", "samples",
+//              "tile_seconds" (each tile group rendered by this run; cached
+//              ones are left out), "samples_per_second" (samples over the
+//              summed tile seconds; null when every tile came from the cache)}];
+//   "timing":  [{"kind", "seconds", "computed"}]: work seconds summed over the
+//              artifacts of each kind, and how many were computed, not cached.
+// Reads each input file once; a file that has gone since planning is an InputError.
+void add_run_inputs(nlohmann::ordered_json& manifest, const JobSpec& job, const Plan& plan, const RunReport& r);
+
+}  // namespace nefbm
