@@ -231,7 +231,7 @@ void write_manifest(const JobSpec& job, const Plan& plan, const RunReport& r, co
     if (!rec.error.empty()) e["error"] = rec.error;
     j["artifacts"].push_back(e);
   }
-  add_run_inputs(j, job, plan, r);
+  add_run_inputs(j, job, plan, r, o.results_root + "/cache");
   const std::string name = o.shard_count == 1 ? "manifest.json"
                                               : "manifest.shard-" + std::to_string(o.shard_index) + "-of-" +
                                                     std::to_string(o.shard_count) + ".json";

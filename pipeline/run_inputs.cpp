@@ -4,9 +4,14 @@
 #include <map>
 #include <set>
 
+#include <tbb/parallel_for.h>
+
 #include "build_identity.h"
+#include "io/material_file.h"
 #include "io/text_file.h"
 #include "render/scene_file.h"
+#include "table_cache.h"
+#include "tables/table_error.h"
 
 namespace nefbm {
 
@@ -80,6 +85,32 @@ json renders_of(const JobSpec& job, const Plan& plan, const RunReport& r) {
   return out;
 }
 
+// Per table this run built or found: what the model and the table say of the
+// material in that channel. Tables whose artifact failed are left out.
+json materials_of(const Plan& plan, const RunReport& r, const std::string& cache_dir) {
+  std::vector<const Artifact*> tables;
+  for (const Artifact& a : plan.nodes)
+    if (a.kind() == ArtifactKind::table && (r.records[a.id].status == ArtifactStatus::done || r.records[a.id].status == ArtifactStatus::cached))
+      tables.push_back(&a);
+  std::vector<json> rows(tables.size());
+  tbb::parallel_for(size_t{0}, tables.size(), [&](size_t i) {
+    const Artifact::Table& t = *tables[i]->as<Artifact::Table>();
+    const LoadedMaterial lm = load_material_file(t.material_file);
+    const Material& m = lm.material;
+    const Channel& ch = default_channels()[t.channel_index];
+    const ReferenceWeights w = m.weights_for(ch);
+    const TableArtifact table = TableCache(cache_dir).get(m, ch, t.resolution, false);
+    json e = {{"id", t.material}, {"name", file_name(t.material_file)}, {"channel", ch.name}, {"resolution", t.resolution.str()}};
+    for (double deg : {0.0, 60.0, 85.0}) e["albedo_" + std::to_string(static_cast<int>(deg))] = m.albedo(w, Degrees(deg)).total();
+    e["dhr"] = m.albedo(w, Degrees(m.dhr_incidence_deg())).total();
+    e["lookup_l2_rel"] = measure_table_error(m, w, *table.table).l2_rel;
+    rows[i] = std::move(e);
+  });
+  json out = json::array();
+  for (json& e : rows) out.push_back(std::move(e));
+  return out;
+}
+
 json timing_of(const Plan& plan, const RunReport& r) {
   std::map<std::string, std::pair<double, int>> by_kind;
   for (const Artifact& a : plan.nodes) {
@@ -94,10 +125,11 @@ json timing_of(const Plan& plan, const RunReport& r) {
 
 }  // namespace
 
-void add_run_inputs(json& manifest, const JobSpec& job, const Plan& plan, const RunReport& r) {
+void add_run_inputs(json& manifest, const JobSpec& job, const Plan& plan, const RunReport& r, const std::string& cache_dir) {
   manifest["build"] = {{"version", build_version()}, {"identity", build_identity()}};
   manifest["inputs"] = inputs_of(job, plan);
   manifest["renders"] = renders_of(job, plan, r);
+  manifest["materials"] = materials_of(plan, r, cache_dir);
   manifest["timing"] = timing_of(plan, r);
 }
 

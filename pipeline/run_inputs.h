@@ -20,9 +20,15 @@ namespace nefbm {
 //              "tile_seconds" (each tile group rendered by this run; cached
 //              ones are left out), "samples_per_second" (samples over the
 //              summed tile seconds; null when every tile came from the cache)}];
+//   "materials": [{"id", "name", "channel", "resolution", "albedo_0", "albedo_60",
+//              "albedo_85", "dhr" (the model's directional albedo at 0, 60,
+//              85 deg and at the material's dhr_incidence_deg, in the
+//              channel), "lookup_l2_rel" (tables/table_error.h)}], a table each;
 //   "timing":  [{"kind", "seconds", "computed"}]: work seconds summed over the
 //              artifacts of each kind, and how many were computed, not cached.
 // Reads each input file once; a file that has gone since planning is an InputError.
-void add_run_inputs(nlohmann::ordered_json& manifest, const JobSpec& job, const Plan& plan, const RunReport& r);
+// cache_dir: where the run's tables are (read back, never built here).
+void add_run_inputs(nlohmann::ordered_json& manifest, const JobSpec& job, const Plan& plan, const RunReport& r,
+                    const std::string& cache_dir);
 
 }  // namespace nefbm

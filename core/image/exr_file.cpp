@@ -136,21 +136,25 @@ void write_exr(const std::string& path, int width, int height, const std::vector
   write_file_atomically(path, stream.bytes());
 }
 
-Image read_exr_rgb(const std::string& path) {
+Image read_exr_rgb(const std::string& path) { return read_exr_layer(path, ""); }
+
+Image read_exr_layer(const std::string& path, const std::string& layer) {
   return with_input_file(path, [&](Imf::InputFile& file) {
     const Imath::Box2i dw = file.header().dataWindow();
     const int64_t w = int64_t{dw.max.x} - dw.min.x + 1, h = int64_t{dw.max.y} - dw.min.y + 1;
     if (w < 1 || h < 1 || w * h > kMaxPixels)
       input_error(path, "data window " + std::to_string(w) + "x" + std::to_string(h) +
                             " is empty or too large");
+    const std::string prefix = layer.empty() ? "" : layer + ".";
+    const std::string r_name = prefix + "R", y_name = prefix + "Y";
     const Imf::ChannelList& channels = file.header().channels();
-    const bool has_r = channels.findChannel("R") != nullptr, has_y = channels.findChannel("Y") != nullptr;
+    const bool has_r = channels.findChannel(r_name) != nullptr, has_y = channels.findChannel(y_name) != nullptr;
     if (!has_r && !has_y) {
       std::string found;
       for (auto it = channels.begin(); it != channels.end(); ++it)
         found += (found.empty() ? "" : ", ") + std::string(it.name());
-      input_error(path, "no R or Y channel (channels: " + (found.empty() ? std::string("none") : found) +
-                            ")");
+      input_error(path, "no " + r_name + " or " + y_name + " channel (channels: " +
+                            (found.empty() ? std::string("none") : found) + ")");
     }
 
     Image image(static_cast<int>(w), static_cast<int>(h));
@@ -160,12 +164,12 @@ Image read_exr_rgb(const std::string& path) {
     if (has_r) {
       const char* rgb[3] = {"R", "G", "B"};
       for (int c = 0; c < 3; ++c) {
-        has[c] = channels.findChannel(rgb[c]) != nullptr;
+        has[c] = channels.findChannel(prefix + rgb[c]) != nullptr;
         if (has[c])
-          frame.insert(rgb[c], Imf::Slice::Make(Imf::FLOAT, image.rgb.data() + c, dw, x_stride, y_stride));
+          frame.insert(prefix + rgb[c], Imf::Slice::Make(Imf::FLOAT, image.rgb.data() + c, dw, x_stride, y_stride));
       }
     } else {
-      frame.insert("Y", Imf::Slice::Make(Imf::FLOAT, image.rgb.data(), dw, x_stride, y_stride));
+      frame.insert(y_name, Imf::Slice::Make(Imf::FLOAT, image.rgb.data(), dw, x_stride, y_stride));
     }
     file.setFrameBuffer(frame);
     file.readPixels(dw.min.y, dw.max.y);
@@ -174,6 +178,18 @@ Image read_exr_rgb(const std::string& path) {
       if (!has[2]) image.rgb[i + 2] = image.rgb[i];
     }
     return image;
+  });
+}
+
+std::vector<std::pair<std::string, std::string>> read_exr_attributes(const std::string& path, const std::string& prefix) {
+  return with_input_file(path, [&](Imf::InputFile& file) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (auto it = file.header().begin(); it != file.header().end(); ++it) {
+      const std::string name = it.name();
+      if (name.rfind(prefix, 0) != 0) continue;
+      if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) out.emplace_back(name, a->value());
+    }
+    return out;
   });
 }
 

@@ -45,6 +45,15 @@ void write_exr(const std::string& path, int width, int height, const std::vector
 // more than 2^28 pixels.
 Image read_exr_rgb(const std::string& path);
 
+// Another layer as an Image: name.R, name.G, name.B (or name.Y in all three),
+// e.g. "variance" or "count"; "" is the beauty, as read_exr_rgb. Throws as
+// read_exr_rgb does, naming the channels the file has when the layer is not there.
+Image read_exr_layer(const std::string& path, const std::string& layer);
+
+// Every string attribute whose name starts with `prefix` (e.g. "nefbm."), in
+// the header's order (by name). Throws as read_exr_rgb does.
+std::vector<std::pair<std::string, std::string>> read_exr_attributes(const std::string& path, const std::string& prefix);
+
 // The string attribute `name` of the file's header, "" when there is none or
 // it is not a string. Throws InputError as read_exr_rgb does for a file that
 // cannot be read.

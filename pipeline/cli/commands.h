@@ -76,5 +76,8 @@ void add_job_commands(CLI::App& app, const std::shared_ptr<GlobalOptions>& globa
 void add_submit_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& global);
 // status: a run's per-shard progress.
 void add_status_command(CLI::App& app);
+// compare RUN_A RUN_B: sets exit_code to kExitChanged with --fail-on-change when something changed.
+inline constexpr int kExitChanged = 3;
+void add_compare_command(CLI::App& app, int& exit_code);
 
 }  // namespace nefbm::cli

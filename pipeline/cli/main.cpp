@@ -1,7 +1,7 @@
 // nefbm: batch renderer for measured-material catalogs (NEF Beard-Maxwell).
 // Exit status: 0 success, 2 bad input (message names file, field and line),
 // 1 a file that cannot be written (message names it and the reason) or an
-// internal error.
+// internal error, 3 `compare --fail-on-change` found a change.
 
 #include <csignal>
 #include <iostream>
@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   cli::add_job_commands(app, global, exit_code);
   cli::add_submit_command(app, global);
   cli::add_status_command(app);
+  cli::add_compare_command(app, exit_code);
   cli::require_decimal_numbers(app);
   // CLI11's own refusals (a missing or malformed option) in the form of the
   // others: the command line as the place, then what is wrong.
