@@ -13,7 +13,7 @@ namespace nefbm {
 
 namespace {
 
-const std::vector<std::string> kRootKeys{"job", "seed", "materials", "scenes", "sweep", "reports"};
+const std::vector<std::string> kRootKeys{"job", "seed", "materials", "scenes", "sweep", "reports", "compare_to"};
 const std::vector<std::string> kMaterialKeys{"id", "all", "resolution"};
 const std::vector<std::string> kSceneKeys{"scene", "name", "spp", "time_budget_s", "target_rel_error", "max_spp", "sampling",
                                           "max_depth", "tile", "reference", "clamp", "for_each_material"};
@@ -36,10 +36,10 @@ void refuse_unknown_keys(const YamlField& map, const std::vector<std::string>& k
 const std::string kFolderNameRule =
     "a name of letters, digits, '-' and '_', not starting with '-', at most " + std::to_string(kMaxNameBytes) + " of them";
 // Names the results layout gives its own folders (jobs/README.md, "Results"):
-// <results>/cache beside the jobs, and <run>/reports, <run>/budget and
-// <run>/slurm beside the scenes.
+// <results>/cache beside the jobs, and <run>/reports, <run>/budget,
+// <run>/slurm and <run>/compare beside the scenes.
 const std::vector<std::string> kReservedJobNames{"cache"};
-const std::vector<std::string> kReservedSceneNames{"reports", "budget", "slurm"};
+const std::vector<std::string> kReservedSceneNames{"reports", "budget", "slurm", "compare"};
 
 void refuse_reserved(const YamlField& f, const std::string& name, const std::vector<std::string>& reserved,
                      const std::string& what) {
@@ -347,6 +347,13 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
         if (other.kind == rep.kind) (*r)[i].fail("report '" + rep.kind + "' is given twice");
       j.reports.push_back(std::move(rep));
     }
+  }
+  if (const auto c = root.find("compare_to")) {
+    j.compare_to = c->text();
+    j.compare_to_where = c->location();
+    if (j.compare_to != "previous" && (!is_folder_name(j.compare_to) || j.compare_to == "latest"))
+      c->fail("must be previous (the newest earlier finished run of this job) or a run id, " + kFolderNameRule +
+              ", other than latest");
   }
   check_reports(j);
   if (j.scenes.empty() && j.reports.empty()) scenes.fail("a job needs at least one scene or report");

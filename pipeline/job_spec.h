@@ -92,6 +92,12 @@ struct JobSpec {
   std::vector<Resolution> sweep_resolution;  // empty: no sweep over resolution
   std::vector<int> sweep_spp;                // empty: no sweep over spp
   std::vector<ReportSpec> reports;
+  // compare_to: "previous" (the newest earlier finished run of this job under
+  // the same results root) or a run id: the run writes its comparison with
+  // that run into <run>/compare/ and report.html opens with it
+  // (run_compare.h). "" without.
+  std::string compare_to;
+  FileLocation compare_to_where;
   // Filled by resolve_auto_resolutions (auto_resolution.h): the resolutions
   // chosen for the materials of `resolution: auto` selections, by id.
   std::map<std::string, ChannelResolutions> auto_resolutions;

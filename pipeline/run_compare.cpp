@@ -232,6 +232,58 @@ RunComparison compare_runs(const FinishedRun& a, const FinishedRun& b, const std
   return c;
 }
 
+std::optional<FinishedRun> baseline_run(const std::string& results_root, const std::string& job, const std::string& this_run,
+                                        const std::string& compare_to, const FileLocation& where) {
+  const fs::path job_dir = fs::path(results_root) / job;
+  if (compare_to != "previous") {
+    try {
+      return read_finished_run((job_dir / compare_to).string());
+    } catch (const InputError& e) {
+      throw InputError(where, "compare_to", e.what());
+    }
+  }
+  std::optional<FinishedRun> newest;
+  fs::file_time_type newest_time;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(job_dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name == this_run || name == "latest" || !e.is_directory()) continue;
+    const fs::path m = e.path() / "manifest.json";
+    const fs::file_time_type t = fs::last_write_time(m, ec);
+    if (ec) {
+      ec.clear();
+      continue;
+    }
+    if (newest && t <= newest_time) continue;
+    try {
+      newest = read_finished_run(e.path().string());
+      newest_time = t;
+    } catch (const InputError&) {  // a damaged run is no baseline
+    }
+  }
+  return newest;
+}
+
+void write_run_comparison(const std::string& run_dir, const std::optional<FinishedRun>& baseline, const std::string& note) {
+  const std::string out = run_dir + "/compare";
+  create_folders(out);
+  if (!baseline) {
+    write_file_atomically(out + "/comparison.json", nlohmann::ordered_json({{"baseline", nullptr}, {"note", note}}).dump(1) + "\n");
+    return;
+  }
+  const RunComparison c = compare_runs(*baseline, read_finished_run(run_dir), out);
+  for (const ImageVerdict& v : c.images) {
+    const std::string key = v.scene + (v.point.empty() ? "" : "/" + v.point);
+    const std::string preview = baseline->dir + "/" + key + "/preview.png";
+    std::error_code ec;
+    if (fs::is_regular_file(preview, ec))
+      write_file_atomically(out + "/" + file_stem(key) + ".a.png", read_text_file(preview, kMaxDataFileBytes));
+  }
+  nlohmann::ordered_json j = comparison_json(c);
+  j["baseline"] = baseline->run_id;
+  write_file_atomically(out + "/comparison.json", j.dump(1) + "\n");
+}
+
 nlohmann::ordered_json comparison_json(const RunComparison& c) {
   nlohmann::ordered_json j = {{"changed", c.changed()}, {"run_a", c.run_a}, {"run_b", c.run_b}, {"same_build", c.same_build},
                               {"reproducibility_failure", c.reproducibility_failure}};

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "image_compare.h"
+#include "util/error.h"
 
 namespace nefbm {
 
@@ -70,6 +71,21 @@ struct RunComparison {
 
 // out_dir: where heat maps go (created); "" for none.
 RunComparison compare_runs(const FinishedRun& a, const FinishedRun& b, const std::string& out_dir);
+
+// The baseline a run of `job` with `compare_to` (job_spec.h) is compared
+// with: "previous", the finished run (manifest.json) of <results>/<job>/ other
+// than `this_run` whose manifest was written last (nullopt when there is
+// none); a run id, that run, an InputError at compare_to's line when it is no
+// finished run.
+std::optional<FinishedRun> baseline_run(const std::string& results_root, const std::string& job, const std::string& this_run,
+                                        const std::string& compare_to, const FileLocation& where);
+
+// A run's own comparison with its baseline, under <run_dir>/compare/:
+// comparison.json (comparison_json), the heat maps, and the baseline's
+// previews (<key>.a.png) so that the page shows both without leaving the
+// folder. Without a baseline, comparison.json says why (`{"baseline": null,
+// "note"}`). report.html opens with it (reports/html_report.h).
+void write_run_comparison(const std::string& run_dir, const std::optional<FinishedRun>& baseline, const std::string& note);
 
 // As `nefbm compare --json` prints it: {"changed", "run_a", "run_b", "same_build",
 // "reproducibility_failure", "images": [{"scene", "point", "changed", "reason",

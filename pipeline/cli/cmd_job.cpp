@@ -22,6 +22,7 @@
 #include "reports/html_report.h"
 #include "text_format.h"
 #include "resource_caps.h"
+#include "run_compare.h"
 #include "run_graph.h"
 #include "time_budget.h"
 #include "util/error.h"
@@ -87,6 +88,20 @@ void warn_of_unreachable_lights(const JobSpec& j) {
           for (Strategy st : r.strategies) warn(sj, st, " (convergence report)");
 }
 
+// compare_to: the run's comparison with its baseline into <run>/compare/,
+// before report.html is written, which opens with it. A baseline whose
+// images cannot be read is said there and on stderr; the run stands.
+void compare_with_baseline(const JobSpec& j, const RunOptions& ro) {
+  if (j.compare_to.empty()) return;
+  const std::optional<FinishedRun> base = baseline_run(ro.results_root, j.job, ro.run_id, j.compare_to, j.compare_to_where);
+  try {
+    write_run_comparison(run_dir(ro, j), base, "no earlier finished run of job " + j.job + " to compare with");
+  } catch (const InputError& e) {
+    std::cerr << "nefbm: warning: compare_to: " << e.what() << "\n";
+    write_run_comparison(run_dir(ro, j), std::nullopt, std::string("the comparison failed: ") + e.what());
+  }
+}
+
 void validate(const JobOptions& o, const GlobalOptions& g) {
   const CheckedJob c = check_job(o.job, g.catalog_dir, o.threads);
   warn_of_unreachable_lights(c.job);
@@ -137,6 +152,8 @@ int run(const JobOptions& o, const GlobalOptions& g) {
   require_folder_path(g.results_dir, {"<command line>", 0, 0}, "--results");
   contained_path(g.results_dir, run_dir(ro, j), {"<command line>", 0, 0}, "--results");
   require_folder_path(run_dir(ro, j), {"<command line>", 0, 0}, "--results");  // <results>/<job> a plain file: before any work
+  if (!j.compare_to.empty() && j.compare_to != "previous")  // a named baseline must be there before any work
+    baseline_run(g.results_dir, j.job, ro.run_id, j.compare_to, j.compare_to_where);
   for (const std::string& line : resolve_auto_resolutions(j, g.catalog_dir, g.cache_dir()))
     std::cerr << "resolution: auto: " << line << "\n";
   resolve_time_budgets(j, {run_dir(ro, j), g.catalog_dir, g.cache_dir(), true});
@@ -151,6 +168,7 @@ int run(const JobOptions& o, const GlobalOptions& g) {
   const RunReport r = run_plan(j, p, ro);
   print_summary(p, r);  // first: a manifest that cannot be written still leaves the summary
   write_manifest(j, p, r, ro);
+  if (ro.shard_count == 1) compare_with_baseline(j, ro);
   const bool page_written = ro.shard_count > 1 || write_html_report_or_warn(dir, std::cerr);  // a shard: at merge
   const bool ok = r.ok() && page_written;
   if (ok && ro.shard_count == 1) point_latest(ro, j);
@@ -182,6 +200,7 @@ int merge(const JobOptions& o, const GlobalOptions&) {
   const RunReport r = merge_run(j, p, ro);
   print_summary(p, r);
   write_manifest(j, p, r, ro);
+  compare_with_baseline(j, ro);
   const bool page_written = write_html_report_or_warn(r.run_dir, std::cerr);
   const bool ok = r.ok() && page_written;
   if (ok) point_latest(ro, j);

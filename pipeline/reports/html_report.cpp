@@ -24,6 +24,7 @@
 #include "reports/run_folder.h"
 #include "reports/run_manifest.h"
 #include "reports/svg_inline.h"
+#include "text_format.h"
 #include "util/ascii_case.h"
 
 namespace nefbm {
@@ -439,6 +440,85 @@ std::string reports_html(const fs::path& dir, Page& page) {
   return "<section id=\"" + id + "\" class=\"card\"><h2>Reports</h2><p class=\"muted\">This run has no reports.</p></section>";
 }
 
+// compare/comparison.json's image key as its files are named: scene, or scene_point.
+std::string compare_stem(const json& image) {
+  const std::string point = text_of(image, "point");
+  return text_of(image, "scene") + (point.empty() ? "" : "_" + point);
+}
+
+// A cell's image from the run folder, or a dash where it is missing.
+std::string cell_img(const fs::path& dir, const std::string& rel, const std::string& alt) {
+  const std::optional<std::string> img = png_img(dir, rel, alt);
+  return img ? "<a href=\"" + url_path(rel) + "\">" + *img + "</a>" : "<span class=\"muted\">-</span>";
+}
+
+// "Changes since <run id>": the run's comparison with its baseline
+// (compare_to, pipeline/run_compare.h), first on the page; "" without one.
+std::string changes_section(const fs::path& dir, Page& page) {
+  const std::optional<std::string> text = read_file_if_present(dir / "compare" / "comparison.json");
+  if (!text) return "";
+  const json c = json::parse(*text, nullptr, false);
+  const std::string baseline = c.is_object() ? text_of(c, "baseline") : "";
+  const std::string title = baseline.empty() ? "Changes" : "Changes since " + baseline;
+  const std::string id = page.anchor("changes");
+  page.contents(1, id, html_escape(title));
+  std::string out = "<section id=\"" + id + "\" class=\"card changes\"><h2>" + html_escape(title) + "</h2>";
+  if (c.is_discarded() || !c.is_object()) return out + page.warning("compare/comparison.json is not valid JSON.") + "</section>";
+  if (baseline.empty()) return out + "<p class=\"muted\">" + html_escape(text_of(c, "note")) + "</p></section>";
+  const bool changed = true_at(c, "changed");
+  out += "<p class=\"verdict\">" + status_badge(changed ? "failed" : "ok") + " " +
+         (changed ? "Changed beyond noise." : "No change beyond noise.") + "</p>";
+  if (true_at(c, "reproducibility_failure"))
+    out += "<p class=\"note\"><b>Reproducibility failure:</b> the inputs, the build and the settings are the same, yet "
+           "the results changed.</p>";
+  if (!true_at(c, "same_build")) out += "<p class=\"note\">The two runs come from different builds.</p>";
+  out += "<div class=\"scroll\"><table><thead><tr><th>image</th><th>verdict</th><th>|z| &gt; 4 (noise alone)</th>"
+         "<th>mean luminance change</th><th>relMSE</th><th>" + html_escape(baseline) + "</th><th>this run</th><th>z</th></tr></thead><tbody>";
+  for (const json& i : member(c, "images")) {
+    const std::string point = text_of(i, "point"), key = text_of(i, "scene") + (point.empty() ? "" : "/" + point);
+    const bool ch = true_at(i, "changed");
+    char stats[160];
+    std::snprintf(stats, sizeof stats, "<td>%.2e (%.1e)</td><td>%+.4g &plusmn; %.2g</td><td>%.3g</td>", number_of(i, "z_outlier_fraction"),
+                  number_of(i, "expected_outlier_fraction"), number_of(i, "mean_change"), number_of(i, "mean_change_stderr"),
+                  number_of(i, "relmse"));
+    out += "<tr><td>" + html_escape(key) + "</td><td" + (ch ? " class=\"bad\"" : "") + ">" + (ch ? "changed" : "same") +
+           (ch ? "<br><span class=\"muted\">" + html_escape(text_of(i, "reason")) + "</span>" : "") + "</td>" + stats +
+           "<td>" + cell_img(dir, "compare/" + compare_stem(i) + ".a.png", key + " in " + baseline) + "</td><td>" +
+           cell_img(dir, key + "/preview.png", key) + "</td><td class=\"zmap\">" + cell_img(dir, "compare/" + compare_stem(i) + ".z.png", key + " z-scores") +
+           "</td></tr>";
+  }
+  out += "</tbody></table></div>";
+  const auto list = [&](const char* key, const std::string& head, const auto& line) {
+    const json& items = member(c, key);
+    if (!items.is_array() || items.empty()) return;
+    out += "<h3>" + head + "</h3><ul>";
+    for (const json& e : items) out += "<li>" + line(e) + "</li>";
+    out += "</ul>";
+  };
+  const auto plain = [](const json& e) { return html_escape(e.is_string() ? e.get<std::string>() : e.dump()); };
+  list("materials", "Materials", [](const json& m) {
+    return html_escape(text_of(m, "id") + " " + text_of(m, "channel") + " " + text_of(m, "field") + ": " + text_of(m, "a") + " → " + text_of(m, "b"));
+  });
+  list("inputs", "Inputs that differ", [](const json& d) {
+    return html_escape(text_of(d, "kind") + " " + text_of(d, "name") + ": " + text_of(d, "a") + " → " + text_of(d, "b"));
+  });
+  json slower = json::array();
+  for (const json& t : member(c, "timing"))
+    if (true_at(t, "slower")) slower.push_back(t);
+  if (!slower.empty()) {
+    out += "<h3>Slower</h3><ul>";
+    for (const json& t : slower)
+      out += "<li>" + html_escape(text_of(t, "what")) + format(": %.4g → %.4g ", number_of(t, "a"), number_of(t, "b")) +
+             html_escape(text_of(t, "unit")) + "</li>";
+    out += "</ul>";
+  }
+  list("only_in_a", "Images only in " + html_escape(baseline), plain);
+  list("only_in_b", "Images only in this run", plain);
+  list("materials_only_in_a", "Materials only in " + html_escape(baseline), plain);
+  list("materials_only_in_b", "Materials only in this run", plain);
+  return out + "</section>";
+}
+
 const char* kStyle = R"css(
 :root{--fg:#1f2933;--muted:#616e7c;--line:#dde2e8;--bg:#f3f5f7;--card:#fff;--accent:#1f5fa8;
 --ok:#1a7f37;--ok-bg:#e3f4e8;--err:#b42318;--err-bg:#fdeceb;--warn:#8a5a00;--warn-bg:#fff4d6;--info:#1f5fa8;--info-bg:#e8f0fb}
@@ -514,6 +594,8 @@ div.scroll{overflow-x:auto;max-width:100%}
 ul.data{padding-left:20px}
 div.warn{background:var(--warn-bg);border:1px solid #f0d48a;border-left:4px solid #d99a00;border-radius:4px;padding:6px 10px;margin:8px 0;color:#5c3d00}
 div.warn b{text-transform:uppercase;font-size:11px;letter-spacing:.5px;margin-right:6px}
+section.changes td img{width:128px;height:auto}
+section.changes td.zmap img{width:240px}
 footer{color:var(--muted);font-size:12px;text-align:center;padding:0 0 28px}
 )css";
 
@@ -523,6 +605,7 @@ std::string page_html(const fs::path& dir) {
   const std::vector<Manifest>& manifests = read.manifests;
   std::string problems;
   for (const std::string& p : read.problems) problems += page.warning(p);
+  const std::string changes = changes_section(dir, page);
   const std::string run = run_section(manifests, problems, dir.string(), page);
   const std::string renders = renders_section(dir, manifests, page);
   const std::string reports = reports_html(dir, page);
@@ -539,7 +622,7 @@ std::string page_html(const fs::path& dir) {
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
          "<title>" + html_escape(o.job) + " " + html_escape(o.run_id) + " - nefbm</title><style>" + kStyle + "</style></head>\n"
          "<body><header class=\"top\"><div class=\"wrap\"><h1>" + html_escape(o.job) + "</h1><p class=\"sub\">" + sub +
-         "</p></div></header>\n<main class=\"wrap\">" + page.toc_html() + "\n" + run + "\n" + renders + "\n" + reports +
+         "</p></div></header>\n<main class=\"wrap\">" + page.toc_html() + "\n" + changes + "\n" + run + "\n" + renders + "\n" + reports +
          "\n</main><footer>Written by nefbm. Images, tables and data files are linked relative to this folder.</footer>"
          "</body></html>\n";
 }

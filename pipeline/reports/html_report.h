@@ -1,6 +1,8 @@
 #pragma once
 // report.html: one page a run, for people, readable offline in a browser.
-// At the top the run's outcome (manifest.json, or the shard manifests of a
+// First, for a job with compare_to, "Changes since <run id>"
+// (compare/comparison.json: verdicts, both previews and the z-score map per
+// image, material, input and cost changes). Then the run's outcome (manifest.json, or the shard manifests of a
 // sharded run not merged yet): job, run id, date, seconds, ok or failed,
 // artifact counts by kind and status, and every failed artifact with its
 // error. Then the renders (each merge's preview.png, linking its image.exr),

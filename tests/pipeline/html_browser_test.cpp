@@ -114,6 +114,30 @@ TEST(HtmlBrowser, TheReportOfARealRunLoadsCleanlyAndDrawsSomething) {
   EXPECT_TRUE(all_gone(run.path + "/chromium"));
 }
 
+// A run compared with the one before (compare_to): its "Changes since"
+// section's previews and heat maps load, and the page draws.
+TEST(HtmlBrowser, TheChangesSinceTheLastRunLoadWithTheirImages) {
+  SKIP_WITHOUT_CHROMIUM();
+  test::TempDir d("html_changes");
+  const std::string scenes = std::string(NEFBM_SOURCE_DIR) + "/configs/scenes/";
+  for (const char* seed : {"1", "2"}) {
+    test::write_bytes(d.path + "/job.yaml", std::string("job: changes\nseed: ") + seed + "\ncompare_to: previous\nscenes:\n"
+                      "  - scene: " + scenes + "furnace.yaml\n    spp: 4\n");
+    const auto r = test::run_nefbm("--results " + d.path + "/results run " + d.path + "/job.yaml --run-id r" + seed);
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const std::string page = d.path + "/results/changes/r2/report.html";
+  ASSERT_NE(test::read_bytes(page).find("Changes since r1"), std::string::npos);
+  test::PageVisit v;
+  {
+    test::HeadlessChromium chromium(d.path + "/chromium");
+    v = chromium.visit(page, kWidth, kHeight);
+  }
+  ASSERT_EQ(v.problem, "") << visit_problem(v);
+  EXPECT_TRUE(v.errors.empty()) << visit_problem(v);
+  EXPECT_TRUE(drawn(ink_of(v.screenshot_png, d.path)));
+}
+
 // The checks above would pass on a page that is broken: this one is, in
 // each of the ways they look for, and each is caught on its own.
 TEST(HtmlBrowser, ABrokenImageAScriptErrorAConsoleErrorAndABlankPageAreCaught) {

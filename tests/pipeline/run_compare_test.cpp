@@ -39,12 +39,16 @@ struct TinyJob : test::SpecDir {
           "lights: [{type: environment, radiance: [1, 1, 1]}]\n"
           "objects: [{type: sphere, center: [0, 0, 0], radius: 1, material: {lambert: [0.5, 0.5, 0.5]}}]\n");
   }
-  // Runs the job with this seed and the ball's max_depth as run `id`.
-  void run(const std::string& id, int seed, int max_depth = 5) const {
+  // Runs the job with this seed and the ball's max_depth as run `id`;
+  // `extra`: more of the job spec.
+  test::CommandResult try_run(const std::string& id, int seed, int max_depth = 5, const std::string& extra = "") const {
     write("job.yaml", "job: tiny\nseed: " + std::to_string(seed) +
                           "\nscenes:\n  - scene: ball.yaml\n    spp: 64\n    tile: 16\n    max_depth: " +
-                          std::to_string(max_depth) + "\n  - scene: grey.yaml\n    spp: 16\n    tile: 8\n");
-    const auto r = test::run_shell("cd " + path + " && " + NEFBM_BIN + " run job.yaml --results res --run-id " + id);
+                          std::to_string(max_depth) + "\n  - scene: grey.yaml\n    spp: 16\n    tile: 8\n" + extra);
+    return test::run_shell("cd " + path + " && " + NEFBM_BIN + " run job.yaml --results res --run-id " + id);
+  }
+  void run(const std::string& id, int seed, int max_depth = 5, const std::string& extra = "") const {
+    const auto r = try_run(id, seed, max_depth, extra);
     ASSERT_EQ(r.status, 0) << r.err;
   }
   // The material's DHR spectrum scaled by `factor` (eq. 11 renormalises rho_d to it).
@@ -167,6 +171,39 @@ TEST(RunCompare, ImagesInOneRunOnlyAndFoldersThatAreNoFinishedRunsAreSaid) {
   // latest names the last run.
   r = test::run_nefbm("compare " + j.path + "/res/tiny/latest " + j.run_dir("a") + " --json");
   EXPECT_EQ(r.status, 0) << r.err;
+}
+
+TEST(RunCompare, ARunWithCompareToWritesItsChangesAndItsPageOpensWithThem) {
+  TinyJob j;
+  j.run("first", 7, 5, "compare_to: previous\n");
+  const json none = json::parse(test::read_bytes(j.run_dir("first") + "/compare/comparison.json"));
+  EXPECT_TRUE(none["baseline"].is_null());
+  EXPECT_NE(none["note"].get<std::string>().find("no earlier finished run"), std::string::npos);
+
+  j.scale_dhr(1.02);
+  j.run("second", 8, 5, "compare_to: previous\n");
+  const json c = json::parse(test::read_bytes(j.run_dir("second") + "/compare/comparison.json"));
+  EXPECT_EQ(c["baseline"], "first");
+  EXPECT_TRUE(c["changed"]);
+  EXPECT_TRUE(image(c, "ball")["changed"]);
+  EXPECT_FALSE(image(c, "grey")["changed"]);
+  for (const char* f : {"ball.a.png", "ball.z.png", "grey.a.png", "grey.z.png"})
+    EXPECT_TRUE(fs::is_regular_file(j.run_dir("second") + "/compare/" + f)) << f;
+  const std::string page = test::read_bytes(j.run_dir("second") + "/report.html");
+  const size_t changes = page.find("<h2>Changes since first</h2>"), run = page.find("<h2>Run</h2>");
+  ASSERT_NE(changes, std::string::npos);
+  EXPECT_LT(changes, run);
+  EXPECT_NE(page.find("compare/ball.z.png"), std::string::npos);
+  EXPECT_NE(page.find("0221 G albedo_0"), std::string::npos);
+
+  // A run id: that run, even when a later one exists; one that is not there is refused before any work.
+  j.run("third", 9, 5, "compare_to: first\n");
+  EXPECT_EQ(json::parse(test::read_bytes(j.run_dir("third") + "/compare/comparison.json"))["baseline"], "first");
+  const auto r = j.try_run("fourth", 9, 5, "compare_to: nowhere\n");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("job.yaml:11:13: compare_to: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no such run folder"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(j.run_dir("fourth") + "/manifest.json"));
 }
 
 }  // namespace nefbm
