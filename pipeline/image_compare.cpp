@@ -49,18 +49,27 @@ double bonferroni_threshold(double alpha, size_t tests) {
 ImageComparison compare_images(const RenderedImage& a, const RenderedImage& b, double false_alarm) {
   if (a.width != b.width || a.height != b.height) throw std::invalid_argument("images of different sizes");
   const int w = a.width, h = a.height;
-  const int bx = (w + kCompareBlock - 1) / kCompareBlock, by = (h + kCompareBlock - 1) / kCompareBlock;
+  // Blocks of 16, 32, 64, ... pixels a side, while smaller than the image: a
+  // change confined to an object is tested at about its own size, where the
+  // rest of the image's noise does not dilute it.
+  struct Grid {
+    int size, columns;
+    std::vector<Sums> sums;  // 3 a block, R G B
+  };
+  std::vector<Grid> grids;
+  for (int size = kCompareBlock; size < std::max(w, h); size *= 2) {
+    const int columns = (w + size - 1) / size, rows = (h + size - 1) / size;
+    grids.push_back({size, columns, std::vector<Sums>(3 * static_cast<size_t>(columns) * rows)});
+  }
   ImageComparison out;
   out.identical = a.mean == b.mean && a.variance == b.variance && a.count == b.count;
   out.z.assign(static_cast<size_t>(w) * h, 0.0);
-  std::vector<Sums> blocks(3 * static_cast<size_t>(bx) * by);
   Sums whole[3];
   size_t outliers = 0;
   double relmse = 0, lum_a = 0, lum_b = 0, lum_var = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const size_t p = static_cast<size_t>(y) * w + x;
-      const size_t block = static_cast<size_t>(y / kCompareBlock) * bx + x / kCompareBlock;
       const double na = a.count[p], nb = b.count[p];
       double largest = 0;
       for (int c = 0; c < 3; ++c) {
@@ -83,7 +92,7 @@ ImageComparison compare_images(const RenderedImage& a, const RenderedImage& b, d
         relmse += (mb - ma) * (mb - ma) / (ma * ma + 0.01);
         if (std::fabs(z) > std::fabs(largest)) largest = z;
         whole[c].add(mb - ma, v);
-        blocks[3 * block + c].add(mb - ma, v);
+        for (Grid& g : grids) g.sums[3 * (static_cast<size_t>(y / g.size) * g.columns + x / g.size) + c].add(mb - ma, v);
       }
       out.z[p] = largest;
     }
@@ -94,11 +103,14 @@ ImageComparison compare_images(const RenderedImage& a, const RenderedImage& b, d
   out.mean_change = (lum_b - lum_a) / n;
   out.mean_change_stderr = std::sqrt(lum_var) / n;
   size_t family = 0;
-  for (const Sums& s : whole) family += s.var > 0;
-  for (const Sums& s : blocks) family += s.var > 0;
+  const auto test = [&](const Sums& s) {
+    family += s.var > 0;
+    out.max_abs_t = std::max(out.max_abs_t, std::fabs(s.t()));
+  };
+  for (const Sums& s : whole) test(s);
+  for (const Grid& g : grids)
+    for (const Sums& s : g.sums) test(s);
   out.threshold = bonferroni_threshold(false_alarm, family);
-  for (const Sums& s : whole) out.max_abs_t = std::max(out.max_abs_t, std::fabs(s.t()));
-  for (const Sums& s : blocks) out.max_abs_t = std::max(out.max_abs_t, std::fabs(s.t()));
   if (out.deterministic_differences > 0) {
     out.changed = true;
     out.reason = std::to_string(out.deterministic_differences) + " pixel channels without noise differ";

@@ -5,7 +5,8 @@
 //
 // The verdict (docs/compare.md gives the reasoning and the measured rates):
 // the difference of the two images' means is tested per channel over the
-// whole image and over every 16x16-pixel block, each a studentized sum
+// whole image and over every block of 16, 32, 64, ... pixels a side smaller
+// than the image, each a studentized sum
 // T = sum(b - a) / sqrt(sum(var_a/n_a + var_b/n_b)); `changed` when any |T|
 // passes the Bonferroni threshold for a family false-alarm rate of
 // kCompareFalseAlarm, or when pixels of zero variance in both runs differ
@@ -24,7 +25,7 @@ namespace nefbm {
 // Nominal family false-alarm rate per image: a tenth of the 1e-3 the
 // comparison promises, so skewed path-tracing noise has room (docs/compare.md).
 inline constexpr double kCompareFalseAlarm = 1e-4;
-inline constexpr int kCompareBlock = 16;  // pixels a side of a block
+inline constexpr int kCompareBlock = 16;  // pixels a side of the smallest blocks
 
 // A render as its EXR holds it: width x height pixels, row-major.
 struct RenderedImage {

@@ -173,6 +173,39 @@ TEST(RunCompare, ImagesInOneRunOnlyAndFoldersThatAreNoFinishedRunsAreSaid) {
   EXPECT_EQ(r.status, 0) << r.err;
 }
 
+// Run b is run a with every tile group of the ball `factor` times as slow.
+void slow_down(const TinyJob& j, double factor) {
+  fs::remove_all(j.run_dir("b"));
+  fs::copy(j.run_dir("a"), j.run_dir("b"), fs::copy_options::recursive);
+  json m = json::parse(test::read_bytes(j.run_dir("b") + "/manifest.json"));
+  for (json& r : m["renders"]) {
+    if (r["scene"] != "ball") continue;
+    for (json& t : r["tile_seconds"]) t = t.get<double>() * factor;
+    r["samples_per_second"] = r["samples_per_second"].get<double>() / factor;
+  }
+  test::write_bytes(j.run_dir("b") + "/manifest.json", m.dump(1));
+}
+
+bool slower(const json& c, const std::string& what) {
+  for (const json& t : c["timing"])
+    if (t["what"] == what) return t["slower"];
+  ADD_FAILURE() << "no timing for " << what;
+  return false;
+}
+
+TEST(RunCompare, ARenderMoreThanAFifthSlowerIsListed) {
+  TinyJob j;
+  j.run("a", 7);
+  slow_down(j, 1.5);
+  json c = j.compare("a", "b", 0);
+  EXPECT_TRUE(slower(c, "render ball"));
+  EXPECT_FALSE(slower(c, "render grey"));
+  EXPECT_FALSE(c["changed"]) << "a slowdown is no change of the images";
+  slow_down(j, 1.1);
+  c = j.compare("a", "b", 0);
+  EXPECT_FALSE(slower(c, "render ball"));
+}
+
 TEST(RunCompare, ARunWithCompareToWritesItsChangesAndItsPageOpensWithThem) {
   TinyJob j;
   j.run("first", 7, 5, "compare_to: previous\n");
