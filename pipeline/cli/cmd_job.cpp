@@ -24,6 +24,7 @@
 #include "resource_caps.h"
 #include "run_compare.h"
 #include "run_graph.h"
+#include "run_history.h"
 #include "time_budget.h"
 #include "util/error.h"
 
@@ -102,6 +103,16 @@ void compare_with_baseline(const JobSpec& j, const RunOptions& ro) {
   }
 }
 
+// The run's row in <results>/<job>/history.json and .csv; a damaged history
+// is said and left as it is.
+void record_history(const JobSpec& j, const RunOptions& ro) {
+  try {
+    record_run_history(ro.results_root + "/" + j.job, ro.run_id);
+  } catch (const InputError& e) {
+    std::cerr << "nefbm: warning: history not updated: " << e.what() << "\n";
+  }
+}
+
 void validate(const JobOptions& o, const GlobalOptions& g) {
   const CheckedJob c = check_job(o.job, g.catalog_dir, o.threads);
   warn_of_unreachable_lights(c.job);
@@ -168,7 +179,10 @@ int run(const JobOptions& o, const GlobalOptions& g) {
   const RunReport r = run_plan(j, p, ro);
   print_summary(p, r);  // first: a manifest that cannot be written still leaves the summary
   write_manifest(j, p, r, ro);
-  if (ro.shard_count == 1) compare_with_baseline(j, ro);
+  if (ro.shard_count == 1) {
+    compare_with_baseline(j, ro);
+    record_history(j, ro);
+  }
   const bool page_written = ro.shard_count > 1 || write_html_report_or_warn(dir, std::cerr);  // a shard: at merge
   const bool ok = r.ok() && page_written;
   if (ok && ro.shard_count == 1) point_latest(ro, j);
@@ -201,6 +215,7 @@ int merge(const JobOptions& o, const GlobalOptions&) {
   print_summary(p, r);
   write_manifest(j, p, r, ro);
   compare_with_baseline(j, ro);
+  record_history(j, ro);
   const bool page_written = write_html_report_or_warn(r.run_dir, std::cerr);
   const bool ok = r.ok() && page_written;
   if (ok) point_latest(ro, j);

@@ -24,8 +24,11 @@
 #include "reports/run_folder.h"
 #include "reports/run_manifest.h"
 #include "reports/svg_inline.h"
+#include "reports/xy_plot.h"
+#include "run_history.h"
 #include "text_format.h"
 #include "util/ascii_case.h"
+#include "util/error.h"
 
 namespace nefbm {
 
@@ -519,6 +522,47 @@ std::string changes_section(const fs::path& dir, Page& page) {
   return out + "</section>";
 }
 
+// The job's runs so far (history.json beside the run folders, run_history.h):
+// seconds and changes against each run's baseline, run by run; "" without a history.
+std::string history_section(const fs::path& dir, Page& page) {
+  std::vector<HistoryRow> rows;
+  try {
+    rows = read_run_history(dir.parent_path().string());
+  } catch (const InputError& e) {
+    const std::string id = page.anchor("history");
+    page.contents(1, id, "History");
+    return "<section id=\"" + id + "\" class=\"card\"><h2>History</h2>" + page.warning(e.what()) + "</section>";
+  }
+  if (rows.empty()) return "";
+  const std::string id = page.anchor("history");
+  page.contents(1, id, "History");
+  Series seconds{"seconds", {}, {}, Marks::line_points}, changes{"changes", {}, {}, Marks::points};
+  for (size_t i = 0; i < rows.size(); ++i) {
+    seconds.x.push_back(static_cast<double>(i + 1));
+    seconds.y.push_back(rows[i].seconds);
+    if (rows[i].changes) {
+      changes.x.push_back(static_cast<double>(i + 1));
+      changes.y.push_back(*rows[i].changes);
+    }
+  }
+  const auto plot = [&](const std::string& title, const std::string& y, Series s) {
+    Plot p;
+    p.title = title;
+    p.x.label = "run (1 = " + rows.front().run_id + ", " + std::to_string(rows.size()) + " = " + rows.back().run_id + ")";
+    p.x.tick_step = std::max(1.0, std::ceil(rows.size() / 10.0));  // whole runs
+    p.y.label = y;
+    p.series = {std::move(s)};
+    p.width = 560;
+    p.height = 300;
+    const std::optional<std::string> svg = svg_element(svg_plot(p));
+    return svg ? "<figure class=\"fig\"><div class=\"svg\">" + prefix_ids(*svg, page.anchor(title) + "-") + "</div></figure>" : "";
+  };
+  return "<section id=\"" + id + "\" class=\"card\"><h2>History</h2><p class=\"muted\">" + std::to_string(rows.size()) +
+         " runs of this job (history.csv and history.json beside the run folders).</p>" +
+         plot("Seconds per run", "seconds", seconds) + plot("Changes against each run's baseline", "images and material figures changed", changes) +
+         "</section>";
+}
+
 const char* kStyle = R"css(
 :root{--fg:#1f2933;--muted:#616e7c;--line:#dde2e8;--bg:#f3f5f7;--card:#fff;--accent:#1f5fa8;
 --ok:#1a7f37;--ok-bg:#e3f4e8;--err:#b42318;--err-bg:#fdeceb;--warn:#8a5a00;--warn-bg:#fff4d6;--info:#1f5fa8;--info-bg:#e8f0fb}
@@ -607,6 +651,7 @@ std::string page_html(const fs::path& dir) {
   for (const std::string& p : read.problems) problems += page.warning(p);
   const std::string changes = changes_section(dir, page);
   const std::string run = run_section(manifests, problems, dir.string(), page);
+  const std::string history = history_section(dir, page);
   const std::string renders = renders_section(dir, manifests, page);
   const std::string reports = reports_html(dir, page);
   const RunOutcome o = run_outcome(dir, manifests);
@@ -622,7 +667,7 @@ std::string page_html(const fs::path& dir) {
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
          "<title>" + html_escape(o.job) + " " + html_escape(o.run_id) + " - nefbm</title><style>" + kStyle + "</style></head>\n"
          "<body><header class=\"top\"><div class=\"wrap\"><h1>" + html_escape(o.job) + "</h1><p class=\"sub\">" + sub +
-         "</p></div></header>\n<main class=\"wrap\">" + page.toc_html() + "\n" + changes + "\n" + run + "\n" + renders + "\n" + reports +
+         "</p></div></header>\n<main class=\"wrap\">" + page.toc_html() + "\n" + changes + "\n" + run + "\n" + history + "\n" + renders + "\n" + reports +
          "\n</main><footer>Written by nefbm. Images, tables and data files are linked relative to this folder.</footer>"
          "</body></html>\n";
 }

@@ -5,7 +5,8 @@
 // image, material, input and cost changes). Then the run's outcome (manifest.json, or the shard manifests of a
 // sharded run not merged yet): job, run id, date, seconds, ok or failed,
 // artifact counts by kind and status, and every failed artifact with its
-// error. Then the renders (each merge's preview.png, linking its image.exr),
+// error. Then the job's history (history.json beside the runs: seconds and
+// changes run by run). Then the renders (each merge's preview.png, linking its image.exr),
 // then every report of reports/<kind>/summary.json, in report_kinds() order
 // and then by folder name: title, summary lines, flags, and sections with
 // their SVG figures inlined, PNG figures, CSV tables previewed as HTML tables

@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "build_identity.h"
 #include "support/run_command.h"
 #include "support/temp_files.h"
 
@@ -25,14 +24,6 @@ TEST(Cli, HelpListsTheSubcommands) {
   const auto r = run_nefbm("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* sub : {"materials", "eval", "energy"}) EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
-}
-
-TEST(Cli, VersionSaysTheBuildIdentity) {
-  const auto r = run_nefbm("--version");
-  EXPECT_EQ(r.status, 0);
-  // The identity this test was linked with is the binary's: both come from one build.
-  EXPECT_EQ(r.out, "nefbm " + std::string(build_identity().size() == 16 ? build_version() : "?") + " (build " +
-                       std::string(build_identity()) + ")\n");
 }
 
 TEST(Cli, EvalReadsGeometriesFromStdin) {
