@@ -63,18 +63,22 @@ Hash128 key_of(const fs::path& p) {
   return {std::stoull(stem.substr(16), nullptr, 16), std::stoull(stem.substr(0, 16), nullptr, 16)};
 }
 
+// The job's history (history.json, history.csv beside the runs), which every
+// run rewrites with its own row, by design, as it moves latest.
+bool job_history(const fs::path& p) { return p.filename().string().rfind("history.", 0) == 0; }
+
 // Files whose content is the run's own (times, statuses, paths): checked for
 // form, never compared byte for byte.
 bool run_specific(const fs::path& p) {
   const std::string name = p.filename().string();
-  return name == "run.json" || name.rfind("manifest", 0) == 0 || name == "report.html";
+  return name == "run.json" || name.rfind("manifest", 0) == 0 || name == "report.html" || job_history(p);
 }
 
 Files final_files(const std::string& root, bool with_run_specific) {
   Files files;
   if (!fs::exists(root)) return files;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (e.is_symlink() || !e.is_regular_file() || temporary(e.path())) continue;
+    if (e.is_symlink() || !e.is_regular_file() || temporary(e.path()) || job_history(e.path())) continue;
     if (!with_run_specific && run_specific(e.path())) continue;
     files[fs::relative(e.path(), root).string()] = test::read_bytes(e.path().string());
   }
