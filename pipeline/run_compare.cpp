@@ -10,6 +10,7 @@
 #include "io/atomic_file.h"
 #include "io/text_file.h"
 #include "reports/heat_map.h"
+#include "run_inputs.h"
 #include "text_format.h"
 #include "util/error.h"
 
@@ -37,12 +38,6 @@ std::map<std::string, std::string> images_of(const std::string& dir) {
     if (it->path().filename() == "image.exr" && it->is_regular_file()) out[rel.parent_path().generic_string()] = it->path().string();
   }
   return out;
-}
-
-// Attributes of an image that are outcomes, not inputs.
-bool is_outcome(const std::string& name) {
-  return name == "nefbm.samples" || name == "nefbm.seconds" || name == "nefbm.nonfinite_rejected" ||
-         name == "nefbm.saturated_values";
 }
 
 std::string text(const json& j, const char* key) {
@@ -74,7 +69,7 @@ void compare_settings(const std::string& key, const std::string& exr_a, const st
   for (const auto& [n, v] : read_exr_attributes(exr_a, "nefbm.")) attrs[n].first = v;
   for (const auto& [n, v] : read_exr_attributes(exr_b, "nefbm.")) attrs[n].second = v;
   for (const auto& [n, v] : attrs)
-    if (!is_outcome(n) && v.first != v.second) c.inputs.push_back({"setting", key + "/" + n, v.first, v.second});
+    if (!is_image_outcome(n) && v.first != v.second) c.inputs.push_back({"setting", key + "/" + n, v.first, v.second});
 }
 
 const json* render_entry(const json& manifest, const std::string& key) {

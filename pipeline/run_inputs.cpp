@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "build_identity.h"
+#include "image/exr_file.h"
 #include "io/material_file.h"
 #include "io/text_file.h"
 #include "render/scene_file.h"
@@ -14,6 +15,11 @@
 #include "tables/table_error.h"
 
 namespace nefbm {
+
+bool is_image_outcome(const std::string& attribute) {
+  return attribute == "nefbm.samples" || attribute == "nefbm.seconds" || attribute == "nefbm.nonfinite_rejected" ||
+         attribute == "nefbm.saturated_values";
+}
 
 namespace {
 
@@ -76,6 +82,14 @@ json renders_of(const JobSpec& job, const Plan& plan, const RunReport& r) {
     if (rec.status == ArtifactStatus::done && rec.outputs.size() >= 3) {
       const json stats = json::parse(read_text_file(rec.outputs[2], kMaxDataFileBytes), nullptr, false);
       if (stats.is_object() && stats.contains("samples") && stats["samples"].is_number()) samples = stats["samples"].get<double>();
+    }
+    // Every setting the image's header records (nefbm.spp, seed, sampling,
+    // max_depth, materials, and whatever a later build adds, a sampler say).
+    if (rec.status == ArtifactStatus::done && !rec.outputs.empty()) {
+      json settings = json::object();
+      for (const auto& [name, value] : read_exr_attributes(rec.outputs[0], "nefbm."))
+        if (!is_image_outcome(name)) settings[name.substr(6)] = value;
+      e["settings"] = settings;
     }
     e["samples"] = samples;
     e["tile_seconds"] = tile_seconds;

@@ -97,6 +97,14 @@ TEST(RunCompare, NoiseIsNoChangeAMaterialAndADepthChangeAre) {
   EXPECT_TRUE(same["inputs"].empty()) << same["inputs"];
   EXPECT_TRUE(same["materials"].empty()) << same["materials"];
   EXPECT_TRUE(image(same, "ball")["identical"]);
+  // The manifest holds each render's settings as its image's header says them.
+  const json m = json::parse(test::read_bytes(j.run_dir("a") + "/manifest.json"));
+  ASSERT_EQ(m["renders"].size(), 2u);
+  EXPECT_EQ(m["renders"][0]["settings"]["seed"], "7");
+  EXPECT_EQ(m["renders"][0]["settings"]["spp"], "64");
+  EXPECT_FALSE(m["renders"][0]["settings"].contains("samples"));
+  EXPECT_EQ(m["renders"][0]["samples"], 48.0 * 48 * 64);
+  EXPECT_EQ(m["build"]["identity"].get<std::string>().size(), 16u);
 
   const json seed = j.compare("a", "seed", 0, " --out " + j.path + "/maps");
   EXPECT_FALSE(seed["changed"]) << seed;
