@@ -78,5 +78,8 @@ void add_submit_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glo
 void add_status_command(CLI::App& app);
 // fit: a material file from measured BRDF rows.
 void add_fit_command(CLI::App& app);
+// compare RUN_A RUN_B: sets exit_code to kExitChanged with --fail-on-change when something changed.
+inline constexpr int kExitChanged = 3;
+void add_compare_command(CLI::App& app, int& exit_code);
 
 }  // namespace nefbm::cli

@@ -1,7 +1,7 @@
 // nefbm: batch renderer for measured-material catalogs (NEF Beard-Maxwell).
 // Exit status: 0 success, 2 bad input (message names file, field and line),
 // 1 a file that cannot be written (message names it and the reason) or an
-// internal error.
+// internal error, 3 `compare --fail-on-change` found a change.
 
 #include <csignal>
 #include <iostream>
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "build_identity.h"
 #include "catalog.h"
 #include "commands.h"
 #include "io/atomic_file.h"
@@ -21,6 +22,9 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"nefbm: NEF Beard-Maxwell BRDF tables and batch renders", "nefbm"};
   app.require_subcommand(1);
+  // The identity every run's manifest records, so a run can be traced to its build.
+  app.set_version_flag("--version", "nefbm " + std::string(build_version()) + " (build " + std::string(build_identity()) + ")",
+                       "Print the version and the build's identity, and exit");
   // --catalog and --results are read after the subcommand too (run JOB
   // --results DIR): an option a subcommand does not know falls through to the
   // app's. Subcommands inherit this when they are added.
@@ -48,6 +52,7 @@ int main(int argc, char** argv) {
   cli::add_submit_command(app, global);
   cli::add_status_command(app);
   cli::add_fit_command(app);
+  cli::add_compare_command(app, exit_code);
   cli::require_decimal_numbers(app);
   // CLI11's own refusals (a missing or malformed option) in the form of the
   // others: the command line as the place, then what is wrong.
