@@ -45,7 +45,8 @@ find_package(tinyobjloader REQUIRED)
 
 file(GLOB_RECURSE NEFBM_CORE_SOURCES CONFIGURE_DEPENDS ${NEFBM_ROOT}/core/*.cpp)
 add_library(nefbm_fuzz_code STATIC ${NEFBM_CORE_SOURCES}
-  ${NEFBM_ROOT}/pipeline/catalog.cpp ${NEFBM_ROOT}/pipeline/job_spec.cpp ${NEFBM_ROOT}/pipeline/tile_store.cpp)
+  ${NEFBM_ROOT}/pipeline/catalog.cpp ${NEFBM_ROOT}/pipeline/job_spec.cpp ${NEFBM_ROOT}/pipeline/tile_store.cpp
+  ${NEFBM_ROOT}/pipeline/measurement_file.cpp)
 target_compile_options(nefbm_fuzz_code PRIVATE -fsanitize=fuzzer-no-link,${NEFBM_SANITIZERS})
 # core/io/yaml_field.h includes only <yaml-cpp/node/node.h>, which declares
 # YAML::Node's copy constructor but leaves its inline definition to
@@ -62,7 +63,7 @@ target_link_libraries(nefbm_fuzz_code PUBLIC yaml-cpp TBB::tbb embree OpenEXR::O
                       PRIVATE xxhash tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
 
 # One harness a target: <name>_fuzz.cpp -> build/fuzz/<name>_fuzz.
-set(NEFBM_FUZZ_HARNESSES material scene job table alias checked_file tiles)
+set(NEFBM_FUZZ_HARNESSES material scene job table alias checked_file tiles measurements)
 foreach(h IN LISTS NEFBM_FUZZ_HARNESSES)
   add_executable(${h}_fuzz ${h}_fuzz.cpp)
   target_compile_options(${h}_fuzz PRIVATE -fsanitize=fuzzer,${NEFBM_SANITIZERS})

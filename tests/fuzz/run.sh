@@ -18,9 +18,9 @@ case $duration in '' | *[!0-9]*) echo "usage: tests/fuzz/run.sh [SECONDS] [HARNE
 # harness and its -max_len (bytes an input).
 declare -A max_len=(
   [material]=8192 [scene]=8192 [job]=4096
-  [table]=4096 [alias]=2048 [checked_file]=4096 [tiles]=8192
+  [table]=4096 [alias]=2048 [checked_file]=4096 [tiles]=8192 [measurements]=4096
 )
-all=(material scene job table alias checked_file tiles)
+all=(material scene job table alias checked_file tiles measurements)
 harnesses=("$@")
 [ ${#harnesses[@]} -eq 0 ] && harnesses=("${all[@]}")
 for h in "${harnesses[@]}"; do
