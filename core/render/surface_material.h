@@ -10,6 +10,7 @@
 #include <array>
 #include <memory>
 
+#include "render/model_values.h"
 #include "render/scene.h"
 #include "sampling/split_sampler.h"
 
@@ -71,13 +72,20 @@ class LambertMaterial final : public SurfaceMaterial {
 // differ). Its sampler is the paper's split per channel (cosine for rho_d,
 // alias maps for the residual), the three channels mixed with weight 1/3, so
 // the pdf is exact whichever channel drew the sample.
+//
+// With a ChannelModel (brdf_values: model) eval() returns the model's own
+// values and the tables serve only as the density, mixed with a cosine share
+// of kModelCosineShare so that it is positive wherever the model is (a table
+// cell flushed to 0, a lobe between cell centres): unbiased for the model
+// whatever the resolution, which then sets only the noise.
 class TabulatedMaterial final : public SurfaceMaterial {
  public:
   struct Channel {
     std::shared_ptr<const BrdfTable> table;
     std::shared_ptr<const TableSampler> sampler;  // may be null (no alias maps)
   };
-  explicit TabulatedMaterial(std::array<Channel, 3> channels);
+  static constexpr double kModelCosineShare = 0.05;
+  explicit TabulatedMaterial(std::array<Channel, 3> channels, std::shared_ptr<const ChannelModel> model = nullptr);
 
   Rgb eval(const Vec3& wo, const Vec3& wi, const Rgb& texture) const override;
   double pdf(const Vec3& wo, const Vec3& wi) const override;
@@ -87,8 +95,11 @@ class TabulatedMaterial final : public SurfaceMaterial {
 
  private:
   Rgb eval(const PairAngles& angles, const Rgb& texture) const;
+  // The three channels' split samplers mixed 1/3 each, at wo's orientation.
+  double table_pdf(const TableSampler::Orientation& o, const TableSampler::Incident& in) const;
 
   std::array<Channel, 3> channels_;
+  std::shared_ptr<const ChannelModel> model_;  // null: values from the tables
   std::array<std::unique_ptr<SplitSampler>, 3> split_;
   bool has_sampler_;
 };

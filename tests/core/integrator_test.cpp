@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "model/albedo.h"
+#include "support/furnace.h"
 #include "support/tabulated.h"
 #include "tables/table_error.h"
 
@@ -29,22 +30,6 @@ struct Tabulated {
         std::array<TabulatedMaterial::Channel, 3>{{{table, sampler}, {table, sampler}, {table, sampler}}});
   }
 };
-
-// A unit sphere at the origin under uniform radiance 1, seen head-on.
-SceneSpec furnace(int size) {
-  SceneSpec s;
-  s.name = "furnace";
-  s.camera.position = {0, -4, 0};
-  s.camera.look_at = {0, 0, 0};
-  s.camera.up = {0, 0, 1};
-  s.camera.fov_deg = 30;
-  s.image = {size, size};
-  s.lights.push_back(EnvironmentLight{});
-  ObjectSpec o;
-  o.shape = SphereObject{{0, 0, 0}, 1.0};
-  s.objects.push_back(o);
-  return s;
-}
 
 struct FurnaceResult {
   double rel_bias = 0;  // mean over pixels of (rendered - expected) / expected
@@ -81,7 +66,7 @@ class Sampled {
 // across the pixel, about 1e-3 here, which the brdf strategy resolves.
 template <class Expected>
 FurnaceResult run_furnace(const SurfaceMaterial& mat, Strategy strategy, int spp, Expected&& expected) {
-  const SceneSpec spec = furnace(24);
+  const SceneSpec spec = test::furnace(24);
   std::vector<std::shared_ptr<const SurfaceMaterial>> mats{std::shared_ptr<const SurfaceMaterial>(&mat, [](auto*) {})};
   const RenderScene scene(spec, mats, {nullptr}, nullptr);
   const Camera cam(spec.camera, spec.image);
@@ -155,7 +140,7 @@ TEST(Integrator, LambertFurnaceIsItsAlbedo) {
 
 TEST(Integrator, TilesAndOrderDoNotChangeABit) {
   const Tabulated t(test::one_reference(FirstSurface::cauchy(0.05, 0.35)));
-  SceneSpec spec = furnace(20);
+  SceneSpec spec = test::furnace(20);
   spec.lights.push_back(QuadLight{{-1, -3, 2}, {2, 0, 0}, {0, 1, -0.2}, {5, 5, 5}});
   std::vector<std::shared_ptr<const SurfaceMaterial>> mats{t.surface};
   const RenderScene scene(spec, mats, {nullptr}, nullptr);
@@ -180,7 +165,7 @@ TEST(Integrator, TilesAndOrderDoNotChangeABit) {
 
 TEST(Integrator, StrategiesAgreeOnALitScene) {
   const Tabulated t(test::one_reference(FirstSurface::cauchy(0.05, 0.35), 20, 40, 0.08, 0.01));
-  SceneSpec spec = furnace(16);
+  SceneSpec spec = test::furnace(16);
   spec.lights.clear();
   spec.lights.push_back(SphereLight{{2, -2, 2}, 0.7, {4, 4, 4}});
   spec.lights.push_back(EnvironmentLight{{0.2, 0.2, 0.2}, ""});
@@ -216,7 +201,7 @@ namespace {
 // A furnace of Lambertian albedo `a` seen by a 12 x 12 image, rendered as one tile.
 struct LambertFurnace {
   LambertMaterial lambert;
-  SceneSpec spec = furnace(12);
+  SceneSpec spec = test::furnace(12);
   std::unique_ptr<RenderScene> scene;
   Camera camera{spec.camera, spec.image};
   explicit LambertFurnace(double a) : lambert({a, a, a}) {
@@ -231,7 +216,7 @@ struct LambertFurnace {
 
 TEST(Integrator, SampleRangesMergeToTheWholeRender) {
   const Tabulated t(test::one_reference(FirstSurface::cauchy(0.05, 0.35)));
-  const SceneSpec spec = furnace(10);
+  const SceneSpec spec = test::furnace(10);
   const RenderScene scene(spec, {t.surface}, {nullptr}, nullptr);
   const Camera cam(spec.camera, spec.image);
   RenderSettings s;
@@ -279,7 +264,7 @@ TEST(Integrator, EnergyBalanceOfAFurnaceIsTheMeanAlbedoItShows) {
   // view angle; the first bounce's sent / arriving averages the same albedo
   // over the samples that hit the sphere.
   const Tabulated t(test::one_reference(FirstSurface::cauchy(0.2, 0.9)));
-  SceneSpec spec = furnace(16);
+  SceneSpec spec = test::furnace(16);
   spec.camera.fov_deg = 12;  // every pixel wholly on the sphere
   const RenderScene scene(spec, {t.surface}, {nullptr}, nullptr);
   const Camera cam(spec.camera, spec.image);
