@@ -79,8 +79,9 @@ std::optional<ErrorTarget> error_target(const SceneJob& sj) {
 }
 
 // How a scene at a sweep point is assembled.
-AssemblyOptions assembly_options(const RunContext& run, int point_index, bool alias) {
+AssemblyOptions assembly_options(const RunContext& run, int point_index, bool alias, BrdfValues values) {
   AssemblyOptions ao;
+  ao.values = values;
   ao.catalog_dir = run.catalog_dir;
   ao.cache_dir = run.cache_dir;
   ao.alias_maps = alias;
@@ -154,7 +155,7 @@ void AliasBuilder::operator()(const Artifact&, const Artifact::Alias& t, Artifac
 void GeometryBuilder::operator()(const Artifact& a, const Artifact::Bvh& b, ArtifactRecord& rec) const {
   const SceneJob& sj = run->job->scenes[b.scene_index];
   run->state->put_scene(a.id, std::make_shared<const AssembledScene>(
-                                  assemble_scene(sj.spec, assembly_options(*run, b.point_index, b.alias))));
+                                  assemble_scene(sj.spec, assembly_options(*run, b.point_index, b.alias, sj.values))));
   rec.status = ArtifactStatus::done;
 }
 
@@ -222,9 +223,10 @@ void ImageMerger::operator()(const Artifact& a, const Artifact::Merge& m, Artifa
   ImageProvenance about;
   about.job = run->job->job;
   about.scene_file = sj.file;
-  about.materials = materials_header(material_labels(sj.spec, assembly_options(*run, m.point_index, false)));
+  about.materials = materials_header(material_labels(sj.spec, assembly_options(*run, m.point_index, false, sj.values)));
   about.settings = render_settings(*run, m.scene_index, m.point_index);
   about.target = target;
+  about.values = sj.values;
   about.counters = total;
   const size_t saturated = write_render_outputs(out, preview, film, exr_header(about));
   // spp: a number, or null for an error-targeted render (each tile its own, up to max_spp).
@@ -232,6 +234,7 @@ void ImageMerger::operator()(const Artifact& a, const Artifact::Merge& m, Artifa
   fields["spp"] = target ? nlohmann::ordered_json() : nlohmann::ordered_json(about.settings.spp);
   if (target) fields["target_rel_error"] = target->rel_error, fields["max_spp"] = target->max_spp;
   fields["sampling"] = strategy_name(about.settings.strategy);
+  fields["brdf_values"] = brdf_values_name(about.values);
   write_render_stats(stats, film, total, saturated, fields);
   rec.outputs = {out, preview, stats};
   rec.status = ArtifactStatus::done;

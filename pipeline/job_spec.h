@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "render/integrator.h"
+#include "render/model_values.h"
 #include "render/scene.h"
 #include "tables/resolution.h"
 
@@ -50,6 +51,7 @@ struct SceneJob {
   int max_spp = 4096;
   double clamp_luminance = 0.0;  // > 0: samples clamped to this luminance (RenderSettings)
   Strategy sampling = Strategy::mis;
+  BrdfValues values = BrdfValues::table;  // brdf_values: where tabulated materials' BRDF values come from
   int max_depth = 5;
   int tile = 32;
   std::optional<int> reference_spp;

@@ -157,6 +157,7 @@ class Builder {
     // relative paths name different files) never reuses the other's tiles.
     const Hash128 content = content_of(sj.spec);
     h.add(std::string_view("bvh")).add(content.lo).add(content.hi).add(static_cast<uint64_t>(alias));
+    h.add(static_cast<uint64_t>(sj.values));
     for (const ObjectSpec& o : sj.spec.objects) {
       if (o.material.lambert) continue;
       const MaterialInfoLite& m = material_by_file(material_file(o.material));
@@ -169,7 +170,8 @@ class Builder {
     std::sort(bvh.deps.begin(), bvh.deps.end());
     bvh.deps.erase(std::unique(bvh.deps.begin(), bvh.deps.end()), bvh.deps.end());
     bvh.key = h.digest();
-    bvh.label = "bvh " + sj.name + (pt.name.empty() ? "" : "/" + pt.name) + (alias ? "" : " (no alias maps)");
+    bvh.label = "bvh " + sj.name + (pt.name.empty() ? "" : "/" + pt.name) + (alias ? "" : " (no alias maps)") +
+                (sj.values == BrdfValues::model ? " (model values)" : "");
     return add(bvh);
   }
 

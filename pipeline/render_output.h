@@ -13,6 +13,7 @@
 
 #include "render/film.h"
 #include "render/integrator.h"
+#include "render/model_values.h"
 #include "render/tile_renderer.h"
 
 namespace nefbm {
@@ -27,6 +28,7 @@ struct ImageProvenance {
   // (W/(sr m^2)) only for a clamped, hence biased, image.
   RenderSettings settings;
   std::optional<ErrorTarget> target;  // error-targeted: nefbm.spp is "adaptive, at most <max_spp>"
+  BrdfValues values = BrdfValues::table;  // nefbm.brdf_values
   std::string table;        // nefbm.table, every table's resolution; "" (left out) where each material has its own
   RenderCounters counters;  // nefbm.samples, nefbm.nonfinite_rejected
   std::optional<double> seconds;  // nefbm.seconds, the command's wall-clock time

@@ -154,7 +154,14 @@ AssembledScene assemble_scene(const SceneSpec& spec, const AssemblyOptions& o) {
         out.table_seconds += a.build_seconds;
         ++(a.table_cached ? out.tables_cached : out.tables_built);
       }
-      m = {std::make_shared<const TabulatedMaterial>(std::move(ch)), material_label(lm.material, res)};
+      std::shared_ptr<const ChannelModel> model;
+      if (o.values == BrdfValues::model) {
+        auto material = std::make_shared<const Material>(lm.material);
+        std::array<ReferenceWeights, 3> w;
+        for (int c = 0; c < 3; ++c) w[c] = material->weights_for(default_channels()[c]);
+        model = std::make_shared<const ChannelModel>(std::move(material), w);
+      }
+      m = {std::make_shared<const TabulatedMaterial>(std::move(ch), std::move(model)), material_label(lm.material, res)};
     }
     materials.push_back(m.material);
     out.material_names.push_back(m.label);

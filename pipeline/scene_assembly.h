@@ -23,6 +23,8 @@ struct AssemblyOptions {
   // The per-channel table resolutions of a material, by its id.
   std::function<ChannelResolutions(const std::string& material_id)> resolution_of;
   bool alias_maps = true;  // build alias maps (a strategy that samples the BRDF needs them)
+  // model: tabulated materials evaluate the model itself, their tables only sample.
+  BrdfValues values = BrdfValues::table;
 };
 
 struct AssembledScene {

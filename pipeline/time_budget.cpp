@@ -27,6 +27,7 @@ double seconds_per_spp(const SceneJob& sj, const BudgetOptions& o, const JobSpec
   ao.catalog_dir = o.catalog_dir;
   ao.cache_dir = o.cache_dir;
   ao.alias_maps = needs_alias_maps(sj.sampling);
+  ao.values = sj.values;
   ao.resolution_of = [&](const std::string& id) { return resolution_for(job, SweepPoint{}, id); };
   const AssembledScene a = assemble_scene(sj.spec, ao);
   const Camera camera(a.spec.camera, a.spec.image);

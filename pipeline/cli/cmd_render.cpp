@@ -25,7 +25,7 @@ namespace nefbm::cli {
 namespace {
 
 struct RenderOptions {
-  std::string scene, out, sampling = "mis", table = "40x40x80";
+  std::string scene, out, sampling = "mis", table = "40x40x80", values = "table";
   int spp = 16, max_depth = 5, threads = 0, tile = 32;
   uint64_t seed = 1;
   bool json = false;
@@ -42,6 +42,8 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   if (!parse_strategy(o.sampling, strategy))
     throw InputError({"<command line>", 0, 0}, "--sampling", "one of mis, brdf, light, cosine; got '" + o.sampling + "'");
   ao.alias_maps = needs_alias_maps(strategy);
+  if (!parse_brdf_values(o.values, ao.values))
+    throw InputError({"<command line>", 0, 0}, "--values", "one of table, model; got '" + o.values + "'");
   if (o.spp < 1 || o.spp > kMaxSpp)
     throw InputError({"<command line>", 0, 0}, "--spp", "must lie in [1, " + std::to_string(kMaxSpp) + "], as in a job spec");
   if (o.max_depth < 1 || o.max_depth > kMaxPathDepth)
@@ -87,6 +89,7 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   about.materials = materials_header(a.material_names);
   about.settings = s;
   about.table = o.table;
+  about.values = ao.values;
   about.counters = total;
   about.seconds = seconds;
   const size_t saturated =
@@ -106,6 +109,7 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
                               {"saturated_values", saturated},
                               {"tables_built", a.tables_built},
                               {"tables_cached", a.tables_cached},
+                              {"brdf_values", brdf_values_name(ao.values)},
                               {"out", o.out}};
   if (o.json) {
     std::cout << j.dump() << "\n";
@@ -129,6 +133,8 @@ void add_render_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glo
       ->capture_default_str();
   cmd->add_option("--table", o->table,
                   "Table resolution per channel, MxNxR, each extent 1 to " + std::to_string(kMaxResolutionExtent))
+      ->capture_default_str();
+  cmd->add_option("--values", o->values, "BRDF values of tabulated materials: table, or model (tables only sample)")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Random seed, 0 to 2147483647 as in a job spec")
       ->check(CLI::Range(uint64_t{0}, kMaxSeed))

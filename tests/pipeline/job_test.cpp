@@ -104,6 +104,8 @@ TEST(Job, EveryKindOfMistakeIsRefusedWithItsPlace) {
       {"resolution extent over the limit", "job: x\nmaterials:\n  - id: \"0221\"\n    resolution: 4097x1x1\nscenes: []\nreports: [energy]\n",
        ":4:17: materials[0].resolution: expected MxNxR with each extent in 1..4096"},
       {"unknown sampling", head + "    spp: 1\n    sampling: mys\n", "did you mean 'mis'"},
+      {"unknown brdf_values", head + "    spp: 1\n    brdf_values: modle\n",
+       ":5:18: scenes[0].brdf_values: one of table, model, got 'modle'; did you mean 'model'?"},
       {"unknown report", head + "    spp: 1\nreports: [enrgy]\n", "did you mean 'energy'"},
       {"bad job name", "job: a/b\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n", ":1:6: job: must be a name"},
       {"job name too long for a folder", "job: " + std::string(65, 'j') + "\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n",

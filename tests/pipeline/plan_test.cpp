@@ -2,6 +2,9 @@
 
 #include "plan.h"
 
+#include <algorithm>
+#include <map>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -24,6 +27,33 @@ JobSpec swept_furnace(const test::SpecDir& d) {
 }
 
 }  // namespace
+
+// A scene rendered with the model's values is another image: its geometry
+// (materials) and tiles have keys of their own, and the manifest's label says so.
+TEST(Plan, ModelValuesHaveTheirOwnGeometryAndTiles) {
+  const test::SpecDir d("plan");
+  const std::string scene = "  - scene: " + kRoot + "/configs/scenes/furnace.yaml\n    spp: 4\n    tile: 32\n";
+  const JobSpec job = load_job_spec(d.write("values.yaml", "job: v\nscenes:\n" + scene + scene +
+                                                                "    name: furnace-model\n    brdf_values: model\n"),
+                                    kCatalog);
+  ASSERT_EQ(job.scenes.size(), 2u);
+  EXPECT_EQ(job.scenes[0].values, BrdfValues::table);
+  EXPECT_EQ(job.scenes[1].values, BrdfValues::model);
+  const Plan plan = make_plan(job, {kCatalog, 0, 1});
+  std::map<int, std::vector<std::string>> bvh, tiles;
+  for (const Artifact& a : plan.nodes) {
+    if (const auto* b = a.as<Artifact::Bvh>()) {
+      bvh[b->scene_index].push_back(a.key.hex());
+      EXPECT_EQ(a.label.find("(model values)") != std::string::npos, b->scene_index == 1) << a.label;
+    }
+    if (const auto* t = a.as<Artifact::TileGroup>()) tiles[t->scene_index].push_back(a.key.hex());
+  }
+  ASSERT_EQ(bvh[0].size(), 1u);
+  ASSERT_EQ(bvh[1].size(), 1u);
+  EXPECT_NE(bvh[0], bvh[1]);
+  ASSERT_FALSE(tiles[0].empty());
+  for (const std::string& k : tiles[0]) EXPECT_EQ(std::count(tiles[1].begin(), tiles[1].end(), k), 0);
+}
 
 TEST(Plan, PayloadsCarryTheirResolutionAndTiles) {
   const test::SpecDir d("plan");

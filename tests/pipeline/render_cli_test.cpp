@@ -57,6 +57,23 @@ TEST(RenderCli, WritesLayersMetadataAndPreview) {
   EXPECT_EQ(read_exr_attribute(d.path + "/a.exr", "nefbm.samples"), std::to_string(64 * 64 * 4));
 }
 
+// --values model: the model's own BRDF values, said in the JSON and the EXR
+// header (table, the default, too); another image from the same samples.
+TEST(RenderCli, ModelValuesAreRecorded) {
+  TempDir d;
+  const json table = json::parse(render(d, "t.exr", ""));
+  const json model = json::parse(render(d, "m.exr", "--values model"));
+  EXPECT_EQ(table["brdf_values"], "table");
+  EXPECT_EQ(model["brdf_values"], "model");
+  EXPECT_EQ(read_exr_attribute(d.path + "/t.exr", "nefbm.brdf_values"), "table");
+  EXPECT_EQ(read_exr_attribute(d.path + "/m.exr", "nefbm.brdf_values"), "model");
+  EXPECT_NE(read_exr_rgb(d.path + "/t.exr").rgb, read_exr_rgb(d.path + "/m.exr").rgb);
+  const auto bad = run_nefbm("render " + kFurnace + " --spp 1 --values Model --out " + d.path + "/x.exr");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--values: one of table, model; got 'Model'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(d.path + "/x.exr"));
+}
+
 TEST(RenderCli, ThreadsAndTilesDoNotChangeABit) {
   TempDir d;
   render(d, "t1.exr", "--threads 1 --tile 16");
