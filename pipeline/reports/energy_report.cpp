@@ -115,6 +115,25 @@ double table_error(const Row& r) { return r.table / r.total - 1.0; }
 double checked_table_error(const Row& r) { return r.theta <= kTableCheckedToDeg ? std::abs(table_error(r)) : 0.0; }
 bool table_off(const Row& r) { return checked_table_error(r) > kTableTolerance; }
 
+// What the figures at 80-89.9 deg are: the model's own gain (its albedo and
+// first-surface term there, against normal incidence), and the table's error
+// on top of it.
+std::string grazing_explanation(const ChannelEnergy& g) {
+  const Row &a0 = at(g, 0), &a80 = at(g, 80), &a85 = at(g, 85), &a90 = at(g, 89.9);
+  const std::string gain = format(
+      "From 80 to 89.9 deg the model's own G albedo goes from %.4g to %.4g (%.4g at normal incidence), its "
+      "first-surface term from %.4g to %.4g: that rise is the model's grazing gain (eq. 10's 1/cos theta_i, spec "
+      "section 5), not an error.",
+      a80.total, a90.total, a0.total, a80.first_surface, a90.first_surface);
+  const std::string off = format("The %s table's albedo is %+.1f%%, %+.1f%% and %+.1f%% off it at 80, 85 and 89.9 deg",
+                                 g.resolution.c_str(), 100.0 * table_error(a80), 100.0 * table_error(a85),
+                                 100.0 * table_error(a90));
+  const double worst = std::max({std::abs(table_error(a80)), std::abs(table_error(a85)), std::abs(table_error(a90))});
+  if (worst <= kTableTolerance) return gain + " " + off + ": table error, small here.";
+  return gain + " " + off + ": that is table error, for a glossy lobe mostly its part beyond the last |dphi| cell "
+                            "centre at 180 deg, which the table holds at that centre's value (docs/model.md, section 8).";
+}
+
 void plot_material(const std::string& path, const std::string& name, const Material& m,
                    const std::vector<ChannelEnergy>& channels) {
   Plot p;
@@ -162,7 +181,10 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
   s.title = "Grazing-angle energy";
   nlohmann::ordered_json j = nlohmann::ordered_json::array();
   std::string csv = "material,channel,resolution,theta_i,albedo,first_surface,diffuse,volumetric,albedo_table,"
-                    "albedo_sampled,albedo_sampled_stderr,above_1,above_dhr\n";
+                    "albedo_sampled,albedo_sampled_stderr,above_1,above_dhr,table_error\n";
+  std::string errors = "material,name,channel,resolution";
+  for (double th : kAngles) errors += format(",table_error_%g", th);
+  errors += "\n";
   std::string overview = "material,name,channel,albedo_0,albedo_85,albedo_89.9,growth_85_to_89.9,paper_grazing,"
                          "model_over_paper_89.9,first_above_1_deg,first_above_dhr_deg,first_surface_above_1_deg,dhr\n";
   ReportSection first;
@@ -186,11 +208,14 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
         rows.push_back({{"theta_i", r.theta}, {"albedo", r.total}, {"first_surface", r.first_surface},
                         {"diffuse", r.diffuse}, {"volumetric", r.volumetric}, {"albedo_table", r.table},
                         {"albedo_sampled", r.sampled}, {"albedo_sampled_stderr", r.sampled_se},
-                        {"above_1", a1}, {"above_dhr", ad}});
-        csv += format("%s,%s,%s,%g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.3g,%d,%d\n", mt.name.c_str(), e.channel.c_str(),
+                        {"above_1", a1}, {"above_dhr", ad}, {"table_error", table_error(r)}});
+        csv += format("%s,%s,%s,%g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.3g,%d,%d,%.6g\n", mt.name.c_str(), e.channel.c_str(),
                       e.resolution.c_str(), r.theta, r.total, r.first_surface, r.diffuse, r.volumetric, r.table,
-                      r.sampled, r.sampled_se, a1, ad);
+                      r.sampled, r.sampled_se, a1, ad, table_error(r));
       }
+      errors += format("%s,\"%s\",%s,%s", mt.name.c_str(), m.info().name.c_str(), e.channel.c_str(), e.resolution.c_str());
+      for (const Row& r : e.rows) errors += format(",%.4g", table_error(r));
+      errors += "\n";
       const Row &a0 = at(e, 0), &a85 = at(e, 85), &a90 = at(e, 89.9);
       const double growth = a90.total / a85.total, vs_paper = a90.total / e.paper_grazing;
       j.push_back({{"material", mt.name}, {"name", m.info().name}, {"channel", e.channel}, {"resolution", e.resolution},
@@ -240,6 +265,7 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
                       at(g, 0).total, at(g, 85).total, at(g, 89.9).total, at(g, 89.9).total / at(g, 85).total,
                       g.paper_grazing, angles_where(g.rows, [](const Row& r) { return r.total > 1.0; }).c_str(),
                       above_dhr_text.c_str(), angles_where(g.rows, [](const Row& r) { return r.first_surface > 1.0; }).c_str());
+    sec.text += " " + grazing_explanation(g);
     sec.figures.push_back({svg, "Directional albedo (dimensionless, log scale) against theta_i (deg): the model per "
                                 "channel (lines), the table (points), the alias sampler for G with one standard "
                                 "error, and the G first-surface and volumetric terms; albedo 1, the paper's grazing "
@@ -261,11 +287,15 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
   write_file_atomically(dir + "/energy.json", j.dump(1) + "\n");
   write_file_atomically(dir + "/energy.csv", csv);  // its JSON is energy.json, nested by material
   write_table(dir, "overview", overview, {"material", "name", "channel"});
+  write_table(dir, "table_error", errors, {"material", "name", "channel", "resolution"});
   first.tables.push_back({"overview.csv", "Per material and channel: albedo at 0, 85 and 89.9 deg, growth from 85 to "
                                           "89.9 deg, the paper's grazing value and the model's ratio to it, the first "
                                           "angle above 1 and above the DHR, and the first at which the "
                                           "first-surface term alone exceeds 1 (each empty where it never does), and "
                                           "the channel's DHR (empty where the material gives no DHR spectrum).", 40});
+  first.tables.push_back({"table_error.csv", "Per material and channel: the table's albedo error against the model's, "
+                                             "albedo_table / albedo - 1, at each incidence angle (deg) for the "
+                                             "resolution the job tabulates it at.", 40});
   first.tables.push_back({"energy.csv", "Every angle, term and estimate.", 16});
   first.data.push_back({"energy.json", "The same, as JSON."});
   s.sections.push_back(std::move(first));

@@ -129,6 +129,29 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
                   5 * row["albedo_sampled_stderr"].get<double>() + 1e-3)
           << ch["channel"] << " " << row["theta_i"];
     }
+  // The table's albedo error per material, channel and angle, as energy.json
+  // has it, and the grazing figures explained: the model's gain, the table's error.
+  const json errors = json::parse(std::ifstream(run + "/reports/energy/table_error.json"));
+  ASSERT_EQ(errors.size(), 3u);
+  for (size_t c = 0; c < 3; ++c) {
+    EXPECT_EQ(errors[c]["channel"], energy[c]["channel"]);
+    EXPECT_EQ(errors[c]["resolution"], energy[c]["resolution"]);
+    for (const json& row : energy[c]["rows"]) {
+      const double want = row["albedo_table"].get<double>() / row["albedo"].get<double>() - 1.0;
+      EXPECT_NEAR(row["table_error"].get<double>(), want, 1e-12);
+      char key[32];
+      std::snprintf(key, sizeof key, "table_error_%g", row["theta_i"].get<double>());
+      EXPECT_NEAR(errors[c][key].get<double>(), want, 1e-3 * std::abs(want) + 1e-9) << key;
+    }
+  }
+  {
+    const json s = json::parse(std::ifstream(run + "/reports/energy/summary.json"));
+    bool explained = false;
+    for (const json& sec : s["sections"])
+      explained |= sec["text"].get<std::string>().find("the model's grazing gain") != std::string::npos &&
+                   sec["text"].get<std::string>().find("that is table error") != std::string::npos;
+    EXPECT_TRUE(explained) << "0901's coarse table is far off at grazing: the report says which part is whose";
+  }
   // A channel is warned of exactly when its table is more than 5% off the
   // model at some angle up to 85 deg, wherever that is (at 32x32x64 this
   // paint's narrow lobe is lost from 70 deg, not at 60 deg).
