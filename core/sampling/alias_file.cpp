@@ -22,7 +22,7 @@ std::string serialize_alias_maps(const TableSampler& s) {
 
 std::optional<std::vector<AliasMap>> parse_alias_maps(const std::string& payload, const BrdfTable& table) {
   const Resolution& res = table.resolution();
-  const size_t cells = static_cast<size_t>(res.n) * res.r;
+  const size_t cells = TableSampler::row_cells(res);
   PayloadReader r(payload);
   uint32_t rows;
   if (!r.get(rows) || rows != static_cast<uint32_t>(res.m)) return std::nullopt;

@@ -15,8 +15,8 @@ namespace nefbm {
 
 namespace {
 
-// What share of a cell's measure lookup() takes from the centres of the cell
-// below it, its own and the one above along one axis: it interpolates linearly
+// What share of a theta_i cell's measure lookup() takes from the centres of
+// the cell below it, its own and the one above: it interpolates linearly
 // between centres, so over the cell's lower half the centre below weighs from
 // 1/2 at the edge down to 0 at the cell's centre. At the first and last cell
 // the outer half takes the cell's own centre (lookup() clamps there).
@@ -39,13 +39,23 @@ std::vector<Stencil> theta_stencils(int n, const std::vector<double>& whole) {
   return s;
 }
 
-// |dphi|: uniform, so 1/8, 3/4 and 1/8 of the cell's width.
-std::vector<Stencil> phi_stencils(int r) {
-  std::vector<Stencil> s(r);
-  for (int k = 0; k < r; ++k) {
-    const double below = k > 0 ? 0.125 : 0.0, above = k + 1 < r ? 0.125 : 0.0;
-    s[k] = {below, 1.0 - below - above, above};
-  }
+// |dphi|: a cell lies between two azimuth nodes, where lookup() is linear in
+// u; the integral over the cell, in rad, of the lower node's weight (1 - t)
+// and of the upper's, t. The integrand is quadratic in u (d|dphi|/du is
+// linear): 2-point Gauss is exact. With one node, the cell is [0, 180] deg.
+struct PhiStencil {
+  double lower = 0.0, upper = 0.0;
+};
+std::vector<PhiStencil> phi_stencils(int r) {
+  if (r == 1) return {{kPi, 0.0}};
+  std::vector<PhiStencil> s(r - 1);
+  const double x2 = 1.0 / std::sqrt(3.0), h = 0.5 / (r - 1);
+  for (int c = 0; c + 1 < r; ++c)
+    for (double x : {-x2, x2}) {
+      const double t = 0.5 + 0.5 * x, u = (c + t) / (r - 1), d = h * kPi * BrdfTable::phi_warp_slope(u);
+      s[c].lower += (1.0 - t) * d;
+      s[c].upper += t * d;
+    }
   return s;
 }
 
@@ -66,7 +76,8 @@ TableSampler::TableSampler(const BrdfTable& table) : table_(&table) {
   const Resolution& res = table.resolution();
   std::vector<double> column_measure(res.n);
   for (int j = 0; j < res.n; ++j) column_measure[j] = 0.5 * columns_[j].sin2_width;
-  const std::vector<Stencil> st = theta_stencils(res.n, column_measure), sp = phi_stencils(res.r);
+  const std::vector<Stencil> st = theta_stencils(res.n, column_measure);
+  const std::vector<PhiStencil> sp = phi_stencils(res.r);
   rows_.resize(res.m);
   try {
     tbb::parallel_for(0, res.m, [&](int i) {
@@ -77,20 +88,18 @@ TableSampler::TableSampler(const BrdfTable& table) : table_(&table) {
       // would miss it: with rho_d = 0, a biased estimate).
       // The stencil is separable: along |dphi| first, then along theta_i. An
       // edge's missing neighbour has weight 0 (its index clamped to the edge).
-      const size_t cells = static_cast<size_t>(res.n) * res.r;
+      const int pc = phi_count_;
+      const size_t cells = row_cells(res);
       std::vector<double> along_phi(cells), w(cells);
       for (int j = 0; j < res.n; ++j)
-        for (int k = 0; k < res.r; ++k) {
-          const int below = std::max(k - 1, 0), above = std::min(k + 1, res.r - 1);
-          along_phi[j * res.r + k] = sp[k].below * table.residual(i, j, below) + sp[k].own * table.residual(i, j, k) +
-                                     sp[k].above * table.residual(i, j, above);
-        }
+        for (int c = 0; c < pc; ++c)
+          along_phi[j * pc + c] =
+              sp[c].lower * table.residual(i, j, c) + sp[c].upper * table.residual(i, j, std::min(c + 1, res.r - 1));
       for (int j = 0; j < res.n; ++j) {
-        const double* lo = &along_phi[std::max(j - 1, 0) * res.r];
-        const double* own = &along_phi[j * res.r];
-        const double* hi = &along_phi[std::min(j + 1, res.n - 1) * res.r];
-        for (int k = 0; k < res.r; ++k)
-          w[j * res.r + k] = (st[j].below * lo[k] + st[j].own * own[k] + st[j].above * hi[k]) * d_phi_rad_;
+        const double* lo = &along_phi[std::max(j - 1, 0) * pc];
+        const double* own = &along_phi[j * pc];
+        const double* hi = &along_phi[std::min(j + 1, res.n - 1) * pc];
+        for (int c = 0; c < pc; ++c) w[j * pc + c] = st[j].below * lo[c] + st[j].own * own[c] + st[j].above * hi[c];
       }
       rows_[i] = AliasMap(w);
       check_reconstruction(rows_[i], w, i);
@@ -106,15 +115,14 @@ TableSampler::TableSampler(const BrdfTable& table, std::vector<AliasMap> rows)
   const Resolution& res = table.resolution();
   if (rows_.size() != static_cast<size_t>(res.m)) throw SamplerCheckError("alias maps: wrong number of rows");
   for (const AliasMap& a : rows_)
-    if (a.size() != static_cast<size_t>(res.n) * res.r) throw SamplerCheckError("alias maps: wrong row size");
+    if (a.size() != row_cells(res)) throw SamplerCheckError("alias maps: wrong row size");
   init_geometry();
   self_check();
 }
 
 void TableSampler::init_geometry() {
   const Resolution& res = table_->resolution();
-  d_phi_rad_ = kPi / res.r;
-  half_turns_per_cell_ = 0.5 / res.r;
+  phi_count_ = phi_cells(res.r);
   rows_per_rad_ = res.m / (kPi / 2);
   std::vector<double> sin2_edges(res.n + 1);
   for (int j = 0; j <= res.n; ++j) {
@@ -127,17 +135,26 @@ void TableSampler::init_geometry() {
     const double c = cos_deg(j * 90.0 / res.n);
     // A cell's projected solid angle: the integral of cos sin dtheta dphi,
     // (sin^2 theta_1 - sin^2 theta_0) / 2 * dphi.
-    const double area = 0.5 * (sin2_edges[j + 1] - sin2_edges[j]) * d_phi_rad_;
-    columns_[j] = {sin2_edges[j], sin2_edges[j + 1] - sin2_edges[j], c * c, 0.5 / area};
+    const double width = sin2_edges[j + 1] - sin2_edges[j];
+    columns_[j] = {sin2_edges[j], width, c * c, 1.0 / width};
   }
   theta_cells_ = IntervalIndex(std::move(sin2_edges));
-  std::vector<double> minus_cos(res.r + 1);  // -cos of the |dphi| cell edges: increasing
-  for (int k = 0; k <= res.r; ++k) minus_cos[k] = -cos_deg(k * 180.0 / res.r);
+  // The |dphi| cells' edges: the azimuth nodes, or 0 and 180 deg about a lone node.
+  std::vector<double> edge_deg(phi_count_ + 1);
+  for (int c = 0; c <= phi_count_; ++c) edge_deg[c] = res.r > 1 ? BrdfTable::phi_node_deg(c, res.r) : 180.0 * c;
+  phi_edge_turns_.resize(phi_count_ + 1);
+  inv_phi_width_.resize(phi_count_);
+  std::vector<double> minus_cos(phi_count_ + 1);  // -cos of the edges: increasing
+  for (int c = 0; c <= phi_count_; ++c) {
+    phi_edge_turns_[c] = edge_deg[c] / 360.0;
+    minus_cos[c] = -cos_deg(edge_deg[c]);
+    if (c < phi_count_) inv_phi_width_[c] = 1.0 / ((edge_deg[c + 1] - edge_deg[c]) * kRadPerDeg);
+  }
   phi_cells_ = IntervalIndex(std::move(minus_cos));
 }
 
 size_t TableSampler::bytes() const {
-  size_t b = columns_.size() * sizeof(Column);
+  size_t b = columns_.size() * sizeof(Column) + (phi_edge_turns_.size() + inv_phi_width_.size()) * sizeof(double);
   for (const AliasMap& a : rows_) b += a.bytes();
   return b;
 }
@@ -195,18 +212,17 @@ SampledDirection TableSampler::sample(const Receiver& r, const std::array<double
   const double start = second ? mix.w0 : 0.0, share = second ? mix.w1 : mix.w0;
   const bool negative = u[0] - start >= 0.5 * share;
   const AliasMap::Sample cell = rows_[second ? mix.i1 : mix.i0].sample(u[1]);
-  const int res_r = table_->resolution().r;
-  const int j = static_cast<int>(cell.index) / res_r, k = static_cast<int>(cell.index) % res_r;
+  const int j = static_cast<int>(cell.index) / phi_count_, k = static_cast<int>(cell.index) % phi_count_;
   const Column& col = columns_[j];
   // Uniform in projected solid angle inside the cell: sin^2 theta_i uniform.
   const double step = u[2] * col.sin2_width;
   const double sin_t = std::sqrt(col.sin2_lo + step), cos_t = std::sqrt(std::max(0.0, col.cos2_lo - step));
   // phi_i = phi_r - dphi for the positive sign, phi_r + dphi for the negative.
-  const SinCos dphi = turn((k + u[3]) * half_turns_per_cell_);  // dphi = (k + u[3]) d_phi
+  const SinCos dphi = turn(phi_edge_turns_[k] + u[3] * (phi_edge_turns_[k + 1] - phi_edge_turns_[k]));
   const double c = dphi.cos, sn = negative ? dphi.sin : -dphi.sin;
   const Orientation& o = r.o;
   s.wi = {sin_t * (o.cos_phi * c - o.sin_phi * sn), sin_t * (o.sin_phi * c + o.cos_phi * sn), cos_t};
-  s.pdf = cos_t * col.inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell.index) + mix.w1 * rows_[mix.i1].pmf(cell.index));
+  s.pdf = cos_t * inv_two_area(j, k) * (mix.w0 * rows_[mix.i0].pmf(cell.index) + mix.w1 * rows_[mix.i1].pmf(cell.index));
   s.valid = s.pdf > 0.0;  // cos_t is 0 only on the horizon
   return s;
 }
@@ -222,8 +238,9 @@ double TableSampler::pdf(const Receiver& r, const Incident& in) const {
   const RowMix& mix = r.mix;
   // The same cell as sample() drew, up to rounding on an edge.
   const int j = theta_cells_.find(in.sin2_theta);
-  const size_t cell = static_cast<size_t>(j) * table_->resolution().r + phi_cells_.find(in.minus_cos_dphi);
-  return in.wi.z * columns_[j].inv_two_area * (mix.w0 * rows_[mix.i0].pmf(cell) + mix.w1 * rows_[mix.i1].pmf(cell));
+  const int c = phi_cells_.find(in.minus_cos_dphi);
+  const size_t cell = static_cast<size_t>(j) * phi_count_ + c;
+  return in.wi.z * inv_two_area(j, c) * (mix.w0 * rows_[mix.i0].pmf(cell) + mix.w1 * rows_[mix.i1].pmf(cell));
 }
 
 void TableSampler::self_check() const {
@@ -231,8 +248,8 @@ void TableSampler::self_check() const {
   // the hemisphere with each cell's exact measure (pdf / cos theta_i is
   // constant inside a cell, whose integral of cos theta_i is 2 A_cell).
   const Resolution& res = table_->resolution();
-  std::vector<SinCos> phi_mid(res.r);
-  for (int k = 0; k < res.r; ++k) phi_mid[k] = {std::sin((k + 0.5) * d_phi_rad_), std::cos((k + 0.5) * d_phi_rad_)};
+  std::vector<SinCos> phi_mid(phi_count_);
+  for (int c = 0; c < phi_count_; ++c) phi_mid[c] = turn(0.5 * (phi_edge_turns_[c] + phi_edge_turns_[c + 1]));
   std::vector<double> integral(res.m, 0.0);
   tbb::parallel_for(0, res.m, [&](int i) {
     if (rows_[i].empty()) return;
@@ -240,9 +257,9 @@ void TableSampler::self_check() const {
     double sum = 0.0;
     for (int j = 0; j < res.n; ++j) {
       const double st = std::sqrt(columns_[j].sin2_lo + 0.5 * columns_[j].sin2_width), ct = std::sqrt(1.0 - st * st);
-      for (int k = 0; k < res.r; ++k) {
-        const Vec3 wi{st * phi_mid[k].cos, st * phi_mid[k].sin, ct};
-        sum += pdf(rc, wi) / wi.z / columns_[j].inv_two_area;
+      for (int c = 0; c < phi_count_; ++c) {
+        const Vec3 wi{st * phi_mid[c].cos, st * phi_mid[c].sin, ct};
+        sum += pdf(rc, wi) / wi.z / inv_two_area(j, c);
       }
     }
     integral[i] = sum;

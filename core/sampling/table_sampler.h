@@ -1,6 +1,7 @@
 #pragma once
 // Importance sampling of a table's specular residual, as the paper does: one
-// alias map per theta_r row over its N x R cells (theta_i, |dphi|), and a
+// alias map per theta_r row over its cells, N theta_i cells by the R - 1
+// intervals between the table's azimuth nodes (one when R = 1), and a
 // direction uniform in projected solid angle inside the picked cell. A cell
 // weighs the residual as lookup() interpolates it, integrated over the cell's
 // projected solid angle, so that the edge of a lobe narrower than a cell,
@@ -88,11 +89,16 @@ class TableSampler {
   }
   int empty_rows() const;
 
+  // A row's |dphi| cells: the intervals between the table's azimuth nodes.
+  static int phi_cells(int r) { return r > 1 ? r - 1 : 1; }
+  static size_t row_cells(const Resolution& r) { return static_cast<size_t>(r.n) * phi_cells(r.r); }
   // What this sampler holds, from its arrays' sizes; bytes_for() the same
-  // before one is built: the alias maps, and per theta_i column its edge and area.
+  // before one is built: the alias maps, per theta_i column its edge and
+  // width, and per |dphi| cell its edge and width.
   size_t bytes() const;
   static size_t bytes_for(const Resolution& r) {
-    return r.cells() * (sizeof(AliasMap::Bin) + sizeof(double)) + static_cast<size_t>(r.n) * sizeof(Column);
+    return static_cast<size_t>(r.m) * row_cells(r) * (sizeof(AliasMap::Bin) + sizeof(double)) +
+           static_cast<size_t>(r.n) * sizeof(Column) + (2 * static_cast<size_t>(phi_cells(r.r)) + 1) * sizeof(double);
   }
 
  private:
@@ -100,8 +106,11 @@ class TableSampler {
   struct Column {
     double sin2_lo, sin2_width;  // sin^2 theta_i at the lower edge, and across the cell
     double cos2_lo;              // cos^2 theta_i at the lower edge (1 - sin2_lo would lose digits near grazing)
-    double inv_two_area;         // 1 / (2 A_cell), A_cell the projected solid angle of one sign of dphi, 1/sr
+    double inv_sin2_width;       // 1 / sin2_width
   };
+  // 1 / (2 A_cell), A_cell = sin2_width d_phi / 2 the projected solid angle of
+  // cell (column j, |dphi| cell c) for one sign of dphi, 1/sr.
+  double inv_two_area(int j, int c) const { return columns_[j].inv_sin2_width * inv_phi_width_[c]; }
   void init_geometry();
   int cell_of(const Orientation& o, const Vec3& wi, int& column) const;
   void self_check() const;
@@ -111,8 +120,9 @@ class TableSampler {
   std::vector<Column> columns_;  // n
   IntervalIndex theta_cells_;    // theta_i cell of sin^2 theta_i
   IntervalIndex phi_cells_;      // |dphi| cell of -cos dphi
-  double d_phi_rad_ = 0.0;       // width of a |dphi| cell
-  double half_turns_per_cell_ = 0.0;  // the same in turns (2 pi rad): 1 / (2 r)
+  int phi_count_ = 1;                   // |dphi| cells a row
+  std::vector<double> phi_edge_turns_;  // phi_count_ + 1 cell edges, in turns (2 pi rad)
+  std::vector<double> inv_phi_width_;   // 1 / width of each |dphi| cell, 1/rad
   double rows_per_rad_ = 0.0;    // theta_r rows a radian: m / (pi / 2)
 };
 

@@ -20,7 +20,9 @@ BrdfTable::BrdfTable(Resolution res, std::vector<double> values)
 }
 
 TableCoords BrdfTable::coords(double theta_r, double theta_i, double dphi, const Resolution& res) {
-  return {theta_r * res.m / 90.0 - 0.5, theta_i * res.n / 90.0 - 0.5, std::fabs(dphi) * res.r / 180.0 - 0.5};
+  const double v = std::min(1.0, std::fabs(dphi) / 180.0);
+  const double azimuth = res.r > 1 ? (1.0 - std::sqrt(1.0 - v)) * (res.r - 1) : 0.0;
+  return {theta_r * res.m / 90.0 - 0.5, theta_i * res.n / 90.0 - 0.5, azimuth};
 }
 
 double BrdfTable::relative_azimuth(const Vec3& wr, const Vec3& wi) {
@@ -47,11 +49,11 @@ std::vector<BrdfTable> build_tables(const Material& m, const std::vector<Referen
   for (const ReferenceWeights& w : channels)
     for (size_t j = 0; j < refs; ++j) used[j] = used[j] || w.c[j] != 0.0;
   // The grid's directions, computed once rather than once per cell.
-  const double dr = 90.0 / res.m, di = 90.0 / res.n, dp = 180.0 / res.r;
+  const double dr = 90.0 / res.m, di = 90.0 / res.n;
   std::vector<Vec3> incident(res.n), reflected(static_cast<size_t>(res.m) * res.r);
   for (int j = 0; j < res.n; ++j) incident[j] = direction(Degrees((j + 0.5) * di), Degrees(0.0));
   for (int i = 0; i < res.m; ++i)
-    for (int k = 0; k < res.r; ++k) reflected[i * res.r + k] = direction(Degrees((i + 0.5) * dr), Degrees((k + 0.5) * dp));
+    for (int k = 0; k < res.r; ++k) reflected[i * res.r + k] = direction(Degrees((i + 0.5) * dr), Degrees(BrdfTable::phi_node_deg(k, res.r)));
   tbb::parallel_for(0, res.m * res.n, [&](int ij) {
     const int i = ij / res.n, j = ij % res.n;
     const Vec3 wi = incident[j];
@@ -78,9 +80,10 @@ std::vector<BrdfTable> build_tables(const Material& m, const std::vector<Referen
 }
 
 double table_albedo(const BrdfTable& t, double theta_r_deg) {
-  // At fixed theta_r the lookup is bilinear in (theta_i, |dphi|) between cell
-  // centres and constant beyond the outer centres: integrate piece by piece,
-  // 2-point Gauss in |dphi| (exact for linear) and 4-point Gauss in theta_i.
+  // At fixed theta_r the lookup is bilinear in (theta_i, u) between cell
+  // centres and azimuth nodes, and constant beyond the outer theta centres:
+  // integrate piece by piece, 2-point Gauss in u with the weight d|dphi|/du
+  // (linear in u, so exact) and 4-point Gauss in theta_i.
   static const double x4[4] = {-0.861136311594053, -0.339981043584856, 0.339981043584856, 0.861136311594053};
   static const double w4[4] = {0.347854845137454, 0.652145154862546, 0.652145154862546, 0.347854845137454};
   static const double x2 = 0.577350269189626;
@@ -91,7 +94,17 @@ double table_albedo(const BrdfTable& t, double theta_r_deg) {
     b.push_back(span);
     return b;
   };
-  const std::vector<double> tb = breaks(res.n, 90.0), pb = breaks(res.r, 180.0);
+  const std::vector<double> tb = breaks(res.n, 90.0);
+  // The azimuth's Gauss points and weights (rad), shared by every theta_i.
+  std::vector<std::pair<double, double>> phi_points;
+  const int pieces = std::max(1, res.r - 1);
+  for (int k = 0; k < pieces; ++k) {
+    const double u0 = static_cast<double>(k) / pieces, h = 0.5 / pieces, mid = u0 + h;
+    for (double s : {-x2, x2}) {
+      const double u = mid + s * h;
+      phi_points.emplace_back(180.0 * BrdfTable::phi_warp(u), h * kPi * BrdfTable::phi_warp_slope(u));
+    }
+  }
   double sum = 0.0;
   for (size_t a = 0; a + 1 < tb.size(); ++a) {
     const double t0 = tb[a], t1 = tb[a + 1];
@@ -100,11 +113,7 @@ double table_albedo(const BrdfTable& t, double theta_r_deg) {
       const SinCos sc = sincos_deg(ti);
       const double wt = w4[q] * 0.5 * (t1 - t0) * kRadPerDeg * sc.cos * sc.sin;
       double inner = 0.0;
-      for (size_t b = 0; b + 1 < pb.size(); ++b) {
-        const double p0 = pb[b], p1 = pb[b + 1], mid = 0.5 * (p0 + p1), h = 0.5 * (p1 - p0);
-        for (double s : {-x2, x2})
-          inner += h * kRadPerDeg * t.lookup(BrdfTable::coords(theta_r_deg, ti, mid + s * h, res));
-      }
+      for (const auto& [phi, weight] : phi_points) inner += weight * t.lookup(BrdfTable::coords(theta_r_deg, ti, phi, res));
       sum += wt * inner;
     }
   }

@@ -1,7 +1,14 @@
 #pragma once
 // A tabulated BRDF: one (material, channel, resolution) over reflected theta_r,
 // incident theta_i and relative azimuth |dphi|, sampled at cell centres of
-// [0, 90) x [0, 90) x [0, 180] deg (-dphi by symmetry). Values in 1/sr.
+// [0, 90) x [0, 90) in theta and at r azimuth nodes over [0, 180] deg (-dphi by
+// symmetry) that include both ends and crowd toward 180, the forward side of
+// the plane of incidence where a glossy lobe peaks: node k lies at
+// |dphi| = 180 (1 - (1 - k / (r - 1))^2) (at 90 when r = 1). Near grazing a lobe
+// is far narrower in |dphi| than in theta_N (docs/model.md, section 8): a node
+// on 180 deg and spacing that falls to 180 / (r - 1)^2 there hold it, where
+// cell centres, the last one half a uniform cell short of 180, missed it.
+// Values in 1/sr.
 //
 // The paper's diffuse split: rho_d(theta_r) is the minimum of row theta_r,
 // the rest of the row its specular residual.
@@ -14,12 +21,12 @@
 
 namespace nefbm {
 
-// Where a direction pair falls on the grid, as continuous cell-centre
-// coordinates (cell i's centre is at i), and the relative azimuth in degrees.
+// Where a direction pair falls on the grid, as continuous coordinates (cell
+// i's centre, or azimuth node i, is at i).
 struct TableCoords {
   double row;     // theta_r / d_theta_r - 0.5
   double column;  // theta_i / d_theta_i - 0.5
-  double azimuth; // |dphi| / d_phi - 0.5
+  double azimuth; // u (r - 1), u = 1 - sqrt(1 - |dphi| / 180): node k is at k
 };
 
 // The angles a table is indexed by, in degrees: computed once per direction
@@ -35,7 +42,11 @@ class BrdfTable {
   const Resolution& resolution() const { return res_; }
   double d_theta_r_deg() const { return 90.0 / res_.m; }
   double d_theta_i_deg() const { return 90.0 / res_.n; }
-  double d_phi_deg() const { return 180.0 / res_.r; }
+  // |dphi| of azimuth node k of r, degrees; and the warp behind it, |dphi| / 180
+  // of u in [0, 1], with its derivative.
+  static double phi_node_deg(int k, int r) { return r > 1 ? 180.0 * phi_warp(static_cast<double>(k) / (r - 1)) : 90.0; }
+  static double phi_warp(double u) { return 1.0 - (1.0 - u) * (1.0 - u); }
+  static double phi_warp_slope(double u) { return 2.0 * (1.0 - u); }
 
   // The grid value at cell (i, j, k) = (theta_r, theta_i, |dphi|), 1/sr.
   double value(int i, int j, int k) const { return values_[index(i, j, k)]; }
@@ -44,7 +55,8 @@ class BrdfTable {
   const std::vector<double>& values() const { return values_; }
   const std::vector<double>& rho_d() const { return rho_d_; }
 
-  // Trilinear interpolation between cell centres, clamped at the edges. 1/sr.
+  // Trilinear interpolation between cell centres (linear in u between azimuth
+  // nodes), clamped at the theta edges. 1/sr.
   // Inline: it is on every sampled and evaluated direction's path.
   double lookup(const TableCoords& c) const {
     const Axis a = axis(c.row, res_.m), b = axis(c.column, res_.n), z = axis(c.azimuth, res_.r);
@@ -109,7 +121,8 @@ std::vector<BrdfTable> build_tables(const Material& m, const std::vector<Referen
 
 // The table's own directional albedo seen from theta_r (the white-furnace
 // view): integral over wi of lookup(theta_r, wi) cos theta_i dw_i, exactly for
-// the interpolated table up to a 4-point Gauss rule in theta_i per piece.
+// the interpolated table up to a 4-point Gauss rule in theta_i per piece
+// (between azimuth nodes the integrand is quadratic in u: 2-point Gauss is exact).
 double table_albedo(const BrdfTable& t, double theta_r_deg);
 
 }  // namespace nefbm

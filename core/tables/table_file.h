@@ -12,7 +12,7 @@ namespace nefbm {
 
 // Raised whenever a table's bytes for the same key change (its layout, or
 // the model's last digits), so that older cache files are misses.
-inline constexpr uint32_t kTableFormatVersion = 2;
+inline constexpr uint32_t kTableFormatVersion = 3;
 
 std::string serialize_table(const BrdfTable& t);
 std::optional<BrdfTable> parse_table(const std::string& payload);

@@ -130,8 +130,8 @@ std::string grazing_explanation(const ChannelEnergy& g) {
                                  100.0 * table_error(a90));
   const double worst = std::max({std::abs(table_error(a80)), std::abs(table_error(a85)), std::abs(table_error(a90))});
   if (worst <= kTableTolerance) return gain + " " + off + ": table error, small here.";
-  return gain + " " + off + ": that is table error, for a glossy lobe mostly its part beyond the last |dphi| cell "
-                            "centre at 180 deg, which the table holds at that centre's value (docs/model.md, section 8).";
+  return gain + " " + off + ": that is table error, for a glossy lobe its ridge near the mirror direction, narrower "
+                            "in |dphi| the nearer the horizon, against the grid's spacing (docs/model.md, section 8).";
 }
 
 void plot_material(const std::string& path, const std::string& name, const Material& m,

@@ -93,7 +93,7 @@ ReportSummary write_sweep_report(const ReportContext& ctx, const std::string& di
       }
       // Whether finer tables help at all: the error from the coarsest to the
       // finest swept table. A lobe narrower than a cell at every swept
-      // resolution leaves it flat (0901's, about 0.4 from 20x20x40 to 80x80x160).
+      // resolution leaves it flat.
       const double coarsest = err.y.empty() ? 0.0 : err.y.front(), finest = err.y.empty() ? 0.0 : err.y.back();
       const bool converging = err.y.size() < 2 || finest <= 0.5 * coarsest;
       p.series.push_back(std::move(err));

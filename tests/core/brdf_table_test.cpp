@@ -7,19 +7,26 @@
 
 namespace nefbm {
 
-TEST(BrdfTable, GridPointsAreModelValuesAtCellCentres) {
+TEST(BrdfTable, GridPointsAreModelValuesAtCellCentresAndAzimuthNodes) {
   const Material m = test::one_reference(FirstSurface::cauchy(0.05, 0.35));
   const Resolution res{6, 5, 8};
   const BrdfTable t = test::tabulate(m, res);
+  // The azimuth nodes: both ends, closer together toward 180 deg.
+  EXPECT_EQ(BrdfTable::phi_node_deg(0, 8), 0.0);
+  EXPECT_EQ(BrdfTable::phi_node_deg(7, 8), 180.0);
+  EXPECT_EQ(BrdfTable::phi_node_deg(0, 1), 90.0);
+  for (int k = 1; k + 1 < 8; ++k)
+    EXPECT_LT(BrdfTable::phi_node_deg(k + 1, 8) - BrdfTable::phi_node_deg(k, 8),
+              BrdfTable::phi_node_deg(k, 8) - BrdfTable::phi_node_deg(k - 1, 8));
   for (int i = 0; i < res.m; ++i)
     for (int j = 0; j < res.n; ++j)
       for (int k = 0; k < res.r; ++k) {
-        const SignedGeometry sg{Degrees((j + 0.5) * 18.0), Degrees((i + 0.5) * 15.0), Degrees((k + 0.5) * 22.5)};
+        const double phi = BrdfTable::phi_node_deg(k, res.r);
+        const SignedGeometry sg{Degrees((j + 0.5) * 18.0), Degrees((i + 0.5) * 15.0), Degrees(phi)};
         const double want = m.eval(m.weights_at(0.55), BrdfGeometry::from_directions(sg.wi(), sg.wr())).total();
         ASSERT_NEAR(t.value(i, j, k), want, 1e-15 * want);
-        // Lookup at a centre returns the grid value.
-        ASSERT_NEAR(t.lookup(BrdfTable::coords((i + 0.5) * 15.0, (j + 0.5) * 18.0, (k + 0.5) * 22.5, res)), want,
-                    1e-13 * want);
+        // Lookup at a grid point returns its value.
+        ASSERT_NEAR(t.lookup(BrdfTable::coords((i + 0.5) * 15.0, (j + 0.5) * 18.0, phi, res)), want, 1e-13 * want);
       }
 }
 
@@ -38,8 +45,8 @@ TEST(BrdfTable, DiffuseSplitIsTheRowMinimum) {
 }
 
 TEST(BrdfTable, LookupIsTrilinearAndClamped) {
-  // A table whose values are a linear function of the cell indices is
-  // reproduced exactly between centres, and held beyond the outer ones.
+  // A table whose values are a linear function of the grid indices is
+  // reproduced exactly between grid points, and held beyond the outer ones.
   const Resolution res{4, 5, 6};
   std::vector<double> v(res.cells());
   for (int i = 0; i < 4; ++i)
@@ -55,7 +62,7 @@ TEST(BrdfTable, LookupIsTrilinearAndClamped) {
   const TableCoords c = BrdfTable::coords(wr, wi, res);
   EXPECT_NEAR(c.row, 33.75 / 22.5 - 0.5, 1e-12);
   EXPECT_NEAR(c.column, 45.0 / 18.0 - 0.5, 1e-12);
-  EXPECT_NEAR(c.azimuth, 75.0 / 30.0 - 0.5, 1e-12);
+  EXPECT_NEAR(c.azimuth, (1.0 - std::sqrt(1.0 - 75.0 / 180.0)) * 5, 1e-12);
   EXPECT_NEAR(t.lookup(c), t.lookup(BrdfTable::coords(wr, wi_neg, res)), 1e-12);
 }
 

@@ -29,9 +29,9 @@ struct ModelValued {
   std::shared_ptr<const TableSampler> sampler;
   std::shared_ptr<const TabulatedMaterial> surface;
 
-  explicit ModelValued(Material m) : material(std::make_shared<const Material>(std::move(m))) {
+  explicit ModelValued(Material m, Resolution res = kRes) : material(std::make_shared<const Material>(std::move(m))) {
     weights = material->weights_for(default_channels()[1]);
-    table = std::make_shared<const BrdfTable>(std::move(build_tables(*material, {weights}, kRes).front()));
+    table = std::make_shared<const BrdfTable>(std::move(build_tables(*material, {weights}, res).front()));
     sampler = std::make_shared<const TableSampler>(*table);
     surface = std::make_shared<const TabulatedMaterial>(
         std::array<TabulatedMaterial::Channel, 3>{{{table, sampler}, {table, sampler}, {table, sampler}}},
@@ -46,9 +46,13 @@ Material catalog_0901() {
 }
 
 // The rendered G channel's mean over the pixels whose centre sees the sphere
-// within 5 deg of each ring angle, against the model's albedo there, relative.
-std::vector<double> ring_errors(const ModelValued& m, Strategy strategy, const std::vector<double>& rings, int spp) {
-  const int size = 32;
+// within 5 deg of each ring angle, against the model's albedo there, relative,
+// and its standard error.
+struct RingError {
+  double error, stderr_;
+};
+std::vector<RingError> ring_errors(const ModelValued& m, Strategy strategy, const std::vector<double>& rings, int size,
+                                   int spp) {
   const SceneSpec spec = test::furnace(size);
   const RenderScene scene(spec, {m.surface}, {nullptr}, nullptr);
   const Camera cam(spec.camera, spec.image);
@@ -60,23 +64,40 @@ std::vector<double> ring_errors(const ModelValued& m, Strategy strategy, const s
   // The albedo every 0.5 deg, interpolated linearly.
   std::vector<double> albedo;
   for (int k = 0; k <= 160; ++k) albedo.push_back(m.material->albedo(m.weights, Degrees(0.5 * k)).total());
-  std::vector<double> rendered(rings.size(), 0.0), expected(rings.size(), 0.0);
+  const double node[3] = {0.5 - 0.5 * std::sqrt(0.6), 0.5, 0.5 + 0.5 * std::sqrt(0.6)};
+  const double weight[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
+  std::vector<double> rendered(rings.size(), 0.0), expected(rings.size(), 0.0), variance(rings.size(), 0.0);
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
-      const CameraRay ray = cam.ray(x, y, 0.5, 0.5, 0, 0);
-      const SurfaceHit h = scene.intersect(ray.origin, ray.direction);
-      if (!h.hit) continue;
-      const double theta = std::acos(std::clamp(-dot(ray.direction, h.ng), -1.0, 1.0)) * kDegPerRad;
+      // The view angle at the pixel's centre places it in a ring; its expected
+      // value is the albedo averaged over the pixel (3 x 3 Gauss points): near
+      // the rim a pixel spans several degrees of a convex albedo curve.
+      double theta_mid = 0.0, want = 0.0;
+      bool inside = true;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const CameraRay ray = cam.ray(x, y, node[a], node[b], 0, 0);
+          const SurfaceHit h = scene.intersect(ray.origin, ray.direction);
+          inside = inside && h.hit;
+          if (!h.hit) continue;
+          const double theta = std::acos(std::clamp(-dot(ray.direction, h.ng), -1.0, 1.0)) * kDegPerRad;
+          if (a == 1 && b == 1) theta_mid = theta;
+          const double at = std::min(theta / 0.5, 159.999);
+          const int k = static_cast<int>(at);
+          want += weight[a] * weight[b] * (albedo[k] + (at - k) * (albedo[k + 1] - albedo[k]));
+        }
+      if (!inside) continue;
       for (size_t r = 0; r < rings.size(); ++r) {
-        if (std::fabs(theta - rings[r]) > 5.0) continue;
-        const double at = theta / 0.5;
-        const int k = static_cast<int>(at);
-        rendered[r] += t.pixels[y * size + x].mean[1];
-        expected[r] += albedo[k] + (at - k) * (albedo[k + 1] - albedo[k]);
+        if (std::fabs(theta_mid - rings[r]) > 5.0) continue;
+        const PixelStats& p = t.pixels[y * size + x];
+        rendered[r] += p.mean[1];
+        variance[r] += p.variance()[1] / p.count;
+        expected[r] += want;
       }
     }
-  std::vector<double> err;
-  for (size_t r = 0; r < rings.size(); ++r) err.push_back(rendered[r] / expected[r] - 1.0);
+  std::vector<RingError> err;
+  for (size_t r = 0; r < rings.size(); ++r)
+    err.push_back({rendered[r] / expected[r] - 1.0, std::sqrt(variance[r]) / expected[r]});
   return err;
 }
 
@@ -84,35 +105,40 @@ std::vector<double> ring_errors(const ModelValued& m, Strategy strategy, const s
 
 // With model values a furnace shows the model's albedo, not the table's:
 // 0901's 40x40x80 table is off by up to 0.7% at 10-70 deg and a near-mirror
-// Gaussian's by -80% to +100%, and the rings are within 2% of the model.
-// The near-mirror lobe only up to 40 deg: beyond, the table's density misses
-// its part beyond the last |dphi| centre (docs/model.md, "Table error near
-// grazing"), the cosine share finds it with rare heavy weights, and the rings
-// at 50-70 deg are off by +2 to +40% at 1024 spp on a 40 x 40 image (open: issue 29's tables).
+// Gaussian's (s = 0.005) by far more, and the rings are within 2% of the
+// model. The near-mirror lobe's noise is the larger (a ring's standard error
+// 0.3 to 0.5% at 1024 spp on 40 x 40 pixels, 0.1% for 0901 at 512 on 32 x 32).
 TEST(SurfaceMaterial, ModelValuesFurnaceShowsTheModelsAlbedo) {
-  const std::vector<std::pair<const char*, std::vector<double>>> cases{
-      {"0901", {10, 20, 30, 40, 50, 60, 70}}, {"near-mirror gaussian s=0.005", {10, 20, 30, 40}}};
-  for (const auto& [name, rings] : cases) {
-    const ModelValued mv(std::string(name) == "0901" ? catalog_0901() : near_mirror());
+  const std::vector<double> rings{10, 20, 30, 40, 50, 60, 70};
+  struct Case {
+    const char* name;
+    Material material;
+    int size, spp;
+  };
+  for (const Case& c : {Case{"0901", catalog_0901(), 32, 512}, Case{"near-mirror gaussian s=0.005", near_mirror(), 40, 1024}}) {
+    const ModelValued mv(c.material);
     for (Strategy st : {Strategy::brdf, Strategy::mis}) {
-      const std::vector<double> err = ring_errors(mv, st, rings, 512);
+      const std::vector<RingError> err = ring_errors(mv, st, rings, c.size, c.spp);
       for (size_t r = 0; r < rings.size(); ++r)
-        EXPECT_LT(std::fabs(err[r]), 0.02) << name << " " << strategy_name(st) << " ring " << rings[r] << " deg";
+        EXPECT_LT(std::fabs(err[r].error), 0.02)
+            << c.name << " " << strategy_name(st) << " ring " << rings[r] << " deg, standard error " << err[r].stderr_;
     }
   }
 }
 
 // The density is positive wherever the model is, also where the table's is
-// not: a lobe without diffuse or volumetric terms that underflows to 0 at
-// every cell centre of a row (s = 0.0005, near the mirror direction), and
-// sample() reports the density pdf() gives.
+// not: a lobe without diffuse or volumetric terms (s = 0.0001) that
+// underflows to 0 at every grid point of a row whose mirror direction falls
+// between theta_i centres (41 columns against 40 rows), and sample() reports
+// the density pdf() gives.
 TEST(SurfaceMaterial, ModelValuesDensityCoversTheModelAndIsExact) {
-  const ModelValued mv(test::one_reference(FirstSurface::gaussian(0.3, 0.0005), 20, 40, 0.0, 0.0));
+  const ModelValued mv(test::one_reference(FirstSurface::gaussian(0.3, 0.0001), 20, 40, 0.0, 0.0), {40, 41, 80});
   int table_zero = 0;
-  for (double tr : {5.0, 35.0, 70.0}) {
+  for (int row = 0; row < 40; row += 3) {
+    const double tr = (row + 0.5) * 2.25;
     const Vec3 wo = direction(Degrees(tr), Degrees(0.0));
-    for (double ti = tr - 1.0; ti <= tr + 1.0; ti += 0.05)
-      for (double phi = 178.0; phi <= 180.0; phi += 0.05) {
+    for (double ti = tr - 0.3; ti <= tr + 0.3; ti += 0.02)
+      for (double phi = 179.7; phi <= 180.0; phi += 0.02) {
         const Vec3 wi = direction(Degrees(ti), Degrees(phi));
         if (!(mv.surface->eval(wo, wi, {1, 1, 1})[1] > 0.0)) continue;
         table_zero += mv.sampler->pdf(mv.sampler->receiver(wo), wi) == 0.0;

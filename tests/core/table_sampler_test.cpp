@@ -13,12 +13,13 @@ namespace nefbm {
 
 namespace {
 
-// Bins: each table cell split in 2 x 2 (in sin^2 theta and in |dphi|), times
-// the two signs of dphi. pdf / cos theta is constant inside a cell, so the
-// expected probability of a bin is exact from its midpoint.
+// Bins: each sampler cell split in 2 x 2 (in sin^2 theta and in |dphi|),
+// times the two signs of dphi. pdf / cos theta is constant inside a cell, so
+// the expected probability of a bin is exact from its midpoint.
 struct Binning {
   Resolution res;
   std::vector<double> sin2;  // 2n + 1 edges in sin^2 theta
+  std::vector<double> phi;   // 2 c + 1 edges in |dphi|, rad, c the sampler's |dphi| cells
   explicit Binning(Resolution r) : res(r) {
     for (int j = 0; j <= res.n; ++j) {
       const double a = sin_deg(j * 90.0 / res.n), b = sin_deg((j + 1) * 90.0 / res.n);
@@ -26,23 +27,31 @@ struct Binning {
       if (j < res.n) sin2.push_back(0.5 * (a * a + b * b));
     }
     sin2.back() = 1.0;
+    const int cells = TableSampler::phi_cells(res.r);
+    for (int c = 0; c <= cells; ++c) {
+      const double e = (res.r > 1 ? BrdfTable::phi_node_deg(c, res.r) : 180.0 * c) * kRadPerDeg;
+      if (c > 0) phi.push_back(0.5 * (phi.back() + e));
+      phi.push_back(e);
+    }
+    phi.back() = kPi;
   }
   int theta_bins() const { return 2 * res.n; }
-  int phi_bins() const { return 4 * res.r; }  // 2 per cell, both signs
+  int half_phi_bins() const { return static_cast<int>(phi.size()) - 1; }
+  int phi_bins() const { return 2 * half_phi_bins(); }  // both signs
   size_t size() const { return static_cast<size_t>(theta_bins()) * phi_bins(); }
-  double phi_width() const { return kPi / (2 * res.r); }
 
-  // Bin of wi relative to wr's azimuth (signed dphi in (-pi, pi]).
+  // Bin of wi relative to wr's azimuth.
   size_t bin(const Vec3& wr, const Vec3& wi) const {
     const double v = wi.x * wi.x + wi.y * wi.y;
     const int a = std::clamp(static_cast<int>(std::upper_bound(sin2.begin(), sin2.end(), v) - sin2.begin()) - 1, 0,
                              theta_bins() - 1);
     const double phi_r = std::atan2(wr.y, wr.x), phi_i = std::atan2(wi.y, wi.x);
     double d = phi_i - phi_r;
-    while (d < 0) d += 2 * kPi;
-    while (d >= 2 * kPi) d -= 2 * kPi;
-    const int b = std::clamp(static_cast<int>(d / phi_width()), 0, phi_bins() - 1);
-    return static_cast<size_t>(a) * phi_bins() + b;
+    while (d <= -kPi) d += 2 * kPi;
+    while (d > kPi) d -= 2 * kPi;
+    const int k = std::clamp(static_cast<int>(std::upper_bound(phi.begin(), phi.end(), std::fabs(d)) - phi.begin()) - 1,
+                             0, half_phi_bins() - 1);
+    return static_cast<size_t>(a) * phi_bins() + (d < 0 ? half_phi_bins() + k : k);
   }
 
   // Probability of each bin under pdf(. | wr), integrating pdf dw = pdf/(2 cos) dv dphi.
@@ -54,9 +63,11 @@ struct Binning {
       const double v = 0.5 * (sin2[a] + sin2[a + 1]), dv = sin2[a + 1] - sin2[a];
       const double st = std::sqrt(v), ct = std::sqrt(1 - v);
       for (int b = 0; b < phi_bins(); ++b) {
-        const double phi = phi_r + (b + 0.5) * phi_width();
-        const Vec3 wi{st * std::cos(phi), st * std::sin(phi), ct};
-        p[static_cast<size_t>(a) * phi_bins() + b] = pdf(wi) / (2 * ct) * dv * phi_width();
+        const int k = b % half_phi_bins();
+        const double mid = 0.5 * (phi[k] + phi[k + 1]), width = phi[k + 1] - phi[k];
+        const double at = phi_r + (b < half_phi_bins() ? mid : -mid);
+        const Vec3 wi{st * std::cos(at), st * std::sin(at), ct};
+        p[static_cast<size_t>(a) * phi_bins() + b] = pdf(wi) / (2 * ct) * dv * width;
       }
     }
     return p;
@@ -190,7 +201,8 @@ TEST(TableSampler, BytesForAResolutionAreWhatABuiltOneHolds) {
     for (const AliasMap& a : s.rows()) rows += a.bytes();
     EXPECT_EQ(s.bytes(), TableSampler::bytes_for(res)) << res.str();
     EXPECT_GT(s.bytes(), rows) << res.str();  // the maps and the per-column and per-azimuth extras
-    EXPECT_EQ(rows, res.cells() * (sizeof(AliasMap::Bin) + sizeof(double))) << res.str();
+    // A cell a row between each two azimuth nodes.
+    EXPECT_EQ(rows, static_cast<size_t>(res.m) * res.n * (res.r - 1) * (sizeof(AliasMap::Bin) + sizeof(double))) << res.str();
     EXPECT_EQ(t.bytes(), (t.values().size() + t.rho_d().size()) * sizeof(double)) << res.str();
   }
 }

@@ -103,7 +103,7 @@ TEST(Reports, BadReportOptionsAreRefusedWithTheirLine) {
 TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
   const Dir d;
   const std::string job = d.write(
-      "job.yaml", "job: r\nmaterials:\n  - id: \"0901\"\n    resolution: {R: 20x20x40, G: 20x20x40, B: 32x32x64}\nscenes:\n" + kFurnace +
+      "job.yaml", "job: r\nmaterials:\n  - id: \"0901\"\n    resolution: {R: 20x20x40, G: 20x20x40, B: 16x16x32}\nscenes:\n" + kFurnace +
                       "    spp: 8\n    max_depth: 2\n    for_each_material: [\"0901\"]\n"
                       "reports:\n  - energy\n  - stability\n"
                       "  - {kind: convergence, max_spp: 32, strategies: [mis, cosine], scenes: [furnace-0901]}\n");
@@ -153,8 +153,8 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
     EXPECT_TRUE(explained) << "0901's coarse table is far off at grazing: the report says which part is whose";
   }
   // A channel is warned of exactly when its table is more than 5% off the
-  // model at some angle up to 85 deg, wherever that is (at 32x32x64 this
-  // paint's narrow lobe is lost from 70 deg, not at 60 deg).
+  // model at some angle up to 85 deg, wherever that is (at 16x16x32 this
+  // paint's narrow lobe is more than 5% off from 70 deg, not at 60 deg).
   const json summary = json::parse(std::ifstream(run + "/reports/energy/summary.json"));
   int warned = 0;
   for (const json& ch : energy) {
@@ -418,13 +418,14 @@ TEST(Reports, SweepRecommendsAResolutionThatMeetsItsTarget) {
                                                    "20x20x40", "40x40x80", "40x40x80", "40x40x80"}));
 }
 
-// A lobe narrower than a cell at every swept resolution (0901's): the sweep
-// says that its error does not fall, with the errors at both ends.
+// Resolutions too close for a glossy lobe's error to halve (0901's, from
+// 16x16x32 to 20x20x40): the sweep says that its error does not fall, with
+// the errors at both ends.
 TEST(Reports, SweepSaysWhenTheErrorDoesNotFallWithResolution) {
   const Dir d;
   const std::string run = run_job(d, "s", "scenes:\n" + kFurnace + "    spp: 1\n    max_depth: 1\n"
                                           "    for_each_material: [\"0901\"]\n"
-                                          "sweep: {resolution: [10x10x20, 20x20x40]}\nreports: [{kind: sweep}]\n");
+                                          "sweep: {resolution: [16x16x32, 20x20x40]}\nreports: [{kind: sweep}]\n");
   const json summary = json::parse(std::ifstream(run + "/reports/sweep/summary.json"));
   int flat = 0;
   for (const json& f : summary["flags"]) {
@@ -432,7 +433,7 @@ TEST(Reports, SweepSaysWhenTheErrorDoesNotFallWithResolution) {
     if (t.find("the error does not fall with resolution") == std::string::npos) continue;
     ++flat;
     EXPECT_EQ(t.substr(0, 5), "0901 ") << t;
-    EXPECT_NE(t.find(" at 10x10x20, "), std::string::npos) << t;
+    EXPECT_NE(t.find(" at 16x16x32, "), std::string::npos) << t;
     EXPECT_NE(t.find(" at 20x20x40)"), std::string::npos) << t;
   }
   EXPECT_EQ(flat, 3);  // each channel
