@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io/material_file.h"
+#include "spectral/channel.h"
 #include "support/tabulated.h"
 #include "tables/table_error.h"
 
@@ -93,6 +95,22 @@ TEST(BrdfTable, TabulatedAlbedoConvergesToTheModel) {
       prev = err;
     }
     EXPECT_LT(prev, 2e-3) << theta;
+  }
+}
+
+// A glossy paint's lobe keeps its energy toward grazing at 40x40x80, where
+// its peak lies on the forward plane |dphi| = 180 deg and is far narrower in
+// |dphi| than in theta (0901 was -31% at 80 deg and -40% at 85 when the
+// azimuth's last sample was a cell centre half a cell short of 180).
+TEST(BrdfTable, AGlossyLobeKeepsItsEnergyTowardGrazing) {
+  const Material m =
+      load_material_file(std::string(NEFBM_SOURCE_DIR) + "/configs/materials/0901-gloss-paint-on-metal.yaml").material;
+  const ReferenceWeights w = m.weights_for(default_channels()[1]);
+  const BrdfTable t = std::move(build_tables(m, {w}, {40, 40, 80}).front());
+  for (const auto& [theta, tolerance] : {std::pair{0.0, 0.01}, {30.0, 0.01}, {60.0, 0.01}, {70.0, 0.01}, {80.0, 0.03},
+                                         {85.0, 0.05}}) {
+    const double model = m.albedo(w, Degrees(theta)).total();
+    EXPECT_LT(std::fabs(table_albedo(t, theta) / model - 1.0), tolerance) << theta << " deg";
   }
 }
 
