@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,7 @@
 #include "reports/dhr_spectrum.h"
 #include "reports/report_table.h"
 #include "reports/xy_plot.h"
+#include "render/surface_material.h"
 #include "sampling/albedo_estimate.h"
 #include "text_format.h"
 
@@ -23,6 +25,11 @@ constexpr uint64_t kSeed = 20261215;
 
 struct Row {
   double theta, total, first_surface, diffuse, volumetric, table, sampled, sampled_se;
+  // brdf_values: model: the model's albedo estimated through the tables'
+  // density as such a render samples it, its standard error, and the
+  // estimator's relative variance a sample (0 where the density follows f cos
+  // exactly): what the table costs a model-values render in noise.
+  double model_values = 0.0, model_values_se = 0.0, model_values_rel_var = 0.0;
 };
 
 // The channel's mean DHR, where the material gives a spectrum; -1 otherwise.
@@ -56,7 +63,29 @@ constexpr double kGrazingDeg = 85.0;
 
 bool is_above_dhr(const ChannelEnergy& e, const Row& r) { return e.dhr >= 0 && r.total > e.dhr * (1.0 + 1e-6); }
 
-ChannelEnergy channel_energy(const Material& m, int c, const TableArtifact& t) {
+// A material as a render with brdf_values: model samples and evaluates it.
+std::shared_ptr<const TabulatedMaterial> model_valued(const MaterialTables& mt) {
+  const std::shared_ptr<const Material> m(mt.material, [](const Material*) {});
+  std::array<ReferenceWeights, 3> w;
+  std::array<TabulatedMaterial::Channel, 3> ch;
+  for (int c = 0; c < 3; ++c) {
+    w[c] = m->weights_for(default_channels()[c]);
+    ch[c] = {mt.channels[c].table, mt.channels[c].sampler};
+  }
+  return std::make_shared<const TabulatedMaterial>(ch, std::make_shared<const ChannelModel>(m, w));
+}
+
+MonteCarloEstimate model_values_albedo(const SurfaceMaterial& s, int c, double theta) {
+  const Vec3 wo = direction(Degrees(theta), Degrees(0.0));
+  return estimate_mean(kSamples, Rng(kSeed, static_cast<uint64_t>(theta * 1e6) + 1),
+                       [&](const std::array<double, 4>& u) -> std::optional<double> {
+                         const SurfaceSample d = s.sample(wo, u, {1, 1, 1});
+                         if (!d.valid) return std::nullopt;
+                         return d.f[c] * d.wi.z / d.pdf;
+                       });
+}
+
+ChannelEnergy channel_energy(const Material& m, int c, const TableArtifact& t, const SurfaceMaterial& model_values) {
   const Channel& ch = default_channels()[c];
   const ReferenceWeights w = m.weights_for(ch);
   ChannelEnergy e;
@@ -72,6 +101,13 @@ ChannelEnergy channel_energy(const Material& m, int c, const TableArtifact& t) {
     const MonteCarloEstimate mc = estimate_albedo(sampler, th, kSamples, kSeed);
     e.rows.push_back({th, a.total(), a.first_surface, a.diffuse, a.volumetric, table_albedo(*t.table, th), mc.mean,
                       mc.stderr_});
+    if (th < 90.0) {
+      const MonteCarloEstimate mv = model_values_albedo(model_values, c, th);
+      Row& r = e.rows.back();
+      r.model_values = mv.mean;
+      r.model_values_se = mv.stderr_;
+      r.model_values_rel_var = mv.mean > 0.0 ? mv.samples * mv.stderr_ * mv.stderr_ / (mv.mean * mv.mean) : 0.0;
+    }
     if (e.first_above_1 < 0 && a.total() > 1.0) e.first_above_1 = th;
     if (e.first_above_dhr < 0 && is_above_dhr(e, e.rows.back())) e.first_above_dhr = th;
     if (e.first_surface_above_1 < 0 && a.first_surface > 1.0) e.first_surface_above_1 = th;
@@ -181,7 +217,8 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
   s.title = "Grazing-angle energy";
   nlohmann::ordered_json j = nlohmann::ordered_json::array();
   std::string csv = "material,channel,resolution,theta_i,albedo,first_surface,diffuse,volumetric,albedo_table,"
-                    "albedo_sampled,albedo_sampled_stderr,above_1,above_dhr,table_error\n";
+                    "albedo_sampled,albedo_sampled_stderr,above_1,above_dhr,table_error,albedo_model_values,"
+                    "albedo_model_values_stderr,model_values_rel_variance\n";
   std::string errors = "material,name,channel,resolution";
   for (double th : kAngles) errors += format(",table_error_%g", th);
   errors += "\n";
@@ -200,7 +237,8 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
   for (const MaterialTables& mt : ctx.materials) {
     const Material& m = *mt.material;
     std::vector<ChannelEnergy> channels;
-    for (int c = 0; c < 3; ++c) channels.push_back(channel_energy(m, c, mt.channels[c]));
+    const std::shared_ptr<const TabulatedMaterial> model_values = model_valued(mt);
+    for (int c = 0; c < 3; ++c) channels.push_back(channel_energy(m, c, mt.channels[c], *model_values));
     for (const ChannelEnergy& e : channels) {
       nlohmann::ordered_json rows = nlohmann::ordered_json::array();
       for (const Row& r : e.rows) {
@@ -208,10 +246,13 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
         rows.push_back({{"theta_i", r.theta}, {"albedo", r.total}, {"first_surface", r.first_surface},
                         {"diffuse", r.diffuse}, {"volumetric", r.volumetric}, {"albedo_table", r.table},
                         {"albedo_sampled", r.sampled}, {"albedo_sampled_stderr", r.sampled_se},
-                        {"above_1", a1}, {"above_dhr", ad}, {"table_error", table_error(r)}});
-        csv += format("%s,%s,%s,%g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.3g,%d,%d,%.6g\n", mt.name.c_str(), e.channel.c_str(),
-                      e.resolution.c_str(), r.theta, r.total, r.first_surface, r.diffuse, r.volumetric, r.table,
-                      r.sampled, r.sampled_se, a1, ad, table_error(r));
+                        {"above_1", a1}, {"above_dhr", ad}, {"table_error", table_error(r)},
+                        {"albedo_model_values", r.model_values}, {"albedo_model_values_stderr", r.model_values_se},
+                        {"model_values_rel_variance", r.model_values_rel_var}});
+        csv += format("%s,%s,%s,%g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.3g,%d,%d,%.6g,%.9g,%.3g,%.4g\n", mt.name.c_str(),
+                      e.channel.c_str(), e.resolution.c_str(), r.theta, r.total, r.first_surface, r.diffuse, r.volumetric,
+                      r.table, r.sampled, r.sampled_se, a1, ad, table_error(r), r.model_values, r.model_values_se,
+                      r.model_values_rel_var);
       }
       errors += format("%s,\"%s\",%s,%s", mt.name.c_str(), m.info().name.c_str(), e.channel.c_str(), e.resolution.c_str());
       for (const Row& r : e.rows) errors += format(",%.4g", table_error(r));
@@ -266,6 +307,12 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
                       g.paper_grazing, angles_where(g.rows, [](const Row& r) { return r.total > 1.0; }).c_str(),
                       above_dhr_text.c_str(), angles_where(g.rows, [](const Row& r) { return r.first_surface > 1.0; }).c_str());
     sec.text += " " + grazing_explanation(g);
+    sec.text += format(" With brdf_values: model a render is unbiased for the model whatever the table (G through "
+                       "the tables' density: %.4g at 60 deg against %.4g, %.4g at 85 deg against %.4g); the table's "
+                       "density costs noise instead, a relative variance a sample of %.3g at 0 deg, %.3g at 60 and "
+                       "%.3g at 85 deg (0 for a density that follows the model exactly).",
+                       at(g, 60).model_values, at(g, 60).total, at(g, 85).model_values, at(g, 85).total,
+                       at(g, 0).model_values_rel_var, at(g, 60).model_values_rel_var, at(g, 85).model_values_rel_var);
     sec.figures.push_back({svg, "Directional albedo (dimensionless, log scale) against theta_i (deg): the model per "
                                 "channel (lines), the table (points), the alias sampler for G with one standard "
                                 "error, and the G first-surface and volumetric terms; albedo 1, the paper's grazing "
@@ -296,7 +343,10 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
   first.tables.push_back({"table_error.csv", "Per material and channel: the table's albedo error against the model's, "
                                              "albedo_table / albedo - 1, at each incidence angle (deg) for the "
                                              "resolution the job tabulates it at.", 40});
-  first.tables.push_back({"energy.csv", "Every angle, term and estimate.", 16});
+  first.tables.push_back({"energy.csv", "Every angle, term and estimate; albedo_model_values is the model's albedo "
+                                        "estimated as a brdf_values: model render samples it (the tables as density, "
+                                        "the model's values), and model_values_rel_variance that estimator's relative "
+                                        "variance a sample: the noise the table's density costs such a render.", 16});
   first.data.push_back({"energy.json", "The same, as JSON."});
   s.sections.push_back(std::move(first));
   if (!ctx.renders.empty()) s.sections.push_back(energy_balance_section(ctx, dir, s.flags));

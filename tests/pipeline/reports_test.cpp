@@ -120,6 +120,9 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
               << kind << " " << f["file"];
   }
   // The alias sampler's albedo agrees with the table's, within its error.
+  // Rendered with the model's values, a material's albedo is the model's
+  // whatever its table (these coarse tables are up to 20% off): the estimate
+  // through the tables' density agrees with it within its error.
   const json energy = json::parse(std::ifstream(run + "/reports/energy/energy.json"));
   ASSERT_EQ(energy.size(), 3u);
   for (const json& ch : energy)
@@ -128,6 +131,10 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
       EXPECT_NEAR(row["albedo_sampled"].get<double>(), row["albedo_table"].get<double>(),
                   5 * row["albedo_sampled_stderr"].get<double>() + 1e-3)
           << ch["channel"] << " " << row["theta_i"];
+      EXPECT_NEAR(row["albedo_model_values"].get<double>(), row["albedo"].get<double>(),
+                  5 * row["albedo_model_values_stderr"].get<double>() + 1e-3)
+          << ch["channel"] << " " << row["theta_i"];
+      EXPECT_GE(row["model_values_rel_variance"].get<double>(), 0.0);
     }
   // The table's albedo error per material, channel and angle, as energy.json
   // has it, and the grazing figures explained: the model's gain, the table's error.
