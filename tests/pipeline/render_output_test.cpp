@@ -39,6 +39,7 @@ TEST(ExrHeader, SaysHowTheImageWasMade) {
                                                    {"nefbm.spp", "12"},
                                                    {"nefbm.seed", "99"},
                                                    {"nefbm.sampling", "brdf"},
+                                                   {"nefbm.brdf_values", "table"},
                                                    {"nefbm.max_depth", "3"},
                                                    {"nefbm.table", "40x40x80"},
                                                    {"nefbm.samples", "1234"},
@@ -57,6 +58,8 @@ TEST(ExrHeader, AJobsImageNamesItsJobAndSaysWhatBiasesIt) {
   EXPECT_EQ(h.at("nefbm.spp"), "adaptive, at most 512");
   EXPECT_EQ(h.count("nefbm.table"), 0u);    // each material has its own
   EXPECT_EQ(h.count("nefbm.seconds"), 0u);  // a job's images are the same bytes on every run
+  p.values = BrdfValues::model;
+  EXPECT_EQ(as_map(exr_header(p)).at("nefbm.brdf_values"), "model");
 }
 
 TEST(ExrHeader, AnUnclampedRenderOutsideAJobSaysNeither) {
