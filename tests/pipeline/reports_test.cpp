@@ -103,7 +103,7 @@ TEST(Reports, BadReportOptionsAreRefusedWithTheirLine) {
 TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
   const Dir d;
   const std::string job = d.write(
-      "job.yaml", "job: r\nmaterials:\n  - id: \"0901\"\n    resolution: {R: 20x20x40, G: 20x20x40, B: 32x32x64}\nscenes:\n" + kFurnace +
+      "job.yaml", "job: r\nmaterials:\n  - id: \"0901\"\n    resolution: {R: 20x20x40, G: 20x20x40, B: 16x16x32}\nscenes:\n" + kFurnace +
                       "    spp: 8\n    max_depth: 2\n    for_each_material: [\"0901\"]\n"
                       "reports:\n  - energy\n  - stability\n"
                       "  - {kind: convergence, max_spp: 32, strategies: [mis, cosine], scenes: [furnace-0901]}\n");
@@ -120,6 +120,9 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
               << kind << " " << f["file"];
   }
   // The alias sampler's albedo agrees with the table's, within its error.
+  // Rendered with the model's values, a material's albedo is the model's
+  // whatever its table (these coarse tables are up to 20% off): the estimate
+  // through the tables' density agrees with it within its error.
   const json energy = json::parse(std::ifstream(run + "/reports/energy/energy.json"));
   ASSERT_EQ(energy.size(), 3u);
   for (const json& ch : energy)
@@ -128,10 +131,37 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
       EXPECT_NEAR(row["albedo_sampled"].get<double>(), row["albedo_table"].get<double>(),
                   5 * row["albedo_sampled_stderr"].get<double>() + 1e-3)
           << ch["channel"] << " " << row["theta_i"];
+      EXPECT_NEAR(row["albedo_model_values"].get<double>(), row["albedo"].get<double>(),
+                  5 * row["albedo_model_values_stderr"].get<double>() + 1e-3)
+          << ch["channel"] << " " << row["theta_i"];
+      EXPECT_GE(row["model_values_rel_variance"].get<double>(), 0.0);
     }
+  // The table's albedo error per material, channel and angle, as energy.json
+  // has it, and the grazing figures explained: the model's gain, the table's error.
+  const json errors = json::parse(std::ifstream(run + "/reports/energy/table_error.json"));
+  ASSERT_EQ(errors.size(), 3u);
+  for (size_t c = 0; c < 3; ++c) {
+    EXPECT_EQ(errors[c]["channel"], energy[c]["channel"]);
+    EXPECT_EQ(errors[c]["resolution"], energy[c]["resolution"]);
+    for (const json& row : energy[c]["rows"]) {
+      const double want = row["albedo_table"].get<double>() / row["albedo"].get<double>() - 1.0;
+      EXPECT_NEAR(row["table_error"].get<double>(), want, 1e-12);
+      char key[32];
+      std::snprintf(key, sizeof key, "table_error_%g", row["theta_i"].get<double>());
+      EXPECT_NEAR(errors[c][key].get<double>(), want, 1e-3 * std::abs(want) + 1e-9) << key;
+    }
+  }
+  {
+    const json s = json::parse(std::ifstream(run + "/reports/energy/summary.json"));
+    bool explained = false;
+    for (const json& sec : s["sections"])
+      explained |= sec["text"].get<std::string>().find("the model's grazing gain") != std::string::npos &&
+                   sec["text"].get<std::string>().find("that is table error") != std::string::npos;
+    EXPECT_TRUE(explained) << "0901's coarse table is far off at grazing: the report says which part is whose";
+  }
   // A channel is warned of exactly when its table is more than 5% off the
-  // model at some angle up to 85 deg, wherever that is (at 32x32x64 this
-  // paint's narrow lobe is lost from 70 deg, not at 60 deg).
+  // model at some angle up to 85 deg, wherever that is (at 16x16x32 this
+  // paint's narrow lobe is more than 5% off from 70 deg, not at 60 deg).
   const json summary = json::parse(std::ifstream(run + "/reports/energy/summary.json"));
   int warned = 0;
   for (const json& ch : energy) {
@@ -395,13 +425,14 @@ TEST(Reports, SweepRecommendsAResolutionThatMeetsItsTarget) {
                                                    "20x20x40", "40x40x80", "40x40x80", "40x40x80"}));
 }
 
-// A lobe narrower than a cell at every swept resolution (0901's): the sweep
-// says that its error does not fall, with the errors at both ends.
+// Resolutions too close for a glossy lobe's error to halve (0901's, from
+// 16x16x32 to 20x20x40): the sweep says that its error does not fall, with
+// the errors at both ends.
 TEST(Reports, SweepSaysWhenTheErrorDoesNotFallWithResolution) {
   const Dir d;
   const std::string run = run_job(d, "s", "scenes:\n" + kFurnace + "    spp: 1\n    max_depth: 1\n"
                                           "    for_each_material: [\"0901\"]\n"
-                                          "sweep: {resolution: [10x10x20, 20x20x40]}\nreports: [{kind: sweep}]\n");
+                                          "sweep: {resolution: [16x16x32, 20x20x40]}\nreports: [{kind: sweep}]\n");
   const json summary = json::parse(std::ifstream(run + "/reports/sweep/summary.json"));
   int flat = 0;
   for (const json& f : summary["flags"]) {
@@ -409,7 +440,7 @@ TEST(Reports, SweepSaysWhenTheErrorDoesNotFallWithResolution) {
     if (t.find("the error does not fall with resolution") == std::string::npos) continue;
     ++flat;
     EXPECT_EQ(t.substr(0, 5), "0901 ") << t;
-    EXPECT_NE(t.find(" at 10x10x20, "), std::string::npos) << t;
+    EXPECT_NE(t.find(" at 16x16x32, "), std::string::npos) << t;
     EXPECT_NE(t.find(" at 20x20x40)"), std::string::npos) << t;
   }
   EXPECT_EQ(flat, 3);  // each channel
