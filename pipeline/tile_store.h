@@ -20,7 +20,7 @@ inline constexpr uint32_t kTileFormatVersion = 2;
 // bits from the same inputs (a sampler's or a light's arithmetic), so that a
 // cache never mixes tiles of two versions in one image (tables and alias maps
 // carry their own format versions).
-inline constexpr uint32_t kRenderVersion = 2;
+inline constexpr uint32_t kRenderVersion = 3;
 
 std::string tile_path(const std::string& cache_dir, const Hash128& key);
 // Beside an error-targeted tile group's checkpoint: each tile's convergence

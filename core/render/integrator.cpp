@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "numeric/random.h"
 #include "render/frame.h"
+#include "sampling/path_sampler.h"
 
 namespace nefbm {
 
@@ -80,7 +80,7 @@ struct PathTracer {
     return samples_brdf() && m.has_sampler() ? m : cosine;
   }
 
-  Rgb radiance(const CameraRay& ray, Rng& rng, Rgb& first_albedo, Vec3& first_normal, double& first_depth, bool& first_hit) {
+  Rgb radiance(const CameraRay& ray, PathSampler& sampler, Rgb& first_albedo, Vec3& first_normal, double& first_depth, bool& first_hit) {
     Rgb l{0, 0, 0}, beta{1, 1, 1};
     Vec3 o = ray.origin, d = ray.direction;
     double prev_pdf = 0.0;  // density of the direction d, when it was scattered
@@ -113,8 +113,8 @@ struct PathTracer {
 
       if (gathers_nee() && !scene.lights().empty()) {
         const size_t n = scene.lights().size();
-        const size_t pick = std::min(n - 1, static_cast<size_t>(rng.uniform() * n));
-        const double u0 = rng.uniform(), u1 = rng.uniform();
+        const size_t pick = std::min(n - 1, static_cast<size_t>(sampler.get1d() * n));
+        const auto [u0, u1] = sampler.get2d();
         const Light& light = scene.lights()[pick];
         const LightSample ls = light.sample(p, u0, u1);
         const Vec3 wi = frame.to_local(ls.wi);
@@ -138,7 +138,8 @@ struct PathTracer {
       BounceEnergy& energy = counters.bounces[std::min(depth, kEnergyBounces) - 1];
       ++energy.vertices;
       energy.arriving += luminance(beta);
-      const double v0 = rng.uniform(), v1 = rng.uniform(), v2 = rng.uniform(), v3 = rng.uniform();
+      const auto [v0, v1] = sampler.get2d();
+      const auto [v2, v3] = sampler.get2d();
       const SurfaceSample ss = mat.sample(wo, {v0, v1, v2, v3}, h.texture);
       if (!ss.valid) break;  // nothing to sample (a zero BRDF): the vertex absorbs
       const Vec3 wi_world = frame.to_world(ss.wi);
@@ -148,7 +149,7 @@ struct PathTracer {
       energy.sent += luminance(beta);
       if (depth >= s.roulette_depth) {
         const double q = std::min(0.95, std::max({beta[0], beta[1], beta[2]}));
-        if (rng.uniform() >= q) break;
+        if (sampler.get1d() >= q) break;
         const double inv_q = 1.0 / q;
         for (double& b : beta) b *= inv_q;
       }
@@ -175,15 +176,16 @@ TileResult render_tile(const RenderScene& scene, const Camera& camera, const Ren
       PixelStats& px = r.pixels[static_cast<size_t>(y - rect.y0) * rect.width() + (x - rect.x0)];
       const uint64_t pixel = static_cast<uint64_t>(y) * width + x;
       for (int i = s.first_sample; i < s.first_sample + s.spp; ++i) {
-        Rng rng(s.seed, (pixel << 24) ^ static_cast<uint64_t>(i));
-        const double jx = rng.uniform(), jy = rng.uniform(), l0 = rng.uniform(), l1 = rng.uniform();
+        PathSampler sampler(s.sampler, s.seed, pixel, static_cast<uint32_t>(i));
+        const auto [jx, jy] = sampler.get2d();
+        const auto [l0, l1] = sampler.get2d();
         const CameraRay ray = camera.ray(x, y, jx, jy, l0, l1);
         ++r.counters.camera_rays;
         Rgb albedo{0, 0, 0};
         Vec3 normal{0, 0, 0};
         double depth = 0.0;
         bool hit = false;
-        Rgb l = pt.radiance(ray, rng, albedo, normal, depth, hit);
+        Rgb l = pt.radiance(ray, sampler, albedo, normal, depth, hit);
         ++r.counters.samples;
         double y = luminance(l);
         if (s.clamp_luminance > 0.0 && y > s.clamp_luminance) {

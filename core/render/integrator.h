@@ -1,8 +1,8 @@
 #pragma once
 // Path tracing with next-event estimation and multiple importance sampling
 // (power heuristic), over one RenderScene. A tile is a pure function of
-// (scene, settings, pixel block): the random numbers of a pixel sample depend
-// only on (seed, pixel, sample index), so images are bit-identical whatever
+// (scene, settings, pixel block): the random numbers of a pixel sample come
+// from a PathSampler and depend only on (seed, pixel, sample index), so images are bit-identical whatever
 // the thread count, tile size, tile order or split across processes.
 
 #include <array>
@@ -13,6 +13,7 @@
 #include "render/camera.h"
 #include "render/embree_scene.h"
 #include "render/film.h"
+#include "sampling/path_sampler.h"
 
 namespace nefbm {
 
@@ -27,6 +28,7 @@ inline bool needs_alias_maps(Strategy s) { return s == Strategy::mis || s == Str
 
 struct RenderSettings {
   Strategy strategy = Strategy::mis;
+  SamplerKind sampler = SamplerKind::sobol;
   int spp = 16;
   int first_sample = 0;  // renders sample indices [first_sample, first_sample + spp) of every pixel
   // Path length as Embree's tutorial counts it: 1 is the camera ray plus

@@ -29,6 +29,13 @@ class SurfaceMaterial {
   virtual Rgb eval(const Vec3& wo, const Vec3& wi, const Rgb& texture) const = 0;
   // The density sample() draws wi with.
   virtual double pdf(const Vec3& wo, const Vec3& wi) const = 0;
+  // u: four numbers uniform on [0, 1), read as two 2D pairs (u[0], u[1]) and
+  // (u[2], u[3]) that a Sobol sampler stratifies each (sampling/path_sampler.h).
+  // A discrete choice (the tabulated material's channel, then its branch, row
+  // and sign of dphi) is read from u[0] and passes on what is left of it,
+  // uniform again, rather than taking dimensions of its own: the choices and
+  // the alias map's cell (u[1]) share the first pair, a direction inside the
+  // cell or the cosine's direction the second (u[0], u[1] for CosineSampled).
   virtual SurfaceSample sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& texture) const = 0;
   // False when built without importance sampling data (strategies light and
   // cosine need none): such a material is sampled through CosineSampled.

@@ -23,7 +23,7 @@ SampledDirection SplitSampler::sample(const Receiver& r, const std::array<double
   if (!r.table.o.valid) return s;
   const double pd = r.diffuse;
   if (u[0] < pd) {
-    s.wi = sample_cosine(u[1], u[2]);
+    s.wi = sample_cosine(u[2], u[3]);
     s.pdf = pdf(r, s.wi);
   } else {
     // The residual's own density is that of the cell it drew: no search for it.

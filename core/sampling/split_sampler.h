@@ -23,7 +23,10 @@ class SplitSampler {
   Receiver receiver(const Vec3& wr) const { return receiver(TableSampler::orientation(wr)); }
 
   // u[0] picks the branch (what is left of it goes on to the residual's row
-  // choice); u[1..3] drive the chosen branch.
+  // choice); the residual reads u[1..3], the cosine branch u[2] and u[3]: the
+  // pairs (u[0], u[1]) and (u[2], u[3]) are each stratified together under a
+  // Sobol sampler (sampling/path_sampler.h), so each branch's direction comes
+  // from one pair.
   SampledDirection sample(const Receiver& r, const std::array<double, 4>& u) const;
   double pdf(const Receiver& r, const TableSampler::Incident& wi) const;
   double pdf(const Receiver& r, const Vec3& wi) const { return pdf(r, TableSampler::incident(r.table.o, wi)); }

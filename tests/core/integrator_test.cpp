@@ -80,13 +80,15 @@ class Sampled {
 // Gauss points): at its centre alone it is off by the albedo's curvature
 // across the pixel, about 1e-3 here, which the brdf strategy resolves.
 template <class Expected>
-FurnaceResult run_furnace(const SurfaceMaterial& mat, Strategy strategy, int spp, Expected&& expected) {
+FurnaceResult run_furnace(const SurfaceMaterial& mat, Strategy strategy, int spp, Expected&& expected,
+                          SamplerKind sampler = SamplerKind::sobol) {
   const SceneSpec spec = furnace(24);
   std::vector<std::shared_ptr<const SurfaceMaterial>> mats{std::shared_ptr<const SurfaceMaterial>(&mat, [](auto*) {})};
   const RenderScene scene(spec, mats, {nullptr}, nullptr);
   const Camera cam(spec.camera, spec.image);
   RenderSettings s;
   s.strategy = strategy;
+  s.sampler = sampler;
   s.spp = spp;
   s.max_depth = 3;
   const TileResult t = render_tile(scene, cam, s, {0, 0, 24, 24});
@@ -131,17 +133,18 @@ TEST(Integrator, FurnaceMatchesTheAlbedoForEveryStrategy) {
     const double table_err = std::fabs(table_albedo(*t.table, 30) - model30) / model30;
     const Sampled own_albedo([&](double th) { return table_albedo(*t.table, th); });
     const Sampled model_albedo([&](double th) { return m.albedo(w, Degrees(th)).total(); });
-    for (Strategy st : {Strategy::mis, Strategy::brdf, Strategy::light, Strategy::cosine}) {
-      const int spp = needs_alias_maps(st) ? 64 : 256;
-      // Against the tabulated BRDF's own albedo: only noise separates them.
-      const FurnaceResult own = run_furnace(*t.surface, st, spp, own_albedo);
-      EXPECT_LT(std::fabs(own.z()), 4.0) << name << " " << strategy_name(st) << ": bias " << own.rel_bias << " +- " << own.rel_error;
-      EXPECT_LT(own.rel_error, 0.05) << name << " " << strategy_name(st);
-      // Against the model's analytic albedo: noise plus the table's own error.
-      const FurnaceResult model = run_furnace(*t.surface, st, spp, model_albedo);
-      EXPECT_LT(std::fabs(model.rel_bias), 4 * model.rel_error + 2 * table_err + 2e-3)
-          << name << " " << strategy_name(st) << ": table error " << table_err;
-    }
+    for (SamplerKind sk : {SamplerKind::sobol, SamplerKind::independent})
+      for (Strategy st : {Strategy::mis, Strategy::brdf, Strategy::light, Strategy::cosine}) {
+        const int spp = needs_alias_maps(st) ? 64 : 256;
+        const std::string what = std::string(name) + " " + strategy_name(st) + " " + sampler_name(sk);
+        // Against the tabulated BRDF's own albedo: only noise separates them.
+        const FurnaceResult own = run_furnace(*t.surface, st, spp, own_albedo, sk);
+        EXPECT_LT(std::fabs(own.z()), 4.0) << what << ": bias " << own.rel_bias << " +- " << own.rel_error;
+        EXPECT_LT(own.rel_error, 0.05) << what;
+        // Against the model's analytic albedo: noise plus the table's own error.
+        const FurnaceResult model = run_furnace(*t.surface, st, spp, model_albedo, sk);
+        EXPECT_LT(std::fabs(model.rel_bias), 4 * model.rel_error + 2 * table_err + 2e-3) << what << ": table error " << table_err;
+      }
   }
 }
 
@@ -191,18 +194,20 @@ TEST(Integrator, StrategiesAgreeOnALitScene) {
   const RenderScene scene(spec, {t.surface, lambert}, {nullptr, nullptr}, nullptr);
   const Camera cam(spec.camera, spec.image);
   std::vector<double> means, errors;
-  for (Strategy st : {Strategy::mis, Strategy::brdf, Strategy::light, Strategy::cosine}) {
-    RenderSettings s;
-    s.strategy = st;
-    s.spp = 256;
-    s.max_depth = 4;
-    const TileResult r = render_tile(scene, cam, s, {0, 0, 16, 16});
-    double sum = 0, var = 0;
-    for (const PixelStats& p : r.pixels) sum += p.mean[1], var += p.variance()[1] / p.count;
-    means.push_back(sum / r.pixels.size());
-    errors.push_back(std::sqrt(var) / r.pixels.size());
-    EXPECT_EQ(r.counters.nonfinite, 0u);
-  }
+  for (SamplerKind sk : {SamplerKind::sobol, SamplerKind::independent})
+    for (Strategy st : {Strategy::mis, Strategy::brdf, Strategy::light, Strategy::cosine}) {
+      RenderSettings s;
+      s.strategy = st;
+      s.sampler = sk;
+      s.spp = 256;
+      s.max_depth = 4;
+      const TileResult r = render_tile(scene, cam, s, {0, 0, 16, 16});
+      double sum = 0, var = 0;
+      for (const PixelStats& p : r.pixels) sum += p.mean[1], var += p.variance()[1] / p.count;
+      means.push_back(sum / r.pixels.size());
+      errors.push_back(std::sqrt(var) / r.pixels.size());
+      EXPECT_EQ(r.counters.nonfinite, 0u);
+    }
   for (size_t i = 1; i < means.size(); ++i)
     EXPECT_LT(std::fabs(means[i] - means[0]), 4 * std::hypot(errors[i], errors[0])) << i << ": " << means[i] << " vs " << means[0];
 }

@@ -1,0 +1,88 @@
+#pragma once
+// The one source of a path's random numbers. A number depends only on (seed,
+// pixel, sample index, dimension), so images are the same whatever the
+// threads, tiles, tile order, shards or resumes, and an error-targeted tile's
+// extra rounds continue a pixel's sample indices.
+//
+// Dimensions are handed out in the order the integrator asks for them, one
+// for each get1d() or get2d() call (render/integrator.cpp): the camera's
+// jitter (2D) and lens (2D); then per path vertex the light choice (1D) and
+// the point on the light (2D) when it does next-event estimation, the
+// material's four numbers as two 2D pairs (SurfaceMaterial::sample), and
+// Russian roulette (1D) from the roulette depth on. A deeper vertex never
+// reuses a dimension.
+//
+// sobol: each dimension is its own copy of Sobol's first two dimensions,
+// Owen-scrambled and index-shuffled by hashes of (seed, pixel, dimension)
+// (numeric/sobol.h; pbrt-v4's padded Sobol sampler does the same with a
+// permutation that needs the spp in advance, the shuffle here does not). A
+// pixel's first 2^m samples are then stratified in every 2D pair, and pixels
+// and pairs are decorrelated. Any spp works; powers of two stratify best.
+// Sobol carries 32 bits: the 21 below them come from a hash of (seed, pixel,
+// sample, dimension), so consumers that read u to 2^-53 (an alias map's
+// in-bin fraction) stay exact.
+// independent: SplitMix64 draws, one stream a pixel sample (for comparison).
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "numeric/random.h"
+#include "numeric/sobol.h"
+
+namespace nefbm {
+
+enum class SamplerKind { sobol, independent };
+const char* sampler_name(SamplerKind k);
+bool parse_sampler(const std::string& text, SamplerKind& out);
+
+class PathSampler {
+ public:
+  PathSampler(SamplerKind kind, uint64_t seed, uint64_t pixel, uint32_t sample)
+      : kind_(kind), rng_(seed, (pixel << 24) ^ sample), key_(Rng::mix(Rng::mix(seed + kGolden) ^ pixel)), sample_(sample) {}
+
+  // Uniform on [0, 1).
+  double get1d() {
+    if (kind_ == SamplerKind::independent) return rng_.uniform();
+    const Dimension d = next();
+    return fraction(owen_scramble(sobol_dim0(owen_scramble(sample_, d.shuffle)), d.scramble0), d.low);
+  }
+  std::array<double, 2> get2d() {
+    if (kind_ == SamplerKind::independent) {
+      const double u0 = rng_.uniform();
+      return {u0, rng_.uniform()};
+    }
+    const Dimension d = next();
+    const uint32_t i = owen_scramble(sample_, d.shuffle);
+    return {fraction(owen_scramble(sobol_dim0(i), d.scramble0), d.low),
+            fraction(owen_scramble(sobol_dim1(i), d.scramble1), d.low >> 21)};
+  }
+
+ private:
+  // One dimension's hashes: the index shuffle, the two coordinates'
+  // scrambles, and the low bits of this sample's numbers.
+  struct Dimension {
+    uint32_t shuffle, scramble0, scramble1;
+    uint64_t low;
+  };
+  Dimension next() {
+    const uint64_t h = Rng::mix(key_ ^ Rng::mix(kGolden * ++dimension_));
+    const uint64_t h2 = Rng::mix(h);
+    return {static_cast<uint32_t>(h), static_cast<uint32_t>(h >> 32), static_cast<uint32_t>(h2),
+            Rng::mix(h2 ^ sample_)};
+  }
+  // 32 high bits from Sobol, 21 low ones from the hash: (2^53 - 1) 2^-53 at most.
+  static double fraction(uint32_t high, uint64_t low) {
+    return static_cast<double>((static_cast<uint64_t>(high) << 21) | (low & 0x1fffffu)) * 0x1.0p-53;
+  }
+
+  static constexpr uint64_t kGolden = 0x9e3779b97f4a7c15ULL;  // keeps a zero seed or pixel from hashing to 0
+
+  SamplerKind kind_;
+  Rng rng_;
+  uint64_t key_;
+  uint32_t sample_;
+  uint64_t dimension_ = 0;
+};
+
+}  // namespace nefbm

@@ -1,0 +1,112 @@
+#include "sampling/path_sampler.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "support/net_check.h"
+
+namespace nefbm {
+
+namespace {
+
+constexpr int kPairs = 16;
+
+// The first kPairs 2D pairs of samples [0, n) of one pixel, as 32-bit fractions.
+std::vector<std::array<std::array<uint32_t, 2>, kPairs>> pairs(uint64_t seed, uint64_t pixel, int n) {
+  std::vector<std::array<std::array<uint32_t, 2>, kPairs>> out(n);
+  for (int i = 0; i < n; ++i) {
+    PathSampler s(SamplerKind::sobol, seed, pixel, static_cast<uint32_t>(i));
+    for (int p = 0; p < kPairs; ++p) {
+      const auto [u0, u1] = s.get2d();
+      EXPECT_TRUE(u0 >= 0.0 && u0 < 1.0 && u1 >= 0.0 && u1 < 1.0);
+      out[i][p] = {static_cast<uint32_t>(std::ldexp(u0, 32)), static_cast<uint32_t>(std::ldexp(u1, 32))};
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(PathSampler, EachPairOfAPixelIsANetForEveryPowerOfTwo) {
+  for (uint64_t pixel : {0ull, 1ull, 12345ull})
+    for (uint64_t seed : {0ull, 1ull, 99ull}) {
+      const auto pts = pairs(seed, pixel, 1024);
+      for (int p = 0; p < kPairs; ++p)
+        for (int m = 0; m <= 10; ++m) {
+          std::vector<std::array<uint32_t, 2>> net(size_t{1} << m);
+          for (int i = 0; i < (1 << m); ++i) net[i] = pts[i][p];
+          ASSERT_EQ(test::net_defect(net, m), "") << "seed " << seed << " pixel " << pixel << " pair " << p << " m " << m;
+        }
+    }
+}
+
+TEST(PathSampler, PixelsPairsAndSeedsDiffer) {
+  const auto a = pairs(1, 7, 64), other_pixel = pairs(1, 8, 64), other_seed = pairs(2, 7, 64);
+  int same_pixel = 0, same_seed = 0, same_pair = 0;
+  for (int i = 0; i < 64; ++i)
+    for (int p = 0; p < kPairs; ++p) {
+      same_pixel += a[i][p] == other_pixel[i][p];
+      same_seed += a[i][p] == other_seed[i][p];
+      if (p > 0) same_pair += a[i][p] == a[i][p - 1];
+    }
+  EXPECT_EQ(same_pixel, 0);
+  EXPECT_EQ(same_seed, 0);
+  EXPECT_EQ(same_pair, 0);
+  // Decorrelated pairs: the x of pair 0 and pair 1 over 1024 samples.
+  const auto b = pairs(3, 5, 1024);
+  double sx = 0, sy = 0, sxy = 0, sxx = 0, syy = 0;
+  for (const auto& s : b) {
+    const double x = s[0][0] * 0x1p-32, y = s[1][0] * 0x1p-32;
+    sx += x, sy += y, sxy += x * y, sxx += x * x, syy += y * y;
+  }
+  const double n = 1024, r = (sxy - sx * sy / n) / std::sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
+  EXPECT_LT(std::fabs(r), 0.1);
+}
+
+TEST(PathSampler, FillsTheLowBitsAndStaysBelowOne) {
+  // Beyond Sobol's 32 bits: a number's low 21 bits are not all zero.
+  int with_low_bits = 0;
+  for (uint32_t i = 0; i < 256; ++i) {
+    PathSampler s(SamplerKind::sobol, 5, 3, i);
+    for (int d = 0; d < 4; ++d) {
+      const double u = d % 2 ? s.get1d() : s.get2d()[1];
+      ASSERT_TRUE(u >= 0.0 && u < 1.0);
+      with_low_bits += std::ldexp(u, 32) != std::floor(std::ldexp(u, 32));
+    }
+  }
+  EXPECT_GT(with_low_bits, 1000);
+}
+
+TEST(PathSampler, OneDimensionalNumbersAreStratified) {
+  // get1d over a pixel's first 2^m samples: one in each interval of 2^-m.
+  for (int m = 0; m <= 10; ++m) {
+    std::vector<int> hits(1u << m, 0);
+    for (uint32_t i = 0; i < (1u << m); ++i) {
+      PathSampler s(SamplerKind::sobol, 11, 42, i);
+      s.get2d();
+      ++hits[static_cast<size_t>(s.get1d() * (1 << m))];
+    }
+    for (int h : hits) ASSERT_EQ(h, 1) << m;
+  }
+}
+
+TEST(PathSampler, IndependentIsOneSplitMixStreamAPixelSample) {
+  PathSampler s(SamplerKind::independent, 9, 77, 5);
+  Rng rng(9, (77ull << 24) ^ 5);
+  EXPECT_EQ(s.get1d(), rng.uniform());
+  const auto [u0, u1] = s.get2d();
+  EXPECT_EQ(u0, rng.uniform());
+  EXPECT_EQ(u1, rng.uniform());
+}
+
+TEST(PathSampler, NamesParse) {
+  SamplerKind k = SamplerKind::sobol;
+  EXPECT_TRUE(parse_sampler("independent", k));
+  EXPECT_EQ(k, SamplerKind::independent);
+  EXPECT_TRUE(parse_sampler(sampler_name(SamplerKind::sobol), k));
+  EXPECT_EQ(k, SamplerKind::sobol);
+  EXPECT_FALSE(parse_sampler("Sobol", k));
+}
+
+}  // namespace nefbm
