@@ -66,6 +66,7 @@ RenderSettings render_settings(const RunContext& run, int scene_index, int point
   const SweepPoint& pt = run.plan->points[point_index];
   RenderSettings s;
   s.strategy = sj.sampling;
+  s.sampler = sj.sampler;
   s.spp = pt.spp > 0 ? pt.spp : sj.spp;
   s.max_depth = sj.max_depth;
   s.seed = run.job->seed;
@@ -232,6 +233,7 @@ void ImageMerger::operator()(const Artifact& a, const Artifact::Merge& m, Artifa
   fields["spp"] = target ? nlohmann::ordered_json() : nlohmann::ordered_json(about.settings.spp);
   if (target) fields["target_rel_error"] = target->rel_error, fields["max_spp"] = target->max_spp;
   fields["sampling"] = strategy_name(about.settings.strategy);
+  fields["sampler"] = sampler_name(about.settings.sampler);
   write_render_stats(stats, film, total, saturated, fields);
   rec.outputs = {out, preview, stats};
   rec.status = ArtifactStatus::done;

@@ -15,7 +15,7 @@ namespace {
 
 const std::vector<std::string> kRootKeys{"job", "seed", "materials", "scenes", "sweep", "reports"};
 const std::vector<std::string> kMaterialKeys{"id", "all", "resolution"};
-const std::vector<std::string> kSceneKeys{"scene", "name", "spp", "time_budget_s", "target_rel_error", "max_spp", "sampling",
+const std::vector<std::string> kSceneKeys{"scene", "name", "spp", "time_budget_s", "target_rel_error", "max_spp", "sampling", "sampler",
                                           "max_depth", "tile", "reference", "clamp", "for_each_material"};
 const std::vector<std::string> kSweepKeys{"resolution", "spp"};
 const std::vector<std::string> kChannels{"R", "G", "B"};
@@ -156,6 +156,12 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
       std::string hint;
       if (auto like = resembles(v->text(), {"mis", "brdf", "light", "cosine"})) hint = "; did you mean '" + *like + "'?";
       v->fail("one of mis, brdf, light, cosine, got '" + v->text() + "'" + hint);
+    }
+  if (const auto v = f.find("sampler"))
+    if (!parse_sampler(v->text(), s.sampler)) {
+      std::string hint;
+      if (auto like = resembles(v->text(), {"sobol", "independent"})) hint = "; did you mean '" + *like + "'?";
+      v->fail("one of sobol, independent, got '" + v->text() + "'" + hint);
     }
   if (const auto v = f.find("max_depth")) s.max_depth = v->integer(1, kMaxPathDepth);
   if (const auto v = f.find("tile")) s.tile = v->integer(1, kMaxTile);

@@ -50,6 +50,7 @@ struct SceneJob {
   int max_spp = 4096;
   double clamp_luminance = 0.0;  // > 0: samples clamped to this luminance (RenderSettings)
   Strategy sampling = Strategy::mis;
+  SamplerKind sampler = SamplerKind::sobol;  // where a path's numbers come from (sampling/path_sampler.h)
   int max_depth = 5;
   int tile = 32;
   std::optional<int> reference_spp;

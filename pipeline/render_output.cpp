@@ -41,6 +41,7 @@ std::vector<std::pair<std::string, std::string>> exr_header(const ImageProvenanc
   h.emplace_back("nefbm.spp", p.target ? "adaptive, at most " + std::to_string(p.target->max_spp) : std::to_string(s.spp));
   h.emplace_back("nefbm.seed", std::to_string(s.seed));
   h.emplace_back("nefbm.sampling", strategy_name(s.strategy));
+  h.emplace_back("nefbm.sampler", sampler_name(s.sampler));
   h.emplace_back("nefbm.max_depth", std::to_string(s.max_depth));
   if (!p.table.empty()) h.emplace_back("nefbm.table", p.table);
   h.emplace_back("nefbm.samples", std::to_string(p.counters.samples));

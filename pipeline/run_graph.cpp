@@ -228,6 +228,7 @@ void write_manifest(const JobSpec& job, const Plan& plan, const RunReport& r, co
                                 {"inputs", a.deps}, {"seconds", rec.seconds}, {"status", status_name(rec.status)},
                                 {"outputs", rec.outputs}};
     if (!rec.error.empty()) e["error"] = rec.error;
+    if (const auto* m = std::get_if<Artifact::Merge>(&a.payload)) e["sampler"] = sampler_name(job.scenes[m->scene_index].sampler);
     j["artifacts"].push_back(e);
   }
   const std::string name = o.shard_count == 1 ? "manifest.json"

@@ -32,6 +32,7 @@ double seconds_per_spp(const SceneJob& sj, const BudgetOptions& o, const JobSpec
   const Camera camera(a.spec.camera, a.spec.image);
   RenderSettings s;
   s.strategy = sj.sampling;
+  s.sampler = sj.sampler;
   s.spp = 1;
   s.max_depth = sj.max_depth;
   s.seed = job.seed;

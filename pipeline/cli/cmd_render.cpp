@@ -25,7 +25,7 @@ namespace nefbm::cli {
 namespace {
 
 struct RenderOptions {
-  std::string scene, out, sampling = "mis", table = "40x40x80";
+  std::string scene, out, sampling = "mis", sampler = "sobol", table = "40x40x80";
   int spp = 16, max_depth = 5, threads = 0, tile = 32;
   uint64_t seed = 1;
   bool json = false;
@@ -42,6 +42,9 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   if (!parse_strategy(o.sampling, strategy))
     throw InputError({"<command line>", 0, 0}, "--sampling", "one of mis, brdf, light, cosine; got '" + o.sampling + "'");
   ao.alias_maps = needs_alias_maps(strategy);
+  SamplerKind sampler;
+  if (!parse_sampler(o.sampler, sampler))
+    throw InputError({"<command line>", 0, 0}, "--sampler", "one of sobol, independent; got '" + o.sampler + "'");
   if (o.spp < 1 || o.spp > kMaxSpp)
     throw InputError({"<command line>", 0, 0}, "--spp", "must lie in [1, " + std::to_string(kMaxSpp) + "], as in a job spec");
   if (o.max_depth < 1 || o.max_depth > kMaxPathDepth)
@@ -73,6 +76,7 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   const auto t_ready = std::chrono::steady_clock::now();
   RenderSettings s;
   s.strategy = strategy;
+  s.sampler = sampler;
   s.spp = o.spp;
   s.max_depth = o.max_depth;
   s.seed = o.seed;
@@ -96,6 +100,7 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   nlohmann::ordered_json j = {{"seconds", seconds},
                               {"render_seconds", render_s},
                               {"table_seconds", a.table_seconds},
+                              {"sampler", sampler_name(sampler)},
                               {"samples", total.samples},
                               {"camera_rays", total.camera_rays},
                               {"extension_rays", total.extension_rays},
@@ -124,6 +129,7 @@ void add_render_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glo
   cmd->add_option("scene", o->scene, "Scene file (configs/scenes/*.yaml)")->required();
   cmd->add_option("--spp", o->spp, "Samples per pixel, 1 to " + std::to_string(kMaxSpp))->required();
   cmd->add_option("--sampling", o->sampling, "mis, brdf, light or cosine")->capture_default_str();
+  cmd->add_option("--sampler", o->sampler, "sobol or independent: where a path's random numbers come from")->capture_default_str();
   cmd->add_option("--max-depth", o->max_depth,
                   "Path length, 1 to " + std::to_string(kMaxPathDepth) + " (1: camera ray and direct light)")
       ->capture_default_str();

@@ -146,6 +146,7 @@ ImageReference rendered_reference(const ReportContext& ctx, const SceneInput& in
   Hasher k;
   k.add(std::string_view("reference")).add(in.key.lo).add(in.key.hi).add(static_cast<uint64_t>(spp));
   k.add(static_cast<uint64_t>(sj.max_depth)).add(ctx.job->seed ^ kReferenceSeedMix);
+  k.add(static_cast<uint64_t>(kRenderVersion));  // its bits, drawn by the default sampler
   const std::string path = ctx.cache_dir + "/reference/" + k.digest().hex() + ".tile";
   const int w = in.scene->spec.image.width, h = in.scene->spec.image.height;
   const std::vector<TileRect> whole{{0, 0, w, h}};

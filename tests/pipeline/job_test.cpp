@@ -104,6 +104,7 @@ TEST(Job, EveryKindOfMistakeIsRefusedWithItsPlace) {
       {"resolution extent over the limit", "job: x\nmaterials:\n  - id: \"0221\"\n    resolution: 4097x1x1\nscenes: []\nreports: [energy]\n",
        ":4:17: materials[0].resolution: expected MxNxR with each extent in 1..4096"},
       {"unknown sampling", head + "    spp: 1\n    sampling: mys\n", "did you mean 'mis'"},
+      {"unknown sampler", head + "    spp: 1\n    sampler: sobl\n", ":5:14: scenes[0].sampler: one of sobol, independent, got 'sobl'; did you mean 'sobol'?"},
       {"unknown report", head + "    spp: 1\nreports: [enrgy]\n", "did you mean 'energy'"},
       {"bad job name", "job: a/b\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n", ":1:6: job: must be a name"},
       {"job name too long for a folder", "job: " + std::string(65, 'j') + "\nscenes:\n  - scene: lambert.yaml\n    spp: 1\n",
@@ -189,6 +190,35 @@ TEST(Job, RerunComputesNothingAndImagesMatch) {
   EXPECT_EQ(read_exr_rgb(root + "/small/a/furnace/image.exr").rgb, read_exr_rgb(root + "/small/b/furnace/image.exr").rgb);
   EXPECT_TRUE(std::filesystem::exists(root + "/small/b/lambert/preview.png"));
   EXPECT_TRUE(std::filesystem::is_symlink(root + "/small/latest"));
+}
+
+TEST(Job, TheSamplerIsInTheTileKeyTheManifestAndTheImage) {
+  JobDir d;
+  const std::string scene = "job: s\nscenes:\n  - scene: " + kRoot + "/configs/scenes/furnace.yaml\n    spp: 4\n";
+  const std::string sobol = d.write("sobol.yaml", scene), independent = d.write("independent.yaml", scene + "    sampler: independent\n");
+  const std::string root = d.path + "/results";
+  ASSERT_EQ(run_nefbm("--results " + root + " run " + sobol + " --run-id a").status, 0);
+  const auto second = run_nefbm("--results " + root + " run " + independent + " --run-id b");
+  ASSERT_EQ(second.status, 0) << second.err;
+  for (const char* run : {"a", "b"}) {
+    const bool ind = std::string(run) == "b";
+    int tiles = 0, images = 0;
+    const json m = manifest(root + "/s/" + run);
+    for (const json& a : m["artifacts"]) {
+      if (a["kind"] == "tile") {
+        ++tiles;
+        EXPECT_EQ(a["status"], "done") << run << " " << a["label"];  // never the other sampler's tile
+      }
+      if (a["kind"] == "merge") {
+        ++images;
+        EXPECT_EQ(a["sampler"], ind ? "independent" : "sobol") << run;
+      }
+    }
+    EXPECT_GT(tiles, 0);
+    EXPECT_EQ(images, 1);
+    EXPECT_EQ(read_exr_attribute(root + "/s/" + run + "/furnace/image.exr", "nefbm.sampler"), ind ? "independent" : "sobol");
+  }
+  EXPECT_NE(read_exr_rgb(root + "/s/a/furnace/image.exr").rgb, read_exr_rgb(root + "/s/b/furnace/image.exr").rgb);
 }
 
 TEST(Job, ResumesAfterKillNineWithTheSameImage) {

@@ -51,6 +51,8 @@ TEST(RenderCli, WritesLayersMetadataAndPreview) {
     EXPECT_NE(ch.findChannel(c), nullptr) << c;
   EXPECT_EQ(read_exr_attribute(d.path + "/a.exr", "nefbm.spp"), "4");
   EXPECT_EQ(read_exr_attribute(d.path + "/a.exr", "nefbm.sampling"), "mis");
+  EXPECT_EQ(read_exr_attribute(d.path + "/a.exr", "nefbm.sampler"), "sobol");  // the default
+  EXPECT_EQ(j["sampler"], "sobol");
   EXPECT_NE(read_exr_attribute(d.path + "/a.exr", "nefbm.materials").find("0221"), std::string::npos);
   // As a job's image: the scene absolute, and the samples traced.
   EXPECT_EQ(read_exr_attribute(d.path + "/a.exr", "nefbm.scene"), std::filesystem::path(kFurnace).lexically_normal().string());
@@ -72,6 +74,14 @@ TEST(RenderCli, ThreadsAndTilesDoNotChangeABit) {
   // A different seed is a different image.
   render(d, "s2.exr", "--seed 2");
   EXPECT_NE(a.rgb, read_exr_rgb(d.path + "/s2.exr").rgb);
+  // The independent sampler: its own image, the same on any threads and tiles.
+  const json i1 = json::parse(render(d, "i1.exr", "--sampler independent --threads 1 --tile 16"));
+  render(d, "i2.exr", "--sampler independent --threads 2 --tile 5");
+  EXPECT_EQ(i1["sampler"], "independent");
+  EXPECT_EQ(read_exr_attribute(d.path + "/i1.exr", "nefbm.sampler"), "independent");
+  const Image i = read_exr_rgb(d.path + "/i1.exr");
+  EXPECT_EQ(i.rgb, read_exr_rgb(d.path + "/i2.exr").rgb);
+  EXPECT_NE(a.rgb, i.rgb);
 }
 
 TEST(RenderCli, BadScenesAndOptionsAreExitTwo) {
@@ -84,6 +94,9 @@ TEST(RenderCli, BadScenesAndOptionsAreExitTwo) {
   EXPECT_NE(r.err.find(bad + ":4:"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(d.path + "/x.exr"));
   EXPECT_EQ(run_nefbm("render " + kFurnace + " --spp 1 --sampling fancy --out " + d.path + "/x.exr").status, 2);
+  const auto sampler = run_nefbm("render " + kFurnace + " --spp 1 --sampler halton --out " + d.path + "/x.exr");
+  EXPECT_EQ(sampler.status, 2);
+  EXPECT_NE(sampler.err.find("--sampler: one of sobol, independent; got 'halton'"), std::string::npos) << sampler.err;
   EXPECT_EQ(run_nefbm("render " + kFurnace + " --spp 0 --out " + d.path + "/x.exr").status, 2);
   // The job spec's limits: 2^24 spp, tiles of 4096 pixels.
   EXPECT_EQ(run_nefbm("render " + kFurnace + " --spp 16777217 --out " + d.path + "/x.exr").status, 2);
