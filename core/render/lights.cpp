@@ -6,12 +6,20 @@
 
 #include "numeric/warp.h"
 #include "render/frame.h"
+#include "render/spherical_rectangle.h"
 #include "util/angle.h"
 
 namespace nefbm {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A rectangular quad light is sampled by solid angle where that solid angle
+// (sr) lies inside this range, by area elsewhere: far away the two are alike
+// (and the spherical rectangle's angles cancel to few digits), and from nearly
+// in its plane the parametrization degenerates. sample() and pdf() decide
+// alike from p, so every pdf is the density the sample was drawn with.
+bool by_solid_angle(const SphericalRectangle& r) { return r.solid_angle() > 1e-5 && r.solid_angle() < 6.2; }
 
 // Lat-long mapping: +z up; u along azimuth, v from the zenith (row 0) down.
 Vec3 latlong_direction(double u, double v) {
@@ -27,6 +35,7 @@ Light::Light(const LightSpec& spec, std::shared_ptr<const Image> env_map) : spec
     cross_ = cross(q->edge_u, q->edge_v);
     area_ = length(cross_);
     normal_ = (1.0 / area_) * cross_;
+    rectangle_ = std::fabs(dot(q->edge_u, q->edge_v)) <= 1e-12 * length(q->edge_u) * length(q->edge_v);
   } else if (std::holds_alternative<SphereLight>(spec)) {
     kind_ = Kind::sphere;
   } else if (const auto* s = std::get_if<SunLight>(&spec)) {
@@ -61,15 +70,24 @@ LightSample Light::sample(const Vec3& p, double u0, double u1) const {
   switch (kind_) {
     case Kind::quad: {
       const QuadLight& q = std::get<QuadLight>(spec_);
-      const Vec3 x = q.corner + u0 * q.edge_u + u1 * q.edge_v;
+      if (!(dot(q.corner - p, normal_) < 0.0)) return s;  // behind the one-sided emitter, or in its plane
+      double solid_angle = 0.0;
+      Vec3 x = q.corner + u0 * q.edge_u + u1 * q.edge_v;
+      if (rectangle_) {
+        const SphericalRectangle r(p, q.corner, q.edge_u, q.edge_v);
+        if (by_solid_angle(r)) {
+          solid_angle = r.solid_angle();
+          x = r.point(u0, u1);
+        }
+      }
       const Vec3 d = x - p;
       s.distance = length(d);
       if (!(s.distance > 0.0)) return s;
       s.wi = (1.0 / s.distance) * d;
       const double cos_l = -dot(s.wi, normal_);
-      if (!(cos_l > 0.0)) return s;  // the back of a one-sided emitter
+      if (!(cos_l > 0.0)) return s;
       s.radiance = q.radiance;
-      s.pdf = s.distance * s.distance / (cos_l * area_);
+      s.pdf = solid_angle > 0.0 ? 1.0 / solid_angle : s.distance * s.distance / (cos_l * area_);
       break;
     }
     case Kind::sphere: {
@@ -160,6 +178,10 @@ double Light::pdf(const Vec3& p, const Vec3& wi) const {
       const double n2 = area_ * area_;
       const double a = dot(cross(d, q.edge_v), cross_) / n2, b = dot(cross(q.edge_u, d), cross_) / n2;
       if (!(a >= 0.0 && a <= 1.0 && b >= 0.0 && b <= 1.0)) return 0.0;
+      if (rectangle_) {
+        const SphericalRectangle r(p, q.corner, q.edge_u, q.edge_v);
+        if (by_solid_angle(r)) return 1.0 / r.solid_angle();
+      }
       return t * t / (cos_l * area_);
     }
     case Kind::sphere: {

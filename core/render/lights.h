@@ -45,9 +45,12 @@ class Light {
   enum class Kind { environment, quad, sphere, sun, point };
   Kind kind_;
   LightSpec spec_;
-  // Quad: unit normal (the emitting side), cross(edge_u, edge_v) and its area.
+  // Quad: unit normal (the emitting side), cross(edge_u, edge_v) and its area;
+  // a rectangle (edges perpendicular) is sampled by solid angle
+  // (render/spherical_rectangle.h), a parallelogram by area.
   Vec3 normal_, cross_;
   double area_ = 0.0;
+  bool rectangle_ = false;
   // Sun: toward it, the cosine of its angular radius, the density of its cone (1/sr), its radiance.
   Vec3 sun_dir_;
   double cos_half_ = 1.0, sun_pdf_ = 0.0;

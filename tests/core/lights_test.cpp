@@ -80,7 +80,8 @@ TEST(Lights, QuadLightEmitsOnOneSideOnly) {
   const Light quad(QuadLight{{-1, -1, 2}, {0, 2, 0}, {2, 0, 0}, {3, 3, 3}}, nullptr);  // normal -z: faces down
   const LightSample below = quad.sample({0, 0, 0}, 0.5, 0.5);
   EXPECT_TRUE(below.valid);
-  EXPECT_NEAR(below.pdf, 4.0 / (1.0 * 4.0), 1e-12);  // d^2 / (cos A) at the centre
+  EXPECT_NEAR(below.pdf, 1.0 / (4 * std::asin(1.0 / 5.0)), 1e-12);  // 1 / its solid angle, a rectangle's on its axis
+  EXPECT_NEAR(below.wi.z, 1.0, 1e-9);  // (0.5, 0.5): the middle of the solid angle, straight up here
   EXPECT_FALSE(quad.sample({0, 0, 4}, 0.5, 0.5).valid);
   EXPECT_EQ(quad.radiance({0, 0, 0}, {0, 0, 1})[0], 3.0);
   EXPECT_EQ(quad.radiance({0, 0, 4}, {0, 0, -1})[0], 0.0);
@@ -94,7 +95,9 @@ TEST(Lights, QuadLightEmitsOnOneSideOnly) {
 // area or a direction: the MIS weights of rays that hit a light read it.
 TEST(Lights, PdfOfADirectionIsTheDensityItWasSampledWith) {
   const std::vector<Light> lights{
-      Light(QuadLight{{-1, -0.5, 2}, {0, 1.5, 0.3}, {2, 0, 0}, {1, 1, 1}}, nullptr),
+      Light(QuadLight{{-1, -0.5, 2}, {0, 1.5, 0.3}, {2, 0, 0}, {1, 1, 1}}, nullptr),  // a rectangle: by solid angle
+      Light(QuadLight{{-1, -0.5, 2}, {0.5, 1.5, 0.3}, {2, 0, 0}, {1, 1, 1}}, nullptr),  // a parallelogram: by area
+      Light(QuadLight{{-1e3, -0.5e3, 2e3}, {0, 1.5, 0.3}, {2, 0, 0}, {1, 1, 1}}, nullptr),  // far: by area
       Light(SphereLight{{0.5, -0.2, 3}, 0.7, {1, 1, 1}}, nullptr),
       Light(SunLight{{0.3, 0.2, 1.0}, {1, 1, 1}, 5.0}, nullptr),
       Light(EnvironmentLight{{1, 1, 1}, "map.exr"}, gradient_map()),
@@ -108,6 +111,44 @@ TEST(Lights, PdfOfADirectionIsTheDensityItWasSampledWith) {
       ASSERT_NEAR(lights[k].pdf(p, s.wi), s.pdf, 1e-9 * s.pdf) << "light " << k << " sample " << i;
       ASSERT_EQ(lights[k].radiance(p, s.wi), s.radiance) << k;
     }
+}
+
+}  // namespace nefbm
+
+namespace nefbm {
+
+// Irradiance at p (normal n) from a quad light, estimated from its samples,
+// against Lambert's closed form for a polygon; and the samples' variance
+// against sampling the same rectangle by area, close to it where the
+// solid angle pays.
+TEST(Lights, ARectangleLightIsSampledBySolidAngleUnbiasedAndWithLessVariance) {
+  const Vec3 corner{-2, -1.5, 0.6}, eu{0, 3, 0}, ev{4, 0, 0};
+  const Light quad(QuadLight{corner, eu, ev, {1, 1, 1}}, nullptr);
+  const Vec3 p{0.5, 0.3, 0}, n{0, 0, 1};
+  const Vec3 v[4] = {corner - p, corner + eu - p, corner + eu + ev - p, corner + ev - p};
+  double form = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 a = normalize(v[i]), b = normalize(v[(i + 1) % 4]);
+    form += std::acos(std::clamp(dot(a, b), -1.0, 1.0)) * dot(n, normalize(cross(a, b)));
+  }
+  const double want = 0.5 * std::fabs(form);
+  Rng rng(2);
+  const int count = 200000;
+  const double area = length(cross(eu, ev));
+  double sum = 0, sum2 = 0, area_sum2 = 0;
+  for (int i = 0; i < count; ++i) {
+    const double u0 = rng.uniform(), u1 = rng.uniform();
+    const LightSample s = quad.sample(p, u0, u1);
+    ASSERT_TRUE(s.valid);
+    const double e = s.radiance[0] * std::max(0.0, dot(s.wi, n)) / s.pdf;
+    sum += e, sum2 += e * e;
+    const Vec3 d = corner + u0 * eu + u1 * ev - p;  // by area: L cos cos_l A / d^2
+    const double d2 = dot(d, d), ea = std::max(0.0, d.z) / std::sqrt(d2) * (d.z / std::sqrt(d2)) * area / d2;
+    area_sum2 += ea * ea;
+  }
+  const double mean = sum / count, var = sum2 / count - mean * mean, area_var = area_sum2 / count - want * want;
+  EXPECT_NEAR(mean, want, 4 * std::sqrt(var / count));
+  EXPECT_LT(var, 0.5 * area_var) << var << " against " << area_var;
 }
 
 }  // namespace nefbm
