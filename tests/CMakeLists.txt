@@ -30,6 +30,8 @@ if(NOT NEFBM_SANITIZE)
   add_executable(nefbm_render_bench bench/render_bench.cpp)
   target_link_libraries(nefbm_render_bench PRIVATE nefbm_core benchmark::benchmark)
   target_compile_definitions(nefbm_render_bench PRIVATE NEFBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(nefbm_sampler_bench bench/sampler_bench.cpp)
+  target_link_libraries(nefbm_sampler_bench PRIVATE nefbm_pipeline)
 endif()
 
 # `nefbm submit` against a real one-node Slurm the script brings up and stops
