@@ -28,6 +28,7 @@ struct LitSphere : test::LitSphere {
 TEST(Adaptive, StopsAtTheTargetAndTheErrorIsWhatItSays) {
   const LitSphere s;
   RenderSettings rs;
+  rs.sampler = SamplerKind::independent;  // the error from the samples' variance (sobol: below)
   TileConvergence c;
   const TileResult t = render_tile_to_error(*s.scene, *s.camera, rs, {0, 0, 8, 8}, 0.05, 1 << 14, c);
   EXPECT_EQ(c.stopped, "target");
@@ -39,6 +40,45 @@ TEST(Adaptive, StopsAtTheTargetAndTheErrorIsWhatItSays) {
   if (c.spp > 16) {
     rs.spp = c.spp / 2;
     EXPECT_GT(tile_relative_error(render_tile(*s.scene, *s.camera, rs, {0, 0, 8, 8})), 0.05);
+  }
+}
+
+// Under sobol the error is estimated from replicates: against the error the
+// tile's means really have (against a reference of two renders of other
+// seeds, whose own error their difference gives), it is within a factor 1.5,
+// at full depth and with direct light only.
+TEST(Adaptive, UnderSobolTheEstimateIsTheMeasuredError) {
+  const LitSphere s;
+  const TileRect rect{4, 4, 12, 12};
+  for (int depth : {5, 1}) {
+    RenderSettings ref;
+    ref.max_depth = depth;
+    ref.spp = 1 << 13;
+    ref.seed = 77;
+    const TileResult ref_a = render_tile(*s.scene, *s.camera, ref, rect);
+    ref.seed = 78;
+    const TileResult ref_b = render_tile(*s.scene, *s.camera, ref, rect);
+    for (double target : {0.03, 0.01}) {
+      RenderSettings rs;
+      rs.max_depth = depth;
+      TileConvergence c;
+      const TileResult t = render_tile_to_error(*s.scene, *s.camera, rs, rect, target, 1 << 14, c);
+      ASSERT_EQ(c.stopped, "target");
+      ASSERT_LE(c.spp, ref.spp / 16);
+      double err2 = 0.0, mean2 = 0.0, ref_err2 = 0.0;
+      for (size_t i = 0; i < t.pixels.size(); ++i)
+        for (int k = 0; k < 3; ++k) {
+          const double a = ref_a.pixels[i].mean[k], b = ref_b.pixels[i].mean[k], d = t.pixels[i].mean[k] - 0.5 * (a + b);
+          err2 += d * d;
+          mean2 += t.pixels[i].mean[k] * t.pixels[i].mean[k];
+          ref_err2 += 0.25 * (a - b) * (a - b);  // E[(a - b)^2] / 4: the error of their mean
+        }
+      const std::string what = "depth " + std::to_string(depth) + ", target " + std::to_string(target);
+      ASSERT_LT(ref_err2, 0.1 * err2) << what;  // the reference's own error is small beside the tile's
+      const double measured = std::sqrt((err2 - ref_err2) / mean2);
+      EXPECT_LT(c.rel_error, 1.5 * measured) << what << ", spp " << c.spp;
+      EXPECT_GT(c.rel_error, measured / 1.5) << what << ", spp " << c.spp;
+    }
   }
 }
 
