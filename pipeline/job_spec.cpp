@@ -212,7 +212,7 @@ namespace {
 
 // The options each report kind reads, besides `kind`.
 std::vector<std::string> report_keys(const std::string& kind) {
-  if (kind == "convergence") return {"kind", "scenes", "strategies", "max_spp", "reference_spp"};
+  if (kind == "convergence") return {"kind", "scenes", "strategies", "samplers", "max_spp", "reference_spp"};
   if (kind == "sweep") return {"kind", "albedo_error", "max_theta_deg"};
   return {"kind"};
 }
@@ -247,6 +247,16 @@ ReportSpec report(const YamlField& f) {
       if (!parse_strategy((*v)[i].text(), st)) (*v)[i].fail("one of mis, brdf, light, cosine");
       if (std::find(r.strategies.begin(), r.strategies.end(), st) != r.strategies.end()) (*v)[i].fail("given twice");
       r.strategies.push_back(st);
+    }
+  }
+  if (const auto v = f.find("samplers")) {
+    v->expect_sequence(true);
+    r.samplers.clear();
+    for (size_t i = 0; i < v->size(); ++i) {
+      SamplerKind k;
+      if (!parse_sampler((*v)[i].text(), k)) (*v)[i].fail("one of sobol, independent");
+      if (std::find(r.samplers.begin(), r.samplers.end(), k) != r.samplers.end()) (*v)[i].fail("given twice");
+      r.samplers.push_back(k);
     }
   }
   if (const auto v = f.find("max_spp")) {

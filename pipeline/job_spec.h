@@ -72,6 +72,7 @@ struct ReportSpec {
   std::vector<std::string> scenes;
   std::vector<std::pair<FileLocation, std::string>> scenes_at;  // where each is written, and its field
   std::vector<Strategy> strategies{Strategy::mis, Strategy::brdf, Strategy::light, Strategy::cosine};
+  std::vector<SamplerKind> samplers{SamplerKind::sobol, SamplerKind::independent};  // each strategy under each
   int max_spp = 64;
   int reference_spp = 0;
   // sweep: a resolution is recommended when its albedo error stays under

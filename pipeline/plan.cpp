@@ -345,6 +345,7 @@ class Builder {
     std::string o;
     for (const std::string& s : r.scenes) o += s + ",";
     for (Strategy s : r.strategies) o += std::string(strategy_name(s)) + ",";
+    for (SamplerKind k : r.samplers) o += std::string(sampler_name(k)) + ",";
     o += std::to_string(r.max_spp) + "," + std::to_string(r.reference_spp) + ",";
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.17g,%.17g", r.albedo_error, r.max_theta_deg);

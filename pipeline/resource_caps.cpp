@@ -111,14 +111,14 @@ ResourceEstimate estimate_job(const JobSpec& job, const Plan& plan, int threads)
       const SweepPoint& p = plan.points[t->point_index];
       for (const TileRect& r : t->rects) e.samples += static_cast<double>(r.width()) * r.height() * (p.spp > 0 ? p.spp : s.spp);
     } else if (const auto* rep = a.as<Artifact::Report>(); rep && job.reports[rep->report_index].kind == "convergence") {
-      // Each strategy renders up to max_spp, and the reference its spp (a
+      // Each strategy under each sampler renders up to max_spp, and the reference its spp (a
       // furnace's reference is analytic and renders nothing).
       const ReportSpec& r = job.reports[rep->report_index];
       for (const auto& [scene, bvh] : rep->scenes) {
         const SceneJob& s = job.scenes[scene];
         const int ref = furnace_light(s.spec) ? 0 : convergence_reference_spp(r, s);
         e.samples += static_cast<double>(s.spec.image.width) * s.spec.image.height *
-                     (static_cast<double>(r.max_spp) * static_cast<double>(r.strategies.size()) + ref);
+                     (static_cast<double>(r.max_spp) * static_cast<double>(r.strategies.size() * r.samplers.size()) + ref);
       }
     }
     e.memory_bytes += bytes;

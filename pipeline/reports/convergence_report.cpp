@@ -185,6 +185,7 @@ struct Level {
 
 struct Curve {
   Strategy strategy;
+  SamplerKind sampler;
   std::vector<Level> levels;
   std::optional<double> slope_spp, slope_time;  // none from a single level
 };
@@ -193,11 +194,12 @@ struct Curve {
 std::string slope_cell(const std::optional<double>& s) { return s ? format("%.4f", *s) : ""; }
 std::string slope_label(const std::optional<double>& s) { return s ? format("slope %.2f", *s) : "no slope: one level"; }
 
-Curve measure(const ReportContext& ctx, const SceneInput& in, Strategy st, const ImageReference& ref) {
-  Curve c{st, {}, std::nullopt, std::nullopt};
+Curve measure(const ReportContext& ctx, const SceneInput& in, Strategy st, SamplerKind sk, const ImageReference& ref) {
+  Curve c{st, sk, {}, std::nullopt, std::nullopt};
   Film film(in.scene->spec.image.width, in.scene->spec.image.height);
   RenderSettings s;
   s.strategy = st;
+  s.sampler = sk;
   s.max_depth = in.job->max_depth;
   s.seed = ctx.job->seed;
   double seconds = 0.0;
@@ -261,8 +263,8 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
   ReportSummary s;
   s.kind = "convergence";
   s.title = "Error against run time";
-  std::string csv = "scene,strategy,spp,seconds,relmse,rmse\n";
-  std::string fits = "scene,strategy,slope_relmse_vs_spp,slope_relmse_vs_seconds,seconds_to_1e-2,"
+  std::string csv = "scene,strategy,sampler,spp,seconds,relmse,rmse\n";
+  std::string fits = "scene,strategy,sampler,slope_relmse_vs_spp,slope_relmse_vs_seconds,seconds_to_1e-2,"
                      "seconds_to_1e-2_extrapolated,seconds_to_1e-3,seconds_to_1e-3_extrapolated,"
                      "relmse_at_equal_time,equal_time_s\n";
   for (size_t si = 0; si < ctx.scenes.size(); ++si) {
@@ -271,7 +273,8 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
     const std::optional<ImageReference> analytic = analytic_furnace(ctx, in);
     const ImageReference ref = analytic ? *analytic : rendered_reference(ctx, in, convergence_reference_spp(*ctx.spec, sj));
     std::vector<Curve> curves;
-    for (Strategy st : ctx.spec->strategies) curves.push_back(measure(ctx, in, st, ref));
+    for (Strategy st : ctx.spec->strategies)
+      for (SamplerKind sk : ctx.spec->samplers) curves.push_back(measure(ctx, in, st, sk, ref));
     // Equal time: the shortest of the strategies' full runs.
     double equal_t = curves.front().levels.back().seconds;
     for (const Curve& c : curves) equal_t = std::min(equal_t, c.levels.back().seconds);
@@ -289,18 +292,20 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
                        format(". Equal-time comparison at %.3g s:", equal_t);
     const Curve* best = nullptr;
     for (const Curve& c : curves) {
-      const char* name = strategy_name(c.strategy);
+      const std::string label = std::string(strategy_name(c.strategy)) + " " + sampler_name(c.sampler);
+      const char* name = label.c_str();
       Series a{format("%s (%s)", name, slope_label(c.slope_spp).c_str()), {}, {}, Marks::line_points, Dash::solid, -1, {}, {}};
       Series b{format("%s (%s)", name, slope_label(c.slope_time).c_str()), {}, {}, Marks::line_points, Dash::solid, -1, {}, {}};
       for (const Level& l : c.levels) {
-        csv += format("%s,%s,%d,%.6g,%.6g,%.6g\n", sj.name.c_str(), name, l.spp, l.seconds, l.relmse, l.rmse);
+        csv += format("%s,%s,%s,%d,%.6g,%.6g,%.6g\n", sj.name.c_str(), strategy_name(c.strategy), sampler_name(c.sampler), l.spp, l.seconds, l.relmse, l.rmse);
         a.x.push_back(l.spp), a.y.push_back(l.relmse);
         b.x.push_back(l.seconds), b.y.push_back(l.relmse);
       }
       by_spp.series.push_back(std::move(a));
       by_time.series.push_back(std::move(b));
       const double at_equal = relmse_at(c, equal_t);
-      fits += format("%s,%s,%s,%s,%s,%s,%.6g,%.6g\n", sj.name.c_str(), name, slope_cell(c.slope_spp).c_str(),
+      fits += format("%s,%s,%s,%s,%s,%s,%s,%.6g,%.6g\n", sj.name.c_str(), strategy_name(c.strategy), sampler_name(c.sampler),
+                     slope_cell(c.slope_spp).c_str(),
                      slope_cell(c.slope_time).c_str(), time_cells(time_to(c, 1e-2)).c_str(),
                      time_cells(time_to(c, 1e-3)).c_str(), at_equal, equal_t);
       text += format(" %s relMSE %.3g;", name, at_equal);
@@ -314,6 +319,22 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
                                              "(bias, or a reference that does not match)", sj.name.c_str(), name,
                                              *c.slope_spp)});
     }
+    // Per strategy: how much lower sobol's relMSE is than independent's at the equal time.
+    const auto curve_of = [&](Strategy st, SamplerKind sk) -> const Curve* {
+      for (const Curve& c : curves)
+        if (c.strategy == st && c.sampler == sk) return &c;
+      return nullptr;
+    };
+    for (Strategy st : ctx.spec->strategies) {
+      const Curve *so = curve_of(st, SamplerKind::sobol), *ind = curve_of(st, SamplerKind::independent);
+      if (!so || !ind) continue;
+      const double ratio = relmse_at(*ind, equal_t) / relmse_at(*so, equal_t);
+      const std::string sentence = format("%s, %s: at equal time (%.3g s) sobol's relMSE is %.3g times %s independent's.",
+                                          sj.name.c_str(), strategy_name(st), equal_t, ratio >= 1 ? ratio : 1 / ratio,
+                                          ratio >= 1 ? "lower than" : "higher than");
+      text += " " + sentence;
+      s.summary.push_back(sentence);
+    }
     const Level& first = curves.front().levels.front();
     by_spp.references.push_back(ReferenceLine::through(first.spp, first.relmse, -1.0, "slope -1"));
     by_time.references.push_back(ReferenceLine::through(first.seconds, first.relmse, -1.0, "slope -1"));
@@ -322,18 +343,18 @@ ReportSummary write_convergence_report(const ReportContext& ctx, const std::stri
     write_svg_plot(dir + "/" + stem + "_time.svg", by_time);
     sec.text = text;
     sec.figures.push_back({stem + "_spp.svg", "relMSE (dimensionless) against samples per pixel, log-log, per "
-                                              "strategy with its fitted slope (from 4 spp on); dashed: slope -1."});
+                                              "strategy and sampler with its fitted slope (from 4 spp on); dashed: slope -1."});
     sec.figures.push_back({stem + "_time.svg", "relMSE against cumulative wall-clock seconds of rendering, log-log."});
-    s.summary.push_back(format("%s: at equal time (%.3g s) %s has the lowest error (relMSE %.3g).", sj.name.c_str(),
-                               equal_t, strategy_name(best->strategy), relmse_at(*best, equal_t)));
+    s.summary.push_back(format("%s: at equal time (%.3g s) %s under %s has the lowest error (relMSE %.3g).", sj.name.c_str(),
+                               equal_t, strategy_name(best->strategy), sampler_name(best->sampler), relmse_at(*best, equal_t)));
     s.sections.push_back(std::move(sec));
   }
-  write_table(dir, "convergence", csv, {"scene", "strategy"});
-  write_table(dir, "fits", fits, {"scene", "strategy"});
+  write_table(dir, "convergence", csv, {"scene", "strategy", "sampler"});
+  write_table(dir, "fits", fits, {"scene", "strategy", "sampler"});
   ReportSection tables;
   tables.title = "Tables";
   tables.text = "relMSE is the mean over pixels and channels of (x - ref)^2 / (ref^2 + 0.01); RMSE in W/(sr m^2).";
-  tables.tables.push_back({"fits.csv", "Per scene and strategy: fitted log-log slopes of relMSE against spp and "
+  tables.tables.push_back({"fits.csv", "Per scene, strategy and sampler: fitted log-log slopes of relMSE against spp and "
                                        "seconds (empty from a single level), the seconds to reach relMSE 1e-2 and "
                                        "1e-3 (empty: not reached; _extrapolated 1: along the fitted slope past the "
                                        "last level), and relMSE at the equal time equal_time_s. Every figure against "

@@ -1,6 +1,6 @@
 #pragma once
-// The convergence report: error against run time. For each of its scenes and
-// sampling strategies, the image is rendered progressively at 1, 2, 4, ...,
+// The convergence report: error against run time. For each of its scenes,
+// sampling strategies and samplers (sobol, independent), the image is rendered progressively at 1, 2, 4, ...,
 // max_spp samples per pixel (each level adds samples to the last, so its
 // time is the cumulative wall-clock time), and each level's relMSE and RMSE
 // are measured against a reference: for a white furnace (one sphere under a
@@ -9,7 +9,8 @@
 // the pixel; otherwise a render at reference_spp with mis and an independent
 // seed, cached under <cache>/reference/. Gives log-log plots against spp and
 // seconds with fitted slopes, the time to reach relMSE 1e-2 and 1e-3, and an
-// equal-time comparison of the strategies.
+// equal-time comparison of the strategies and samplers: per strategy, a
+// sentence of how many times lower sobol's relMSE is than independent's.
 
 #include <optional>
 #include <string>

@@ -81,6 +81,7 @@ TEST(Reports, BadReportOptionsAreRefusedWithTheirLine) {
       {"  - {kind: convergence, max_spp: 24}\n", "power of two", 6},
       {"  - {kind: convergence, scenes: [furnac]}\n", "did you mean 'furnace'", 6},
       {"  - {kind: convergence, strategies: [mis, mis]}\n", "given twice", 6},
+      {"  - {kind: convergence, samplers: [sobol, halton]}\n", "samplers[1]: one of sobol, independent", 6},
       {"  - sweep\n", "needs a sweep over resolution", 6},
       {"  - catalog\n", "for_each_material", 6},
       {"  - energy\n  - energy\n", "given twice", 7},
@@ -162,20 +163,29 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
   // Against the furnace's analytic answer, relMSE falls as 1/spp.
   for (const auto& row : read_csv(run + "/reports/convergence/fits.csv")) {
     if (row[0] == "scene") continue;
-    const double slope = std::stod(row[2]);
-    EXPECT_LT(slope, -0.7) << row[1];
-    EXPECT_GT(slope, -1.5) << row[1];
+    const double slope = std::stod(row[3]);
+    EXPECT_LT(slope, -0.7) << row[1] << " " << row[2];
+    EXPECT_GT(slope, -1.5) << row[1] << " " << row[2];
   }
   // Every table also as JSON, numbers as numbers.
   const json fits = json::parse(std::ifstream(run + "/reports/convergence/fits.json"));
-  ASSERT_EQ(fits.size(), 2u);
+  ASSERT_EQ(fits.size(), 4u);  // each strategy under each sampler
   EXPECT_TRUE(fits[0]["slope_relmse_vs_spp"].is_number());
-  EXPECT_EQ(fits[1]["strategy"], "cosine");
+  EXPECT_EQ(fits[1]["strategy"], "mis");
+  EXPECT_EQ(fits[1]["sampler"], "independent");
+  EXPECT_EQ(fits[2]["strategy"], "cosine");
+  EXPECT_EQ(fits[2]["sampler"], "sobol");
+  // The samplers compared at equal time, in a sentence a strategy.
+  int sentences = 0;
+  const json convergence = json::parse(std::ifstream(run + "/reports/convergence/summary.json"));
+  for (const json& line : convergence["summary"])
+    sentences += line.get<std::string>().find("sobol's relMSE is") != std::string::npos;
+  EXPECT_EQ(sentences, 2);
   // Every figure a number, or null where it does not exist (a target never
   // reached): no "0.227 s (extrapolated)" or "not reached" text.
   for (const json& row : fits)
     for (const auto& [key, value] : row.items())
-      if (key != "scene" && key != "strategy") {
+      if (key != "scene" && key != "strategy" && key != "sampler") {
         EXPECT_TRUE(value.is_number() || value.is_null()) << key << " " << value;
       }
   const json stats = json::parse(std::ifstream(run + "/furnace-0901/render.json"));
