@@ -210,6 +210,20 @@ const std::vector<std::string>& report_kinds() {
 
 namespace {
 
+// A sequence of names each parsed by `parse`, none given twice.
+template <class T>
+std::vector<T> distinct_names(const YamlField& v, bool (*parse)(const std::string&, T&), const char* expected) {
+  v.expect_sequence(true);
+  std::vector<T> out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    T x;
+    if (!parse(v[i].text(), x)) v[i].fail(expected);
+    if (std::find(out.begin(), out.end(), x) != out.end()) v[i].fail("given twice");
+    out.push_back(x);
+  }
+  return out;
+}
+
 // The options each report kind reads, besides `kind`.
 std::vector<std::string> report_keys(const std::string& kind) {
   if (kind == "convergence") return {"kind", "scenes", "strategies", "samplers", "max_spp", "reference_spp"};
@@ -239,26 +253,8 @@ ReportSpec report(const YamlField& f) {
       r.scenes_at.emplace_back((*v)[i].location(), (*v)[i].path());
     }
   }
-  if (const auto v = f.find("strategies")) {
-    v->expect_sequence(true);
-    r.strategies.clear();
-    for (size_t i = 0; i < v->size(); ++i) {
-      Strategy st;
-      if (!parse_strategy((*v)[i].text(), st)) (*v)[i].fail("one of mis, brdf, light, cosine");
-      if (std::find(r.strategies.begin(), r.strategies.end(), st) != r.strategies.end()) (*v)[i].fail("given twice");
-      r.strategies.push_back(st);
-    }
-  }
-  if (const auto v = f.find("samplers")) {
-    v->expect_sequence(true);
-    r.samplers.clear();
-    for (size_t i = 0; i < v->size(); ++i) {
-      SamplerKind k;
-      if (!parse_sampler((*v)[i].text(), k)) (*v)[i].fail("one of sobol, independent");
-      if (std::find(r.samplers.begin(), r.samplers.end(), k) != r.samplers.end()) (*v)[i].fail("given twice");
-      r.samplers.push_back(k);
-    }
-  }
+  if (const auto v = f.find("strategies")) r.strategies = distinct_names<Strategy>(*v, parse_strategy, "one of mis, brdf, light, cosine");
+  if (const auto v = f.find("samplers")) r.samplers = distinct_names<SamplerKind>(*v, parse_sampler, "one of sobol, independent");
   if (const auto v = f.find("max_spp")) {
     r.max_spp = v->integer(1, 1 << 16);
     if ((r.max_spp & (r.max_spp - 1)) != 0) v->fail("must be a power of two (the levels are 1, 2, 4, ..., max_spp)");
