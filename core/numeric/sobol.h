@@ -11,25 +11,31 @@
 
 namespace nefbm {
 
+// The bits of each byte mirrored, then the bytes' order reversed.
 inline uint32_t reverse_bits(uint32_t v) {
   v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
   v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
   v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
-  v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
-  return (v >> 16) | (v << 16);
+  return __builtin_bswap32(v);
 }
 
 // Dimension 0: van der Corput, the index's bits mirrored about the point.
 inline uint32_t sobol_dim0(uint32_t index) { return reverse_bits(index); }
 
 // Dimension 1 (primitive polynomial x + 1): the generator matrix is Pascal's
-// triangle mod 2, column k being v_k with v_0 = 2^31, v_k = v_{k-1} ^ (v_{k-1} >> 1).
-inline uint32_t sobol_dim1(uint32_t index) {
-  uint32_t x = 0;
-  for (uint32_t v = 0x80000000u; index != 0; index >>= 1, v ^= v >> 1)
-    if (index & 1u) x ^= v;
-  return x;
+// triangle mod 2, column k being v_k with v_0 = 2^31, v_k = v_{k-1} ^ (v_{k-1} >> 1):
+// digit r (bit 31 - r) is the parity of the index's bits k with C(k, r) odd,
+// that is k a superset of r's bits. sobol_dim1_mirrored gives those parities
+// at bit r, by the five butterfly steps of a superset sum over GF(2).
+inline uint32_t sobol_dim1_mirrored(uint32_t index) {
+  index ^= (index >> 1) & 0x55555555u;
+  index ^= (index >> 2) & 0x33333333u;
+  index ^= (index >> 4) & 0x0f0f0f0fu;
+  index ^= (index >> 8) & 0x00ff00ffu;
+  index ^= (index >> 16) & 0x0000ffffu;
+  return index;
 }
+inline uint32_t sobol_dim1(uint32_t index) { return reverse_bits(sobol_dim1_mirrored(index)); }
 
 // A bijection of 32-bit words in which each bit is flipped by a function of
 // the seed and of the bits above it only (Owen's nested scramble, digits read
@@ -38,15 +44,15 @@ inline uint32_t sobol_dim1(uint32_t index) {
 // aligned block of 2^m, so a shuffled pixel's first 2^m samples still form a
 // net. In the mirrored word the dependence runs from low bits to high, which
 // adding the seed and xoring with multiples by even constants (Burley's
-// Laine-Karras style hash) give.
-inline uint32_t owen_scramble(uint32_t v, uint32_t seed) {
-  v = reverse_bits(v);
-  v += seed;
-  v ^= v * 0x6c50b47cu;
-  v ^= v * 0xb82f1e52u;
-  v ^= v * 0xc7afe638u;
-  v ^= v * 0x8d22f6e6u;
-  return reverse_bits(v);
+// Laine-Karras style hash) give: laine_karras acts on the mirrored word.
+inline uint32_t laine_karras(uint32_t mirrored, uint32_t seed) {
+  mirrored += seed;
+  mirrored ^= mirrored * 0x6c50b47cu;
+  mirrored ^= mirrored * 0xb82f1e52u;
+  mirrored ^= mirrored * 0xc7afe638u;
+  mirrored ^= mirrored * 0x8d22f6e6u;
+  return mirrored;
 }
+inline uint32_t owen_scramble(uint32_t v, uint32_t seed) { return reverse_bits(laine_karras(reverse_bits(v), seed)); }
 
 }  // namespace nefbm

@@ -18,8 +18,8 @@
 // permutation that needs the spp in advance, the shuffle here does not). A
 // pixel's first 2^m samples are then stratified in every 2D pair, and pixels
 // and pairs are decorrelated. Any spp works; powers of two stratify best.
-// Sobol carries 32 bits: the 21 below them come from a hash of (seed, pixel,
-// sample, dimension), so consumers that read u to 2^-53 (an alias map's
+// Sobol carries 32 bits: the 21 below them come from SplitMix64 draws keyed by
+// (seed, pixel, sample), one a dimension, so consumers that read u to 2^-53 (an alias map's
 // in-bin fraction) stay exact.
 // independent: SplitMix64 draws, one stream a pixel sample (for comparison).
 
@@ -39,41 +39,42 @@ bool parse_sampler(const std::string& text, SamplerKind& out);
 class PathSampler {
  public:
   PathSampler(SamplerKind kind, uint64_t seed, uint64_t pixel, uint32_t sample)
-      : kind_(kind), rng_(seed, (pixel << 24) ^ sample), key_(Rng::mix(Rng::mix(seed + kGolden) ^ pixel)), sample_(sample) {}
+      : kind_(kind), rng_(seed, (pixel << 24) ^ sample), key_(Rng::mix(Rng::mix(seed + kGolden) ^ pixel)),
+        mirrored_sample_(reverse_bits(sample)) {}
 
   // Uniform on [0, 1).
   double get1d() {
     if (kind_ == SamplerKind::independent) return rng_.uniform();
-    const Dimension d = next();
-    return fraction(owen_scramble(sobol_dim0(owen_scramble(sample_, d.shuffle)), d.scramble0), d.low);
+    const uint64_t h = next();
+    return fraction(reverse_bits(laine_karras(shuffled(h), static_cast<uint32_t>(h >> 32))), rng_.next());
   }
   std::array<double, 2> get2d() {
     if (kind_ == SamplerKind::independent) {
       const double u0 = rng_.uniform();
       return {u0, rng_.uniform()};
     }
-    const Dimension d = next();
-    const uint32_t i = owen_scramble(sample_, d.shuffle);
-    return {fraction(owen_scramble(sobol_dim0(i), d.scramble0), d.low),
-            fraction(owen_scramble(sobol_dim1(i), d.scramble1), d.low >> 21)};
+    const uint64_t h = next();
+    const uint32_t i = shuffled(h);
+    const uint32_t y_seed = static_cast<uint32_t>((h * 0xd1342543de82ef95ULL) >> 32);
+    const uint64_t low = rng_.next();
+    return {fraction(reverse_bits(laine_karras(i, static_cast<uint32_t>(h >> 32))), low),
+            fraction(reverse_bits(laine_karras(sobol_dim1_mirrored(i), y_seed)), low << 21)};
   }
 
  private:
-  // One dimension's hashes: the index shuffle, the two coordinates'
-  // scrambles, and the low bits of this sample's numbers.
-  struct Dimension {
-    uint32_t shuffle, scramble0, scramble1;
-    uint64_t low;
-  };
-  Dimension next() {
-    const uint64_t h = Rng::mix(key_ ^ Rng::mix(kGolden * ++dimension_));
-    const uint64_t h2 = Rng::mix(h);
-    return {static_cast<uint32_t>(h), static_cast<uint32_t>(h >> 32), static_cast<uint32_t>(h2),
-            Rng::mix(h2 ^ sample_)};
-  }
-  // 32 high bits from Sobol, 21 low ones from the hash: (2^53 - 1) 2^-53 at most.
+  // The next dimension's hash of (seed, pixel, dimension): its low 32 bits
+  // shuffle the index, its high ones scramble the first coordinate, a
+  // product of it the second.
+  uint64_t next() { return Rng::mix(key_ + kGolden * ++dimension_); }
+  // The shuffled index owen_scramble(sample, shuffle). It is also Sobol's
+  // dimension 0 mirrored, the word that dimension's scramble acts on, and
+  // what dimension 1's superset sum reads (numeric/sobol.h).
+  uint32_t shuffled(uint64_t h) const { return reverse_bits(laine_karras(mirrored_sample_, static_cast<uint32_t>(h))); }
+  // 32 high bits from Sobol, 21 low ones the top bits of `low`, from this
+  // sample's SplitMix64 stream (its next number: a function of seed, pixel,
+  // sample and dimension): (2^53 - 1) 2^-53 at most.
   static double fraction(uint32_t high, uint64_t low) {
-    return static_cast<double>((static_cast<uint64_t>(high) << 21) | (low & 0x1fffffu)) * 0x1.0p-53;
+    return static_cast<double>((static_cast<uint64_t>(high) << 21) | (low >> 43)) * 0x1.0p-53;
   }
 
   static constexpr uint64_t kGolden = 0x9e3779b97f4a7c15ULL;  // keeps a zero seed or pixel from hashing to 0
@@ -81,7 +82,7 @@ class PathSampler {
   SamplerKind kind_;
   Rng rng_;
   uint64_t key_;
-  uint32_t sample_;
+  uint32_t mirrored_sample_;
   uint64_t dimension_ = 0;
 };
 
