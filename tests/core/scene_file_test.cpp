@@ -455,7 +455,8 @@ TEST(ShippedScenes, AllLoad) {
   }
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names,
-            (std::vector<std::string>{"cornell", "cubes", "furnace", "grazing", "metallic-vases", "standard-object", "vases"}));
+            (std::vector<std::string>{"cornell", "cubes", "furnace", "glossy-sphere", "grazing", "metallic-vases", "standard-object",
+                                      "vases"}));
 }
 
 }  // namespace nefbm

@@ -424,8 +424,8 @@ TEST(Cli, RequestsOverTheResourceCapsAreRefusedUpFront) {
     EXPECT_EQ(v.status, scene == "lit" ? 2 : 0) << scene << ": " << v.err;
     if (scene == "lit") {
       EXPECT_NE(v.err.find("samples, over the cap"), std::string::npos) << v.err;
-    } else {  // 1024^2 at 1 spp, and each of the four strategies to 64 spp: 1024^2 x 257
-      EXPECT_NE(v.out.find("2.69e+08 samples"), std::string::npos) << v.out;
+    } else {  // 1024^2 at 1 spp, and each of the four strategies under both samplers to 64 spp: 1024^2 x 513
+      EXPECT_NE(v.out.find("5.38e+08 samples"), std::string::npos) << v.out;
     }
   }
 }

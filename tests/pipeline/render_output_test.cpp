@@ -39,6 +39,7 @@ TEST(ExrHeader, SaysHowTheImageWasMade) {
                                                    {"nefbm.spp", "12"},
                                                    {"nefbm.seed", "99"},
                                                    {"nefbm.sampling", "brdf"},
+                                                   {"nefbm.sampler", "sobol"},
                                                    {"nefbm.max_depth", "3"},
                                                    {"nefbm.table", "40x40x80"},
                                                    {"nefbm.samples", "1234"},

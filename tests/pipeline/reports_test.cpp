@@ -3,6 +3,7 @@
 // resolution: auto and error-targeted tiles do what they promise.
 
 #include <filesystem>
+#include <map>
 #include <set>
 #include <fstream>
 
@@ -160,13 +161,23 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
                  std::string::npos;
     EXPECT_EQ(flagged, first >= 0 && first < 85) << ch["channel"] << " first above 1 at " << first;
   }
-  // Against the furnace's analytic answer, relMSE falls as 1/spp.
+  // Against the furnace's analytic answer, relMSE falls as 1/spp for
+  // independent samples. Stratified ones start lower and fall at least as
+  // fast overall (cosine sampling of this narrow lobe is heavy-tailed: its
+  // sobol curve starts well below and meets independent's), so at max_spp
+  // sobol is no worse, within noise.
   for (const auto& row : read_csv(run + "/reports/convergence/fits.csv")) {
     if (row[0] == "scene") continue;
     const double slope = std::stod(row[3]);
-    EXPECT_LT(slope, -0.7) << row[1] << " " << row[2];
-    EXPECT_GT(slope, -1.5) << row[1] << " " << row[2];
+    EXPECT_LT(slope, row[2] == "independent" ? -0.7 : -0.4) << row[1] << " " << row[2];
+    EXPECT_GT(slope, row[2] == "independent" ? -1.5 : -2.5) << row[1] << " " << row[2];
   }
+  std::map<std::string, double> last;  // strategy + sampler: relMSE at max_spp
+  for (const auto& row : read_csv(run + "/reports/convergence/convergence.csv"))
+    if (row[0] != "scene" && row[3] == "32") last[row[1] + " " + row[2]] = std::stod(row[5]);
+  ASSERT_EQ(last.size(), 4u);
+  for (const char* st : {"mis", "cosine"})
+    EXPECT_LT(last[std::string(st) + " sobol"], 1.5 * last[std::string(st) + " independent"]) << st;
   // Every table also as JSON, numbers as numbers.
   const json fits = json::parse(std::ifstream(run + "/reports/convergence/fits.json"));
   ASSERT_EQ(fits.size(), 4u);  // each strategy under each sampler
