@@ -17,6 +17,8 @@ class Camera {
   // Pixel (x, y) with y = 0 at the top, offsets jx, jy in [0, 1) inside the
   // pixel, lens sample (u0, u1) in [0, 1)^2.
   CameraRay ray(int x, int y, double jx, double jy, double u0, double u1) const;
+  // False for a pinhole, whose rays do not read the lens sample.
+  bool has_lens() const { return aperture_ > 0.0; }
 
  private:
   Vec3 origin_, forward_, right_, up_;

@@ -113,10 +113,14 @@ struct PathTracer {
 
       if (gathers_nee() && !scene.lights().empty()) {
         const size_t n = scene.lights().size();
-        const size_t pick = std::min(n - 1, static_cast<size_t>(sampler.get1d() * n));
-        const auto [u0, u1] = sampler.get2d();
+        size_t pick = 0;
+        if (n == 1) sampler.skip1d();
+        else pick = std::min(n - 1, static_cast<size_t>(sampler.get1d() * n));
         const Light& light = scene.lights()[pick];
-        const LightSample ls = light.sample(p, u0, u1);
+        std::array<double, 2> u{0.0, 0.0};
+        if (light.is_delta()) sampler.skip2d();
+        else u = sampler.get2d();
+        const LightSample ls = light.sample(p, u[0], u[1]);
         const Vec3 wi = frame.to_local(ls.wi);
         if (ls.valid && wi.z > 0.0 && dot(ls.wi, h.ng) > 0.0) {
           const Rgb f = mat.eval(wo, wi, h.texture);
@@ -178,8 +182,10 @@ TileResult render_tile(const RenderScene& scene, const Camera& camera, const Ren
       for (int i = s.first_sample; i < s.first_sample + s.spp; ++i) {
         PathSampler sampler(s.sampler, s.seed, pixel, static_cast<uint32_t>(i));
         const auto [jx, jy] = sampler.get2d();
-        const auto [l0, l1] = sampler.get2d();
-        const CameraRay ray = camera.ray(x, y, jx, jy, l0, l1);
+        std::array<double, 2> lens{0.0, 0.0};
+        if (camera.has_lens()) lens = sampler.get2d();
+        else sampler.skip2d();
+        const CameraRay ray = camera.ray(x, y, jx, jy, lens[0], lens[1]);
         ++r.counters.camera_rays;
         Rgb albedo{0, 0, 0};
         Vec3 normal{0, 0, 0};

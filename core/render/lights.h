@@ -36,6 +36,8 @@ class Light {
   // reaches it (W / (sr m^2)): 0 from the back of a one-sided emitter.
   Rgb radiance(const Vec3& p, const Vec3& wi) const;
 
+  // A point light: a delta, whose sample() reads neither number.
+  bool is_delta() const { return kind_ == Kind::point; }
   // Environment and sun: reached by rays that leave the scene.
   bool is_distant() const { return kind_ == Kind::environment || kind_ == Kind::sun; }
 

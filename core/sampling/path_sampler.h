@@ -18,8 +18,8 @@
 // permutation that needs the spp in advance, the shuffle here does not). A
 // pixel's first 2^m samples are then stratified in every 2D pair, and pixels
 // and pairs are decorrelated. Any spp works; powers of two stratify best.
-// Sobol carries 32 bits: the 21 below them come from SplitMix64 draws keyed by
-// (seed, pixel, sample), one a dimension, so consumers that read u to 2^-53 (an alias map's
+// Sobol carries 32 bits: the 21 below them come from a hash of (seed, pixel,
+// sample, dimension), so consumers that read u to 2^-53 (an alias map's
 // in-bin fraction) stay exact.
 // independent: SplitMix64 draws, one stream a pixel sample (for comparison).
 
@@ -40,13 +40,13 @@ class PathSampler {
  public:
   PathSampler(SamplerKind kind, uint64_t seed, uint64_t pixel, uint32_t sample)
       : kind_(kind), rng_(seed, (pixel << 24) ^ sample), key_(Rng::mix(Rng::mix(seed + kGolden) ^ pixel)),
-        mirrored_sample_(reverse_bits(sample)) {}
+        sample_key_(Rng::mix(sample + kGolden)), mirrored_sample_(reverse_bits(sample)) {}
 
   // Uniform on [0, 1).
   double get1d() {
     if (kind_ == SamplerKind::independent) return rng_.uniform();
     const uint64_t h = next();
-    return fraction(reverse_bits(laine_karras(shuffled(h), static_cast<uint32_t>(h >> 32))), rng_.next());
+    return fraction(reverse_bits(laine_karras(shuffled(h), static_cast<uint32_t>(h >> 32))), low_bits(h));
   }
   std::array<double, 2> get2d() {
     if (kind_ == SamplerKind::independent) {
@@ -56,9 +56,22 @@ class PathSampler {
     const uint64_t h = next();
     const uint32_t i = shuffled(h);
     const uint32_t y_seed = static_cast<uint32_t>((h * 0xd1342543de82ef95ULL) >> 32);
-    const uint64_t low = rng_.next();
+    const uint64_t low = low_bits(h);
     return {fraction(reverse_bits(laine_karras(i, static_cast<uint32_t>(h >> 32))), low),
             fraction(reverse_bits(laine_karras(sobol_dim1_mirrored(i), y_seed)), low << 21)};
+  }
+
+  // A dimension its consumer would not read (a pinhole's lens, a point
+  // light's position, the choice among one light): sobol only moves on to the
+  // next dimension, independent still draws its numbers, so its stream stays
+  // that of a consumer that reads them.
+  void skip1d() {
+    if (kind_ == SamplerKind::independent) rng_.next();
+    else ++dimension_;
+  }
+  void skip2d() {
+    if (kind_ == SamplerKind::independent) rng_.next(), rng_.next();
+    else ++dimension_;
   }
 
  private:
@@ -70,9 +83,10 @@ class PathSampler {
   // dimension 0 mirrored, the word that dimension's scramble acts on, and
   // what dimension 1's superset sum reads (numeric/sobol.h).
   uint32_t shuffled(uint64_t h) const { return reverse_bits(laine_karras(mirrored_sample_, static_cast<uint32_t>(h))); }
-  // 32 high bits from Sobol, 21 low ones the top bits of `low`, from this
-  // sample's SplitMix64 stream (its next number: a function of seed, pixel,
-  // sample and dimension): (2^53 - 1) 2^-53 at most.
+  // A hash of (seed, pixel, dimension) and the sample.
+  uint64_t low_bits(uint64_t h) const { return Rng::mix(h ^ sample_key_); }
+  // 32 high bits from Sobol, 21 low ones the top bits of `low`
+  // (low_bits()): (2^53 - 1) 2^-53 at most.
   static double fraction(uint32_t high, uint64_t low) {
     return static_cast<double>((static_cast<uint64_t>(high) << 21) | (low >> 43)) * 0x1.0p-53;
   }
@@ -81,7 +95,7 @@ class PathSampler {
 
   SamplerKind kind_;
   Rng rng_;
-  uint64_t key_;
+  uint64_t key_, sample_key_;
   uint32_t mirrored_sample_;
   uint64_t dimension_ = 0;
 };

@@ -110,3 +110,21 @@ TEST(PathSampler, NamesParse) {
 }
 
 }  // namespace nefbm
+
+namespace nefbm {
+
+// A skipped dimension: independent draws its numbers all the same, sobol
+// hands the next call the dimension after it.
+TEST(PathSampler, SkippingADimensionKeepsTheOthersWhereTheyWere) {
+  for (SamplerKind k : {SamplerKind::sobol, SamplerKind::independent}) {
+    PathSampler read(k, 4, 9, 3), skipped(k, 4, 9, 3);
+    read.get1d();
+    read.get2d();
+    skipped.skip1d();
+    skipped.skip2d();
+    EXPECT_EQ(read.get2d(), skipped.get2d()) << sampler_name(k);
+    EXPECT_EQ(read.get1d(), skipped.get1d()) << sampler_name(k);
+  }
+}
+
+}  // namespace nefbm
