@@ -15,7 +15,7 @@ namespace {
 
 const std::vector<std::string> kRootKeys{"job", "seed", "materials", "scenes", "sweep", "reports", "compare_to"};
 const std::vector<std::string> kMaterialKeys{"id", "all", "resolution"};
-const std::vector<std::string> kSceneKeys{"scene", "name", "spp", "time_budget_s", "target_rel_error", "max_spp", "sampling",
+const std::vector<std::string> kSceneKeys{"scene", "name", "spp", "time_budget_s", "target_rel_error", "max_spp", "sampling", "sampler",
                                           "brdf_values", "max_depth", "tile", "reference", "clamp", "for_each_material"};
 const std::vector<std::string> kSweepKeys{"resolution", "spp"};
 const std::vector<std::string> kChannels{"R", "G", "B"};
@@ -163,6 +163,12 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
       if (auto like = resembles(v->text(), {"table", "model"})) hint = "; did you mean '" + *like + "'?";
       v->fail("one of table, model, got '" + v->text() + "'" + hint);
     }
+  if (const auto v = f.find("sampler"))
+    if (!parse_sampler(v->text(), s.sampler)) {
+      std::string hint;
+      if (auto like = resembles(v->text(), {"sobol", "independent"})) hint = "; did you mean '" + *like + "'?";
+      v->fail("one of sobol, independent, got '" + v->text() + "'" + hint);
+    }
   if (const auto v = f.find("max_depth")) s.max_depth = v->integer(1, kMaxPathDepth);
   if (const auto v = f.find("tile")) s.tile = v->integer(1, kMaxTile);
   if (const auto v = f.find("clamp")) {
@@ -210,9 +216,23 @@ const std::vector<std::string>& report_kinds() {
 
 namespace {
 
+// A sequence of names each parsed by `parse`, none given twice.
+template <class T>
+std::vector<T> distinct_names(const YamlField& v, bool (*parse)(const std::string&, T&), const char* expected) {
+  v.expect_sequence(true);
+  std::vector<T> out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    T x;
+    if (!parse(v[i].text(), x)) v[i].fail(expected);
+    if (std::find(out.begin(), out.end(), x) != out.end()) v[i].fail("given twice");
+    out.push_back(x);
+  }
+  return out;
+}
+
 // The options each report kind reads, besides `kind`.
 std::vector<std::string> report_keys(const std::string& kind) {
-  if (kind == "convergence") return {"kind", "scenes", "strategies", "max_spp", "reference_spp"};
+  if (kind == "convergence") return {"kind", "scenes", "strategies", "samplers", "max_spp", "reference_spp"};
   if (kind == "sweep") return {"kind", "albedo_error", "max_theta_deg"};
   return {"kind"};
 }
@@ -239,16 +259,8 @@ ReportSpec report(const YamlField& f) {
       r.scenes_at.emplace_back((*v)[i].location(), (*v)[i].path());
     }
   }
-  if (const auto v = f.find("strategies")) {
-    v->expect_sequence(true);
-    r.strategies.clear();
-    for (size_t i = 0; i < v->size(); ++i) {
-      Strategy st;
-      if (!parse_strategy((*v)[i].text(), st)) (*v)[i].fail("one of mis, brdf, light, cosine");
-      if (std::find(r.strategies.begin(), r.strategies.end(), st) != r.strategies.end()) (*v)[i].fail("given twice");
-      r.strategies.push_back(st);
-    }
-  }
+  if (const auto v = f.find("strategies")) r.strategies = distinct_names<Strategy>(*v, parse_strategy, "one of mis, brdf, light, cosine");
+  if (const auto v = f.find("samplers")) r.samplers = distinct_names<SamplerKind>(*v, parse_sampler, "one of sobol, independent");
   if (const auto v = f.find("max_spp")) {
     r.max_spp = v->integer(1, 1 << 16);
     if ((r.max_spp & (r.max_spp - 1)) != 0) v->fail("must be a power of two (the levels are 1, 2, 4, ..., max_spp)");

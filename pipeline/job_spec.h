@@ -52,6 +52,7 @@ struct SceneJob {
   double clamp_luminance = 0.0;  // > 0: samples clamped to this luminance (RenderSettings)
   Strategy sampling = Strategy::mis;
   BrdfValues values = BrdfValues::table;  // brdf_values: where tabulated materials' BRDF values come from
+  SamplerKind sampler = SamplerKind::sobol;  // where a path's numbers come from (sampling/path_sampler.h)
   int max_depth = 5;
   int tile = 32;
   std::optional<int> reference_spp;
@@ -73,6 +74,7 @@ struct ReportSpec {
   std::vector<std::string> scenes;
   std::vector<std::pair<FileLocation, std::string>> scenes_at;  // where each is written, and its field
   std::vector<Strategy> strategies{Strategy::mis, Strategy::brdf, Strategy::light, Strategy::cosine};
+  std::vector<SamplerKind> samplers{SamplerKind::sobol, SamplerKind::independent};  // each strategy under each
   int max_spp = 64;
   int reference_spp = 0;
   // sweep: a resolution is recommended when its albedo error stays under

@@ -36,6 +36,8 @@ class Light {
   // reaches it (W / (sr m^2)): 0 from the back of a one-sided emitter.
   Rgb radiance(const Vec3& p, const Vec3& wi) const;
 
+  // A point light: a delta, whose sample() reads neither number.
+  bool is_delta() const { return kind_ == Kind::point; }
   // Environment and sun: reached by rays that leave the scene.
   bool is_distant() const { return kind_ == Kind::environment || kind_ == Kind::sun; }
 
@@ -45,9 +47,12 @@ class Light {
   enum class Kind { environment, quad, sphere, sun, point };
   Kind kind_;
   LightSpec spec_;
-  // Quad: unit normal (the emitting side), cross(edge_u, edge_v) and its area.
+  // Quad: unit normal (the emitting side), cross(edge_u, edge_v) and its area;
+  // a rectangle (edges perpendicular) is sampled by solid angle
+  // (render/spherical_rectangle.h), a parallelogram by area.
   Vec3 normal_, cross_;
   double area_ = 0.0;
+  bool rectangle_ = false;
   // Sun: toward it, the cosine of its angular radius, the density of its cone (1/sr), its radiance.
   Vec3 sun_dir_;
   double cos_half_ = 1.0, sun_pdf_ = 0.0;

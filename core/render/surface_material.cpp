@@ -79,11 +79,12 @@ SurfaceSample TabulatedMaterial::sample(const Vec3& wo, const std::array<double,
   const TableSampler::Orientation o = TableSampler::orientation(wo);
   // With model values u[0] first picks the cosine share; what is left of it
   // (all of it with table values) picks the channel and goes on to that
-  // channel's split.
+  // channel's split. The cosine direction reads (u[2], u[3]), one pair of
+  // the path sampler, as the split's cosine branch does.
   const double share = model_ ? kModelCosineShare : 0.0;
   double table_pdf_at = 0.0;
   if (u[0] < share) {
-    s.wi = sample_cosine(u[1], u[2]);
+    s.wi = sample_cosine(u[2], u[3]);
     table_pdf_at = table_pdf(o, TableSampler::incident(o, s.wi));
   } else {
     const double u0 = (u[0] - share) / (1.0 - share);

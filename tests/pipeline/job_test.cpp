@@ -106,6 +106,7 @@ TEST(Job, EveryKindOfMistakeIsRefusedWithItsPlace) {
       {"unknown sampling", head + "    spp: 1\n    sampling: mys\n", "did you mean 'mis'"},
       {"unknown brdf_values", head + "    spp: 1\n    brdf_values: modle\n",
        ":5:18: scenes[0].brdf_values: one of table, model, got 'modle'; did you mean 'model'?"},
+      {"unknown sampler", head + "    spp: 1\n    sampler: sobl\n", ":5:14: scenes[0].sampler: one of sobol, independent, got 'sobl'; did you mean 'sobol'?"},
       {"unknown report", head + "    spp: 1\nreports: [enrgy]\n", "did you mean 'energy'"},
       {"compare_to a path", head + "    spp: 1\ncompare_to: ../other\n", ":5:13: compare_to: must be previous (the newest earlier finished run of this job) or a run id"},
       {"compare_to latest", head + "    spp: 1\ncompare_to: latest\n", ":5:13: compare_to: must be previous"},
@@ -194,6 +195,35 @@ TEST(Job, RerunComputesNothingAndImagesMatch) {
   EXPECT_EQ(read_exr_rgb(root + "/small/a/furnace/image.exr").rgb, read_exr_rgb(root + "/small/b/furnace/image.exr").rgb);
   EXPECT_TRUE(std::filesystem::exists(root + "/small/b/lambert/preview.png"));
   EXPECT_TRUE(std::filesystem::is_symlink(root + "/small/latest"));
+}
+
+TEST(Job, TheSamplerIsInTheTileKeyTheManifestAndTheImage) {
+  JobDir d;
+  const std::string scene = "job: s\nscenes:\n  - scene: " + kRoot + "/configs/scenes/furnace.yaml\n    spp: 4\n";
+  const std::string sobol = d.write("sobol.yaml", scene), independent = d.write("independent.yaml", scene + "    sampler: independent\n");
+  const std::string root = d.path + "/results";
+  ASSERT_EQ(run_nefbm("--results " + root + " run " + sobol + " --run-id a").status, 0);
+  const auto second = run_nefbm("--results " + root + " run " + independent + " --run-id b");
+  ASSERT_EQ(second.status, 0) << second.err;
+  for (const char* run : {"a", "b"}) {
+    const bool ind = std::string(run) == "b";
+    int tiles = 0, images = 0;
+    const json m = manifest(root + "/s/" + run);
+    for (const json& a : m["artifacts"]) {
+      if (a["kind"] == "tile") {
+        ++tiles;
+        EXPECT_EQ(a["status"], "done") << run << " " << a["label"];  // never the other sampler's tile
+      }
+      if (a["kind"] == "merge") {
+        ++images;
+        EXPECT_EQ(a["sampler"], ind ? "independent" : "sobol") << run;
+      }
+    }
+    EXPECT_GT(tiles, 0);
+    EXPECT_EQ(images, 1);
+    EXPECT_EQ(read_exr_attribute(root + "/s/" + run + "/furnace/image.exr", "nefbm.sampler"), ind ? "independent" : "sobol");
+  }
+  EXPECT_NE(read_exr_rgb(root + "/s/a/furnace/image.exr").rgb, read_exr_rgb(root + "/s/b/furnace/image.exr").rgb);
 }
 
 TEST(Job, ResumesAfterKillNineWithTheSameImage) {

@@ -40,6 +40,7 @@ TEST(ExrHeader, SaysHowTheImageWasMade) {
                                                    {"nefbm.seed", "99"},
                                                    {"nefbm.sampling", "brdf"},
                                                    {"nefbm.brdf_values", "table"},
+                                                   {"nefbm.sampler", "sobol"},
                                                    {"nefbm.max_depth", "3"},
                                                    {"nefbm.table", "40x40x80"},
                                                    {"nefbm.samples", "1234"},
