@@ -10,8 +10,8 @@
 #include "commands.h"
 #include "io/material_file.h"
 #include "material_fit.h"
+#include "reports/fit_plots.h"
 #include "reports/report_table.h"
-#include "reports/xy_plot.h"
 #include "util/error.h"
 #include "util/number_text.h"
 
@@ -38,18 +38,13 @@ nlohmann::ordered_json figures_json(const std::map<std::string, ClassFigures>& f
   return j;
 }
 
-bool in_plane(const MeasurementRow& r) {
-  const double s = std::fabs(std::remainder(r.phi, 180.0));
-  return s < 1e-9;
-}
-
 // The RMS of ln(model / measured) over the out-of-plane rows (those of Tables
 // 1 and 2), ours and the other model's where the file gives it.
 nlohmann::ordered_json out_of_plane_json(const MaterialFit& fit) {
   double sum = 0, other_sum = 0;
   int count = 0, other_count = 0;
   for (const RowResidual& r : fit.residuals) {
-    if (in_plane(r.row)) continue;
+    if (in_plane_angles(r.row)) continue;
     sum += r.log_ratio() * r.log_ratio(), ++count;
     if (std::isfinite(r.row.other_model)) other_sum += std::pow(std::log(r.row.other_model / r.row.brdf), 2), ++other_count;
   }
@@ -83,10 +78,10 @@ nlohmann::ordered_json summary_json(const MaterialFit& fit, const std::string& o
 std::string csv_number(double v) { return shortest_text(v); }
 
 // The report: every row measured against modeled, the out-of-plane rows as in
-// the paper's Tables 1 and 2, and per reference the paper's Fig. 9: the
-// near-zero-bistatic points over the modeled curve at their bistatic angle.
+// the paper's Tables 1 and 2, and per reference the in-plane plots of
+// fit_plots.h, whose file names join the summary as "plots".
 void write_report(const std::string& dir, const MaterialFit& fit, const std::string& material_path,
-                  const nlohmann::ordered_json& summary) {
+                  nlohmann::ordered_json& summary) {
   create_folders(dir);
   std::string rows = "line,wavelength_um,theta_i,theta_r,phi,class,measured,model,rel_residual\n";
   std::string table = "wavelength_um,theta_i,theta_r,phi,measured,other_model,model,log_ratio,other_log_ratio\n";
@@ -97,7 +92,7 @@ void write_report(const std::string& dir, const MaterialFit& fit, const std::str
                             csv_number(m.phi);
     rows += std::to_string(m.line) + "," + geo + "," + row_class_name(r.cls) + "," + csv_number(m.brdf) + "," +
             csv_number(r.model) + "," + csv_number(r.model / m.brdf - 1.0) + "\n";
-    if (in_plane(m)) continue;
+    if (in_plane_angles(m)) continue;
     const bool other = std::isfinite(m.other_model);
     const double other_log = other ? std::log(m.other_model / m.brdf) : 0.0;
     table += geo + "," + csv_number(m.brdf) + "," + (other ? csv_number(m.other_model) : "") + "," + csv_number(r.model) + "," +
@@ -105,42 +100,8 @@ void write_report(const std::string& dir, const MaterialFit& fit, const std::str
   }
   write_table(dir, "rows", rows, {"class"});
   write_table(dir, "out_of_plane", table, {});
+  summary["plots"] = write_fit_plots(dir, load_material_file(material_path).material, fit);
   write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
-  const Material m = load_material_file(material_path).material;
-  for (const ReferenceSummary& s : fit.references) {
-    const double lambda = s.fit.params.wavelength_um;
-    Series measured;
-    measured.name = "measured, near-zero-bistatic";
-    measured.marks = Marks::points;
-    std::vector<double> bistatic;
-    for (const RowResidual& r : fit.residuals) {
-      if (r.row.wavelength_um != lambda || r.cls != RowClass::near_zero_bistatic) continue;
-      const SignedGeometry sg{Degrees(r.row.theta_i), Degrees(r.row.theta_r), Degrees(r.row.phi)};
-      const BrdfGeometry g = BrdfGeometry::from_directions(sg.wi(), sg.wr());
-      measured.x.push_back(g.theta_n_deg);
-      measured.y.push_back(r.row.brdf);
-      bistatic.push_back(2.0 * g.beta_deg);
-    }
-    if (bistatic.empty()) continue;
-    std::sort(bistatic.begin(), bistatic.end());
-    const double b = bistatic[bistatic.size() / 2];
-    Series model;
-    model.name = "model at a bistatic angle of " + shortest_text(std::round(b * 100) / 100) + " deg";
-    const ReferenceWeights w = m.weights_at(lambda);
-    for (double t = 0.0; t <= 85.0; t += 0.25) {
-      const SignedGeometry sg{Degrees(t - b / 2), Degrees(t + b / 2), Degrees(0.0)};
-      if (t + b / 2 >= 90.0) break;
-      model.x.push_back(t);
-      model.y.push_back(m.eval(w, BrdfGeometry::from_directions(sg.wi(), sg.wr())).total());
-    }
-    Plot p;
-    p.title = "near-zero-bistatic scan at " + shortest_text(lambda) + " um";
-    p.x.label = "theta_N (deg)";
-    p.y.label = "BRDF (1/sr)";
-    p.y.scale = Scale::log10;
-    p.series = {model, measured};
-    write_svg_plot(dir + "/near_zero_bistatic_" + shortest_text(lambda) + "um.svg", p);
-  }
 }
 
 void run(const FitOptions& o) {
