@@ -72,22 +72,22 @@ reference:
     n: 1.5
     k: 0
     first_surface:
-      gaussian: {B: 0.530935, s: 0.389103}
-    rho_d: 0.0434593
-    rho_v: 3.95302e-25
+      cauchy: {B: 0.673558, s: 0.378244}
+    rho_d: 0.00716416
+    rho_v: 9.99949e-31
     tau_deg: 40
-    omega_deg: 20.2424
+    omega_deg: 53.5234
 source:
   fitted_by: nefbm fit
   measurements: {file: "0902-fine-metallic-flake-paint.csv", xxh3_128: "dfb1edf1966d15172ec9bd8666532c98", rows: 9, left_out: 0}
   dhr: {file: "0902-fine-metallic-flake-paint-dhr.csv", xxh3_128: "dbc916f164cc73f1c144b6f520ff7242"}
-  f0: gaussian
+  f0: cauchy
   fixed: {k: 0, n: 1.5}
   ranges: {omega: [20, 80], tau: [3, 40]}
-  note: "From the paper (Westlund and Meyer, Tables 1 and 2): the nine out-of-plane rows (geometry, measured BRDF) and its model's values, carried for comparison only. Chosen: the reference wavelength (where the catalog DHR shape equals its green-channel mean, so the green channel shows the fitted reference), a gaussian f0, the clear-coat index n = 1.5, k = 0 held, tau and Omega kept within the catalog's 3..40 and 20..80 deg, the DHR spectrum's shape (the catalog's hand-shaped one, for the hue) scaled to the DHR the rows give alone."
+  note: "From the paper (Westlund and Meyer, Tables 1 and 2): the nine out-of-plane rows (geometry, measured BRDF) and its model's values, carried for comparison only. Chosen: the reference wavelength (where the catalog DHR shape equals its green-channel mean, so the green channel shows the fitted reference), the clear-coat index n = 1.5, k = 0 held, tau and Omega kept within the catalog's 3..40 and 20..80 deg, the DHR spectrum's shape (the catalog's hand-shaped one, for the hue) scaled to the DHR the gaussian fit's rows give alone. A cauchy f0: the rows alone would put the DHR 12% higher (tension_log), but they do not determine the lobe's peak, and there the fine paint's near-zero-bistatic curve would lie above the coarse one at every angle, where the paper has them cross at about 18 deg; at this DHR they cross at 20 deg."
   references:
     - wavelength_um: 0.5441
       residuals:
-        other: {rows: 9, rms_log: 0.0928495, worst_rel: 0.175171}
-        all: {rows: 9, rms_log: 0.0928495, worst_rel: 0.175171}
-      dhr: {target: 0.523792, rows_alone: 0.523782, tension_log: -1.99609e-05}
+        other: {rows: 9, rms_log: 0.0896679, worst_rel: 0.136108}
+        all: {rows: 9, rms_log: 0.0896679, worst_rel: 0.136108}
+      dhr: {target: 0.523792, rows_alone: 0.588788, tension_log: 0.116971}

@@ -84,7 +84,7 @@ source:
   f0: gaussian
   fixed: {k: 0, n: 1.5}
   ranges: {omega: [20, 80], tau: [3, 40]}
-  note: "From the paper (Westlund and Meyer, Tables 1 and 2): the nine out-of-plane rows (geometry, measured BRDF) and its model's values, carried for comparison only. Chosen: the reference wavelength (where the catalog DHR shape equals its green-channel mean, so the green channel shows the fitted reference), a gaussian f0, the clear-coat index n = 1.5, k = 0 held, tau and Omega kept within the catalog's 3..40 and 20..80 deg, the DHR spectrum's shape (the catalog's hand-shaped one, for the hue) scaled to the DHR the rows give alone."
+  note: "From the paper (Westlund and Meyer, Tables 1 and 2): the nine out-of-plane rows (geometry, measured BRDF) and its model's values, carried for comparison only. Chosen: the reference wavelength (where the catalog DHR shape equals its green-channel mean, so the green channel shows the fitted reference), the clear-coat index n = 1.5, k = 0 held, tau and Omega kept within the catalog's 3..40 and 20..80 deg, the DHR spectrum's shape (the catalog's hand-shaped one, for the hue) scaled to the DHR the gaussian fit's rows give alone. A gaussian f0: a cauchy one fits the rows more closely, but the DHR its rows give (0.87) would, with the paint's blue hue, put the blue DHR above 1."
   references:
     - wavelength_um: 0.5448
       residuals:
