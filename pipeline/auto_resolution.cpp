@@ -12,24 +12,24 @@ std::vector<std::string> resolve_auto_resolutions(JobSpec& job, const std::strin
                                                   const std::string& cache_dir) {
   const std::vector<Resolution> ladder{{10, 10, 20}, {20, 20, 40}, {40, 40, 80}, {80, 80, 160}};
   const Catalog& catalog = shared_catalog(catalog_dir);
-  // The ids an auto selection covers: its own id, or (all: true) every
-  // catalog id not given its own entry.
-  std::vector<std::string> ids;
+  // The (id, material file) pairs an auto selection covers: its own, or
+  // (all: true) every catalog material not given its own entry.
+  std::vector<std::pair<std::string, std::string>> ids;
   for (const MaterialSelection& m : job.materials) {
     if (!m.auto_resolution) continue;
     if (!m.all) {
-      ids.push_back(m.id);
+      ids.emplace_back(m.id, m.file.empty() ? catalog.find(m.id, m.where, "materials.id").path : m.file);
       continue;
     }
     for (const CatalogEntry& e : catalog.entries()) {
       bool own = false;
       for (const MaterialSelection& o : job.materials) own = own || (!o.all && o.id == e.id);
-      if (!own) ids.push_back(e.id);
+      if (!own) ids.emplace_back(e.id, e.path);
     }
   }
   std::vector<std::string> lines;
-  for (const std::string& id : ids) {
-    const LoadedMaterial lm = load_material_file(catalog.find(id, {catalog.dir(), 0, 0}, "materials").path);
+  for (const auto& [id, path] : ids) {
+    const LoadedMaterial lm = load_material_file(path);
     ChannelResolutions chosen;
     std::string line = id + ":";
     for (int c = 0; c < 3; ++c) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "catalog.h"
+#include "io/material_file.h"
 #include "io/path_rules.h"
 #include "io/yaml_field.h"
 #include "render/scene_file.h"
@@ -14,7 +15,7 @@ namespace nefbm {
 namespace {
 
 const std::vector<std::string> kRootKeys{"job", "seed", "materials", "scenes", "sweep", "reports", "compare_to"};
-const std::vector<std::string> kMaterialKeys{"id", "all", "resolution"};
+const std::vector<std::string> kMaterialKeys{"id", "all", "file", "resolution"};
 const std::vector<std::string> kSceneKeys{"scene", "name", "spp", "time_budget_s", "target_rel_error", "max_spp", "sampling", "sampler",
                                           "brdf_values", "max_depth", "tile", "reference", "clamp", "for_each_material"};
 const std::vector<std::string> kSweepKeys{"resolution", "spp"};
@@ -71,18 +72,26 @@ ChannelResolutions channel_resolutions(const YamlField& f) {
   return out;
 }
 
-MaterialSelection material(const YamlField& f, const std::string& catalog_dir) {
+MaterialSelection material(const YamlField& f, const std::string& job_dir, const std::string& catalog_dir) {
   f.expect_map();
   refuse_unknown_keys(f, kMaterialKeys);
   MaterialSelection m;
   m.where = f.location();
   const auto id = f.find("id");
   const auto all = f.find("all");
-  if (id && all) f.fail("give either id or all: true, not both");
-  if (!id && !all) f.fail("give id: \"NNNN\" or all: true");
+  const auto file = f.find("file");
+  if (!!id + !!all + !!file != 1) f.fail("give exactly one of id: \"NNNN\", all: true or file: MATERIAL.yaml");
   if (id) {
     m.id = catalog_id(*id, "id");
     shared_catalog(catalog_dir).find(m.id, id->location(), id->path());
+  } else if (file) {
+    // Relative to the spec's folder and confined to its repository, like a
+    // scene path; the file's own errors name the file.
+    const std::filesystem::path p = spec_input_path(job_dir, file->text(), file->location(), file->path());
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(p, ec)) file->fail("no such material file: " + p.string());
+    m.file = std::filesystem::absolute(p, ec).lexically_normal().string();
+    m.id = load_material_file(m.file).material.id();
   } else {
     if (all->text() != "true") all->fail("only all: true is meaningful");
     m.all = true;
@@ -319,7 +328,7 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
   if (const auto m = root.find("materials")) {
     m->expect_sequence(true);
     for (size_t i = 0; i < m->size(); ++i) {
-      MaterialSelection sel = material((*m)[i], catalog_dir);
+      MaterialSelection sel = material((*m)[i], dir, catalog_dir);
       for (const MaterialSelection& other : j.materials)
         if (other.all == sel.all && other.id == sel.id)
           (*m)[i].fail((sel.all ? std::string("a second all: true") : "a second entry for id \"" + sel.id + "\"") +

@@ -29,8 +29,9 @@ inline constexpr int kMaxPathDepth = 64;  // RenderSettings::max_depth
 inline constexpr uint64_t kMaxSeed = 2147483647;  // every seed a job or the CLI takes
 
 struct MaterialSelection {
-  std::string id;    // a catalog id; empty with all = true
+  std::string id;    // a catalog id, or the id inside `file`; empty with all = true
   bool all = false;  // every catalog material
+  std::string file;  // file: a material file of the user's own (nefbm fit's, say), absolute; else empty
   ChannelResolutions resolution;
   // resolution: auto: the smallest resolution per channel whose albedo error
   // meets kAutoResolutionTarget; chosen by resolve_auto_resolutions

@@ -233,6 +233,8 @@ class Builder {
     for (const MaterialSelection& m : job_.materials) {
       if (m.all)
         for (const CatalogEntry& e : catalog().entries()) files.push_back(e.path);
+      else if (!m.file.empty())
+        files.push_back(m.file);
       else
         files.push_back(catalog().find(m.id, m.where, "materials.id").path);
     }

@@ -98,6 +98,10 @@ TEST(Job, EveryKindOfMistakeIsRefusedWithItsPlace) {
       {"two entries for one material", "job: x\nmaterials:\n  - id: \"0221\"\n    resolution: 8x8x8\n  - id: \"0221\"\n    resolution: 10x10x20\nscenes: []\nreports: [energy]\n", ":5:5: materials[1]: a second entry for id \"0221\", also at line 3"},
       {"file name that is no scene name", "job: x\nscenes:\n  - scene: " + d.write("my.scene.yaml", test::read_bytes(d.path + "/lambert.yaml")) + "\n    spp: 1\n", ":3:12: scenes[0].scene: the scene's name, its file name less .yaml ('my.scene')"},
       {"a second document", head + "    spp: 1\n---\njob: y\n", "bad.yaml:5:1: a second YAML document"},
+      {"id and file", "job: x\nmaterials:\n  - id: \"0221\"\n    file: mine.yaml\n    resolution: 8x8x8\nscenes: []\nreports: [energy]\n",
+       ":3:5: materials[0]: give exactly one of id: \"NNNN\", all: true or file: MATERIAL.yaml"},
+      {"missing material file", "job: x\nmaterials:\n  - file: mine.yaml\n    resolution: 8x8x8\nscenes: []\nreports: [energy]\n",
+       ":3:11: materials[0].file: no such material file: "},
       {"unquoted id", "job: x\nmaterials:\n  - id: 0221\n    resolution: 8x8x8\nscenes: []\nreports: [energy]\n", "quoted string"},
       {"bad resolution", "job: x\nmaterials:\n  - id: \"0221\"\n    resolution: 8x8\nscenes: []\nreports: [energy]\n", ":4:17: materials[0].resolution"},
       // The same limit as the command line's --resolution (it was 1024 here, 4096 there).
@@ -128,6 +132,25 @@ TEST(Job, EveryKindOfMistakeIsRefusedWithItsPlace) {
     EXPECT_EQ(r.status, 2) << c.what;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.what << ": " << r.err;
   }
+}
+
+// A material file of the user's own (nefbm fit's output, say) is tabulated
+// and reported like a catalog one, under the id inside it.
+TEST(Job, AMaterialFileOfTheUsersOwnIsTabulatedAndReported) {
+  JobDir d;
+  std::string text = test::read_bytes(kRoot + "/configs/materials/0221-red-dirt.yaml");
+  text.replace(text.find("id: \"0221\""), std::string("id: \"0221\"").size(), "id: \"9001\"");
+  d.write("fitted.yaml", text);
+  const std::string job = d.write("job.yaml", "job: mine\nmaterials:\n  - file: fitted.yaml\n    resolution: 8x8x16\n"
+                                               "scenes: []\nreports: [energy]\n");
+  const auto r = run_nefbm("run " + job + " --results " + d.path + "/results");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string energy = d.path + "/results/mine/latest/reports/energy";
+  EXPECT_TRUE(std::filesystem::exists(energy + "/albedo_9001.svg"));
+  std::ifstream in(energy + "/energy.json");
+  const json e = json::parse(in);
+  ASSERT_FALSE(e.empty());
+  for (const json& ch : e) EXPECT_EQ(ch["material"], "9001");
 }
 
 TEST(Job, PlanLeavesOutWhatNoSceneNeeds) {
