@@ -47,7 +47,8 @@ struct SceneJob {
   int spp = 16;               // 0 while a time budget has not been turned into spp
   double time_budget_s = 0.0;  // > 0: spp chosen by the run from this budget (time_budget.h)
   // > 0: each tile renders until the relative error of its pixels' means
-  // (estimated from their variance) is at most this, or max_spp is reached.
+  // (render/adaptive.h: from their variance, or under sobol from independent
+  // replicates) is at most this, or max_spp is reached.
   double target_rel_error = 0.0;
   int max_spp = 4096;
   double clamp_luminance = 0.0;  // > 0: samples clamped to this luminance (RenderSettings)
