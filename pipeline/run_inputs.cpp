@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include <tbb/parallel_for.h>
@@ -106,7 +107,10 @@ json materials_of(const Plan& plan, const RunReport& r, const std::string& cache
   for (const Artifact& a : plan.nodes)
     if (a.kind() == ArtifactKind::table && (r.records[a.id].status == ArtifactStatus::done || r.records[a.id].status == ArtifactStatus::cached))
       tables.push_back(&a);
+  // Each row is handed back under `handed`: oneTBB's own join is invisible
+  // to the thread sanitizer (tests/sanitizers/tsan.supp), a mutex is not.
   std::vector<json> rows(tables.size());
+  std::mutex handed;
   tbb::parallel_for(size_t{0}, tables.size(), [&](size_t i) {
     const Artifact::Table& t = *tables[i]->as<Artifact::Table>();
     const LoadedMaterial lm = load_material_file(t.material_file);
@@ -118,8 +122,10 @@ json materials_of(const Plan& plan, const RunReport& r, const std::string& cache
     for (double deg : {0.0, 60.0, 85.0}) e["albedo_" + std::to_string(static_cast<int>(deg))] = m.albedo(w, Degrees(deg)).total();
     e["dhr"] = m.albedo(w, Degrees(m.dhr_incidence_deg())).total();
     e["lookup_l2_rel"] = measure_table_error(m, w, *table.table).l2_rel;
+    const std::lock_guard<std::mutex> lock(handed);
     rows[i] = std::move(e);
   });
+  const std::lock_guard<std::mutex> lock(handed);
   json out = json::array();
   for (json& e : rows) out.push_back(std::move(e));
   return out;
