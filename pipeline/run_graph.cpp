@@ -61,6 +61,11 @@ class Progress {
                       : a.label)
               << ": " << status_name(r.status) << buf << (r.error.empty() ? "" : ": " + r.error) << "\n";
   }
+  // After the graph's wait: every body ended in finished(), under mutex_, so
+  // taking it here orders all their work before what the caller does next in
+  // a way the thread sanitizer sees (oneTBB's own join it does not,
+  // tests/sanitizers/tsan.supp).
+  void joined() { std::lock_guard<std::mutex> lock(mutex_); }
 
  private:
   std::mutex mutex_;
@@ -101,6 +106,7 @@ class Ledger {
     rec.seconds = seconds_since(t0);
     progress_.finished(a, rec);
   }
+  void joined() { progress_.joined(); }
 
  private:
   std::string why_not_started(const Artifact& a) const {
@@ -203,6 +209,7 @@ RunReport execute(const JobSpec& job, const Plan& plan, const RunOptions& o, boo
   for (const Artifact& a : plan.nodes)
     if (a.deps.empty()) nodes[a.id]->try_put(tbb::flow::continue_msg());
   g.wait_for_all();
+  ledger.joined();
 
   report.seconds = seconds_since(t0);
   return report;
