@@ -9,6 +9,7 @@
 #include "io/atomic_file.h"
 #include "reports/stability_report.h"
 #include "reports/dhr_spectrum.h"
+#include "reports/grazing_energy.h"
 #include "reports/report_table.h"
 #include "reports/xy_plot.h"
 #include "render/surface_material.h"
@@ -151,23 +152,14 @@ double table_error(const Row& r) { return r.table / r.total - 1.0; }
 double checked_table_error(const Row& r) { return r.theta <= kTableCheckedToDeg ? std::abs(table_error(r)) : 0.0; }
 bool table_off(const Row& r) { return checked_table_error(r) > kTableTolerance; }
 
-// What the figures at 80-89.9 deg are: the model's own gain (its albedo and
-// first-surface term there, against normal incidence), and the table's error
-// on top of it.
-std::string grazing_explanation(const ChannelEnergy& g) {
-  const Row &a0 = at(g, 0), &a80 = at(g, 80), &a85 = at(g, 85), &a90 = at(g, 89.9);
-  const std::string gain = format(
-      "From 80 to 89.9 deg the model's own G albedo goes from %.4g to %.4g (%.4g at normal incidence), its "
-      "first-surface term from %.4g to %.4g: that rise is the model's grazing gain (eq. 10's 1/cos theta_i, spec "
-      "section 5), not an error.",
-      a80.total, a90.total, a0.total, a80.first_surface, a90.first_surface);
-  const std::string off = format("The %s table's albedo is %+.1f%%, %+.1f%% and %+.1f%% off it at 80, 85 and 89.9 deg",
-                                 g.resolution.c_str(), 100.0 * table_error(a80), 100.0 * table_error(a85),
-                                 100.0 * table_error(a90));
-  const double worst = std::max({std::abs(table_error(a80)), std::abs(table_error(a85)), std::abs(table_error(a90))});
-  if (worst <= kTableTolerance) return gain + " " + off + ": table error, small here.";
-  return gain + " " + off + ": that is table error, for a glossy lobe its ridge near the mirror direction, narrower "
-                            "in |dphi| the nearer the horizon, against the grid's spacing (docs/model.md, section 9).";
+// The rows at 0, 80, 85 and 89.9 deg as grazing_explanation() reads them.
+std::vector<GrazingPoint> grazing_figures(const ChannelEnergy& e) {
+  std::vector<GrazingPoint> points;
+  for (double th : {0.0, 80.0, 85.0, 89.9}) {
+    const Row& r = at(e, th);
+    points.push_back({r.theta, r.total, r.first_surface, r.table});
+  }
+  return points;
 }
 
 void plot_material(const std::string& path, const std::string& name, const Material& m,
@@ -306,7 +298,7 @@ ReportSummary write_energy_report(const ReportContext& ctx, const std::string& d
                       at(g, 0).total, at(g, 85).total, at(g, 89.9).total, at(g, 89.9).total / at(g, 85).total,
                       g.paper_grazing, angles_where(g.rows, [](const Row& r) { return r.total > 1.0; }).c_str(),
                       above_dhr_text.c_str(), angles_where(g.rows, [](const Row& r) { return r.first_surface > 1.0; }).c_str());
-    sec.text += " " + grazing_explanation(g);
+    sec.text += " " + grazing_explanation(grazing_figures(g), g.channel, g.resolution, kTableTolerance);
     sec.text += format(" With brdf_values: model a render is unbiased for the model whatever the table (G through "
                        "the tables' density: %.4g at 60 deg against %.4g, %.4g at 85 deg against %.4g); the table's "
                        "density costs noise instead, a relative variance a sample of %.3g at 0 deg, %.3g at 60 and "

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "reports/grazing_energy.h"
 #include "reports/heat_map.h"
 #include "reports/report_table.h"
 #include "reports/xy_plot.h"
@@ -92,6 +93,36 @@ ReportFile tile_spp_picture(const RenderInput& r, const std::string& dir, size_t
   write_heat_map_png(dir + "/" + file, h);
   return {file, format("%s: samples per pixel each tile reached before its relative error fell to %g (or max_spp %d); "
                        "log colour scale.", render_name(r).c_str(), sj.target_rel_error, sj.max_spp)};
+}
+
+// Per rendered material: the albedo figures at 80-89.9 deg for every channel
+// (grazing.csv), and for G a sentence an angle saying what is the model's own
+// gain and what is table error.
+ReportSection grazing_section(const ReportContext& ctx, const std::string& dir) {
+  ReportSection sec;
+  sec.title = "Grazing energy of the materials";
+  std::string csv = "material,channel,resolution,theta_i,albedo,first_surface,gain_from_normal,albedo_table,table_error\n";
+  for (const MaterialTables& mt : ctx.materials)
+    for (int c = 0; c < 3; ++c) {
+      const Channel& ch = default_channels()[c];
+      const BrdfTable& t = *mt.channels[c].table;
+      const std::vector<GrazingPoint> points = grazing_points(*mt.material, mt.material->weights_for(ch), t);
+      const GrazingPoint& normal = points.front();
+      if (ch.name == "G") sec.text += (sec.text.empty() ? "" : "\n\n") + mt.name + " G:";
+      for (const GrazingPoint& p : points) {
+        if (p.theta == 0.0) continue;
+        csv += format("%s,%s,%s,%g,%.9g,%.9g,%.6g,%.9g,%.6g\n", mt.name.c_str(), ch.name.c_str(),
+                      t.resolution().str().c_str(), p.theta, p.albedo, p.first_surface, p.albedo / normal.albedo, p.table,
+                      p.table_error());
+        if (ch.name == "G") sec.text += " " + grazing_point_sentence(normal, p, t.resolution().str());
+      }
+    }
+  write_table(dir, "grazing", csv, {"material", "channel", "resolution"});
+  sec.tables.push_back({"grazing.csv", "Per material, channel and incidence angle from 80 to 89.9 deg: the model's "
+                                       "albedo and first-surface term (dimensionless), the albedo's ratio to its value "
+                                       "at normal incidence (the model's own grazing gain), the table's albedo and its "
+                                       "error against the model's, albedo_table / albedo - 1 (table error).", 24});
+  return sec;
 }
 
 }  // namespace
@@ -209,6 +240,7 @@ ReportSummary write_stability_report(const ReportContext& ctx, const std::string
   materials.tables.push_back({"materials.csv", "Per material and channel: the table's peak-to-mean, the alias rows' "
                                                "smallest and mean normalised entropy, and empty rows.", 40});
   s.sections.push_back(std::move(materials));
+  if (!ctx.materials.empty()) s.sections.push_back(grazing_section(ctx, dir));
   s.sections.push_back(energy_balance_section(ctx, dir, s.flags));
   s.summary.push_back(counted(ctx.renders.size(), "render") + ": " + counted(nonfinite, "non-finite sample") +
                       " rejected, " + std::to_string(clamped) + " clamped, " + counted(fireflies, "firefly pixel") + ".");

@@ -5,7 +5,9 @@
 // error-targeted scene, the spp each tile reached as a picture. Per material
 // and channel: stiffness (the table's peak-to-mean, the alias rows'
 // normalised entropy) and fallbacks (rows with nothing to sample, so no
-// specular sampling there).
+// specular sampling there). Per material and channel: the albedo figures at
+// 80-89.9 deg, each explained as the model's own grazing gain and table error
+// (reports/grazing_energy.h, as the energy report explains them).
 
 #include <string>
 

@@ -2,6 +2,7 @@
 // that its numbers hold up, that bad report options are refused, and that
 // resolution: auto and error-targeted tiles do what they promise.
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -102,6 +103,12 @@ TEST(Reports, BadReportOptionsAreRefusedWithTheirLine) {
   EXPECT_NE(cap.err.find("max_spp caps target_rel_error"), std::string::npos) << cap.err;
 }
 
+static std::string format_angle_sentence_start(double theta) {
+  char b[64];
+  std::snprintf(b, sizeof b, "At %g deg the model's albedo is ", theta);
+  return b;
+}
+
 TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
   const Dir d;
   const std::string job = d.write(
@@ -160,6 +167,40 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
       explained |= sec["text"].get<std::string>().find("the model's grazing gain") != std::string::npos &&
                    sec["text"].get<std::string>().find("that is table error") != std::string::npos;
     EXPECT_TRUE(explained) << "0901's coarse table is far off at grazing: the report says which part is whose";
+  }
+  // The stability report gives the same figures at 80-89.9 deg, per channel,
+  // with the model's gain from normal incidence, and says for each G angle
+  // what is the model's gain and what is table error.
+  {
+    const json grazing = json::parse(std::ifstream(run + "/reports/stability/grazing.json"));
+    std::set<double> angles;
+    for (const json& g : grazing) {
+      const json& ch = *std::find_if(energy.begin(), energy.end(), [&](const json& e) { return e["channel"] == g["channel"]; });
+      EXPECT_EQ(g["material"], "0901");
+      EXPECT_EQ(g["resolution"], ch["resolution"]);
+      const double th = g["theta_i"].get<double>();
+      EXPECT_GE(th, 80.0);
+      if (g["channel"] == "G") angles.insert(th);
+      for (const json& row : ch["rows"]) {
+        if (row["theta_i"].get<double>() != th) continue;
+        EXPECT_NEAR(g["albedo"].get<double>(), row["albedo"].get<double>(), 1e-8 * row["albedo"].get<double>()) << th;
+        EXPECT_NEAR(g["albedo_table"].get<double>(), row["albedo_table"].get<double>(), 1e-8 * row["albedo"].get<double>());
+        EXPECT_NEAR(g["table_error"].get<double>(), row["table_error"].get<double>(), 1e-5) << th;
+        EXPECT_NEAR(g["gain_from_normal"].get<double>(), row["albedo"].get<double>() / ch["rows"][0]["albedo"].get<double>(),
+                    1e-5 * g["gain_from_normal"].get<double>()) << th;
+      }
+    }
+    EXPECT_EQ(angles, (std::set<double>{80, 85, 87, 88, 89, 89.5, 89.9}));
+    const json s = json::parse(std::ifstream(run + "/reports/stability/summary.json"));
+    std::string text;
+    for (const json& sec : s["sections"]) text += sec["text"].get<std::string>();
+    for (double th : angles) {
+      const std::string at = format_angle_sentence_start(th);
+      const size_t p = text.find(at);
+      ASSERT_NE(p, std::string::npos) << at;
+      const std::string sentence = text.substr(p, text.find("that is table error.", p) - p);
+      EXPECT_NE(sentence.find("the model's own grazing gain"), std::string::npos) << sentence;
+    }
   }
   // A channel is warned of exactly when its table is more than 5% off the
   // model at some angle up to 85 deg, wherever that is (at 16x16x32 this
