@@ -14,7 +14,7 @@ namespace nefbm {
 
 // Raised whenever the maps' bytes for the same table change, so that older
 // cache files are misses.
-inline constexpr uint32_t kAliasFormatVersion = 6;
+inline constexpr uint32_t kAliasFormatVersion = 7;
 
 std::string serialize_alias_maps(const TableSampler& s);
 // nullopt when the payload does not fit `table` or a bin is out of range.

@@ -25,15 +25,19 @@ struct Stencil {
 };
 
 // theta_i: in projected solid angle over theta, integral of sin cos dtheta;
-// `whole` is each column's (sin^2 theta_1 - sin^2 theta_0) / 2.
+// `whole` is each column's (sin^2 theta_1 - sin^2 theta_0) / 2. lookup()
+// weighs the centre below by j - c and the one above by c - j, c =
+// BrdfTable::theta_coord (linear in theta but for its bend near the pole).
 std::vector<Stencil> theta_stencils(int n, const std::vector<double>& whole) {
-  const double d = kPi / 2 / n;  // rad
-  const auto measure = [](double t) { return std::sin(t) * std::cos(t); };
+  const double d = 90.0 / n;  // deg
+  const auto measure = [](double t) { return sin_deg(t) * cos_deg(t) * kRadPerDeg; };
   std::vector<Stencil> s(n);
   for (int j = 0; j < n; ++j) {
     const double lo = j * d, mid = lo + d / 2, hi = lo + d;
-    const double below = j > 0 ? integrate([&](double t) { return (mid - t) / d * measure(t); }, lo, mid, 1e-14).value : 0.0;
-    const double above = j + 1 < n ? integrate([&](double t) { return (t - mid) / d * measure(t); }, mid, hi, 1e-14).value : 0.0;
+    const auto c = [n](double t) { return BrdfTable::theta_coord(t, n); };
+    const double below = j > 0 ? integrate([&](double t) { return (j - c(t)) * measure(t); }, lo, mid, 1e-14).value : 0.0;
+    const double above =
+        j + 1 < n ? integrate([&](double t) { return (c(t) - j) * measure(t); }, mid, hi, 1e-14).value : 0.0;
     s[j] = {below, whole[j] - below - above, above};
   }
   return s;
@@ -123,7 +127,6 @@ TableSampler::TableSampler(const BrdfTable& table, std::vector<AliasMap> rows)
 void TableSampler::init_geometry() {
   const Resolution& res = table_->resolution();
   phi_count_ = phi_cells(res.r);
-  rows_per_rad_ = res.m / (kPi / 2);
   std::vector<double> sin2_edges(res.n + 1);
   for (int j = 0; j <= res.n; ++j) {
     const double s = sin_deg(j * 90.0 / res.n);
@@ -179,7 +182,7 @@ TableSampler::Receiver TableSampler::receiver(const Orientation& o) const {
   if (!o.valid) return r;
   const int m = table_->resolution().m;
   RowMix& mix = r.mix;
-  mix.row = o.theta_r * rows_per_rad_ - 0.5;
+  mix.row = BrdfTable::theta_coord(o.theta_r * kDegPerRad, m);
   if (!(mix.row > 0.0)) {
     mix.i0 = mix.i1 = 0;
     mix.w0 = 1.0;

@@ -123,7 +123,6 @@ class TableSampler {
   int phi_count_ = 1;                   // |dphi| cells a row
   std::vector<double> phi_edge_turns_;  // phi_count_ + 1 cell edges, in turns (2 pi rad)
   std::vector<double> inv_phi_width_;   // 1 / width of each |dphi| cell, 1/rad
-  double rows_per_rad_ = 0.0;    // theta_r rows a radian: m / (pi / 2)
 };
 
 }  // namespace nefbm

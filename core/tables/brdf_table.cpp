@@ -22,7 +22,7 @@ BrdfTable::BrdfTable(Resolution res, std::vector<double> values)
 TableCoords BrdfTable::coords(double theta_r, double theta_i, double dphi, const Resolution& res) {
   const double v = std::min(1.0, std::fabs(dphi) / 180.0);
   const double azimuth = res.r > 1 ? (1.0 - std::sqrt(1.0 - v)) * (res.r - 1) : 0.0;
-  return {theta_r * res.m / 90.0 - 0.5, theta_i * res.n / 90.0 - 0.5, azimuth};
+  return {theta_coord(theta_r, res.m), theta_coord(theta_i, res.n), azimuth};
 }
 
 double BrdfTable::relative_azimuth(const Vec3& wr, const Vec3& wi) {
@@ -80,7 +80,7 @@ std::vector<BrdfTable> build_tables(const Material& m, const std::vector<Referen
 }
 
 double table_albedo(const BrdfTable& t, double theta_r_deg) {
-  // At fixed theta_r the lookup is bilinear in (theta_i, u) between cell
+  // At fixed theta_r the lookup is bilinear in (theta_coord, u) between cell
   // centres and azimuth nodes, and constant beyond the outer theta centres:
   // integrate piece by piece, 2-point Gauss in u with the weight d|dphi|/du
   // (linear in u, so exact) and 4-point Gauss in theta_i.

@@ -1,7 +1,8 @@
 #pragma once
 // A tabulated BRDF: one (material, channel, resolution) over reflected theta_r,
 // incident theta_i and relative azimuth |dphi|, sampled at cell centres of
-// [0, 90) x [0, 90) in theta and at r azimuth nodes over [0, 180] deg (-dphi by
+// [0, 90) x [0, 90) in theta (interpolated in a coordinate bent near the pole:
+// theta_coord) and at r azimuth nodes over [0, 180] deg (-dphi by
 // symmetry) that include both ends and crowd toward 180, the forward side of
 // the plane of incidence where a glossy lobe peaks: node k lies at
 // |dphi| = 180 (1 - (1 - k / (r - 1))^2) (at 90 when r = 1). Near grazing a lobe
@@ -24,8 +25,8 @@ namespace nefbm {
 // Where a direction pair falls on the grid, as continuous coordinates (cell
 // i's centre, or azimuth node i, is at i).
 struct TableCoords {
-  double row;     // theta_r / d_theta_r - 0.5
-  double column;  // theta_i / d_theta_i - 0.5
+  double row;     // theta_coord(theta_r, m)
+  double column;  // theta_coord(theta_i, n)
   double azimuth; // u (r - 1), u = 1 - sqrt(1 - |dphi| / 180): node k is at k
 };
 
@@ -42,6 +43,28 @@ class BrdfTable {
   const Resolution& resolution() const { return res_; }
   double d_theta_r_deg() const { return 90.0 / res_.m; }
   double d_theta_i_deg() const { return 90.0 / res_.n; }
+
+  // The continuous coordinate along a theta axis of `cells` cells (centre j
+  // at j): c = theta / d - 0.5, except that between centres j and j + 1 near
+  // the pole the fraction s = c - j becomes s + a s (1 - s) / (2 j + 2), a = 1
+  // up to kPoleBendDeg (the lower centre's theta) and falling linearly to 0 at
+  // kPoleBendEndDeg. Against the measure sin(theta) d(theta) ~ theta d(theta),
+  // linear interpolation in theta gives each upper centre h^2 / 12 less
+  // weight (h = d in rad) than interpolation in theta^2 does; this bend takes
+  // h^2 / 12 from centre 0 and hands it on centre by centre to the end of the
+  // taper. Without it a lobe around the pole is over-counted by about
+  // h^2 / (12 sigma^2) of its albedo, sigma its width (0804, s = 0.05: +2.35%
+  // at 0 deg at 40x40x80; docs/model.md, section 9); constants stay exact.
+  static constexpr double kPoleBendDeg = 15.0, kPoleBendEndDeg = 35.0;
+  static double theta_coord(double theta_deg, int cells) {
+    const double d = 90.0 / cells, c = theta_deg / d - 0.5;
+    if (!(c > 0.0)) return c;  // also NaN
+    const int j = static_cast<int>(c);
+    const double lower = (j + 0.5) * d;
+    if (lower >= kPoleBendEndDeg) return c;
+    const double s = c - j, a = lower <= kPoleBendDeg ? 1.0 : (kPoleBendEndDeg - lower) / (kPoleBendEndDeg - kPoleBendDeg);
+    return j + s + a * s * (1.0 - s) / (2.0 * j + 2.0);
+  }
   // |dphi| of azimuth node k of r, degrees; and the warp behind it, |dphi| / 180
   // of u in [0, 1], with its derivative.
   static double phi_node_deg(int k, int r) { return r > 1 ? 180.0 * phi_warp(static_cast<double>(k) / (r - 1)) : 90.0; }
@@ -55,8 +78,9 @@ class BrdfTable {
   const std::vector<double>& values() const { return values_; }
   const std::vector<double>& rho_d() const { return rho_d_; }
 
-  // Trilinear interpolation between cell centres (linear in u between azimuth
-  // nodes), clamped at the theta edges. 1/sr.
+  // Trilinear interpolation between cell centres and azimuth nodes (linear in
+  // theta_coord along the theta axes, in u along the azimuth), clamped at the
+  // theta edges. 1/sr.
   // Inline: it is on every sampled and evaluated direction's path.
   double lookup(const TableCoords& c) const {
     const Axis a = axis(c.row, res_.m), b = axis(c.column, res_.n), z = axis(c.azimuth, res_.r);
@@ -122,7 +146,8 @@ std::vector<BrdfTable> build_tables(const Material& m, const std::vector<Referen
 // The table's own directional albedo seen from theta_r (the white-furnace
 // view): integral over wi of lookup(theta_r, wi) cos theta_i dw_i, exactly for
 // the interpolated table up to a 4-point Gauss rule in theta_i per piece
-// (between azimuth nodes the integrand is quadratic in u: 2-point Gauss is exact).
+// between centres (between azimuth nodes the integrand is quadratic in u:
+// 2-point Gauss is exact).
 double table_albedo(const BrdfTable& t, double theta_r_deg);
 
 }  // namespace nefbm

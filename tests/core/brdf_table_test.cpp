@@ -32,6 +32,26 @@ TEST(BrdfTable, GridPointsAreModelValuesAtCellCentresAndAzimuthNodes) {
       }
 }
 
+TEST(BrdfTable, ThetaCoordinateIsLinearButForItsBendNearThePole) {
+  for (int n : {1, 4, 40, 80}) {
+    const double d = 90.0 / n;
+    for (int j = 0; j < n; ++j) EXPECT_NEAR(BrdfTable::theta_coord((j + 0.5) * d, n), j, 1e-12) << n << " " << j;
+    double prev = BrdfTable::theta_coord(0.0, n);
+    EXPECT_EQ(prev, -0.5);
+    for (double t = 0.01; t <= 90.0; t += 0.01) {
+      const double c = BrdfTable::theta_coord(t, n);
+      EXPECT_GT(c, prev) << n << " " << t;  // increasing, and continuous:
+      EXPECT_LT(c - prev, 2.0 * 0.01 / d) << n << " " << t;
+      // Linear once the lower centre lies at or beyond the bend's end.
+      if (std::floor(t / d - 0.5) * d + 0.5 * d >= BrdfTable::kPoleBendEndDeg) EXPECT_NEAR(c, t / d - 0.5, 1e-12) << t;
+      prev = c;
+    }
+  }
+  // The bend: halfway between centres 0 and 1 of 40 the coordinate is 0.625
+  // (s + s (1 - s) / 2 at s = 1/2), not 0.5.
+  EXPECT_NEAR(BrdfTable::theta_coord(2.25, 40), 0.625, 1e-12);
+}
+
 TEST(BrdfTable, DiffuseSplitIsTheRowMinimum) {
   const Material m = test::one_reference(FirstSurface::gaussian(0.2, 0.1));
   const BrdfTable t = test::tabulate(m, {8, 8, 16});
@@ -111,6 +131,25 @@ TEST(BrdfTable, AGlossyLobeKeepsItsEnergyTowardGrazing) {
                                          {85.0, 0.05}}) {
     const double model = m.albedo(w, Degrees(theta)).total();
     EXPECT_LT(std::fabs(table_albedo(t, theta) / model - 1.0), tolerance) << theta << " deg";
+  }
+}
+
+// A metal's and an enamel's lobes at normal incidence wrap around the pole,
+// where linear interpolation in theta_i against the measure sin theta_i
+// over-counts the lobe's tails by about h^2 / (12 sigma^2) of its albedo
+// (0804 was +2.35% and 0905 +1.03% at 0 deg at 40x40x80, 0804 +1.16% at
+// 5 deg): the theta coordinate's bend near the pole holds them within 1%,
+// and every other angle where it was.
+TEST(BrdfTable, LobesAtNormalIncidenceKeepTheirEnergy) {
+  for (const char* file : {"0804-rolled-copper-sheet.yaml", "0905-semi-gloss-red-enamel.yaml"}) {
+    const Material m = load_material_file(std::string(NEFBM_SOURCE_DIR) + "/configs/materials/" + file).material;
+    const ReferenceWeights w = m.weights_for(default_channels()[1]);
+    const BrdfTable t = std::move(build_tables(m, {w}, {40, 40, 80}).front());
+    for (const auto& [theta, tolerance] : {std::pair{0.0, 0.01}, {5.0, 0.01}, {10.0, 0.01}, {20.0, 0.01}, {30.0, 0.01},
+                                           {60.0, 0.01}, {80.0, 0.03}, {85.0, 0.05}}) {
+      const double model = m.albedo(w, Degrees(theta)).total();
+      EXPECT_LT(std::fabs(table_albedo(t, theta) / model - 1.0), tolerance) << file << " at " << theta << " deg";
+    }
   }
 }
 
