@@ -55,4 +55,47 @@ inline uint32_t laine_karras(uint32_t mirrored, uint32_t seed) {
 }
 inline uint32_t owen_scramble(uint32_t v, uint32_t seed) { return reverse_bits(laine_karras(reverse_bits(v), seed)); }
 
+// A linear nested bijection of sample indices, for two 2D pairs that are one
+// 4D integral (the camera jitter and the first light point; a material's two
+// pairs: sampling/path_sampler.h). Bit r of joint_index(i) is bit r of i
+// xored with a parity of i's bits above r, so it maps each aligned block of
+// 2^m indices onto an aligned block: the second pair, Sobol's pair at
+// joint_index(i), is still a (0, m, 2)-net. Where padded pairs would pair
+// the two nets at random, the four coordinates (Sobol's pair at i, then at
+// joint_index(i)) form a digital (t, m, 4)-net: its generator matrices are
+// (I, P, T, P T), P Pascal's and T this map, and an Owen scramble of each
+// coordinate keeps t. Pascal's own T would make the second pair the first
+// one swapped (P P = I). The columns T(2^k) were chosen greedily, k = 0, 1,
+// ..., each the candidate (every one for k < 8, 192 random ones above) whose
+// 4D net of 2^(k+1) points has the smallest t: t <= 3 for every m <= 13 (a
+// 4D Sobol net's t is 3 too), growing to 5 at m = 22. Columns 22 to 31 are
+// the identity's.
+namespace detail {
+inline constexpr uint32_t kJointColumns[22] = {
+    0x1,    0x2,    0x5,    0xb,    0x10,    0x21,    0x43,     0xfe,     0x101,    0x31f,    0x6a8,
+    0x955,  0x15c6, 0x3add, 0x7a5a, 0x8ec8, 0x19dd5, 0x2ea3e, 0x7e260, 0xc4765, 0x17f948, 0x3ffa57};
+struct ByteTables {
+  uint32_t t[4][256];
+};
+// T of each byte value at each byte position: T is linear, so T(i) is the
+// xor of its four bytes' entries.
+constexpr ByteTables joint_tables() {
+  ByteTables b{};
+  for (int byte = 0; byte < 4; ++byte)
+    for (uint32_t v = 0; v < 256; ++v)
+      for (int k = 0; k < 8; ++k)
+        if (v >> k & 1) {
+          const int bit = 8 * byte + k;
+          b.t[byte][v] ^= bit < 22 ? kJointColumns[bit] : 1u << bit;
+        }
+  return b;
+}
+inline constexpr ByteTables kJointTables = joint_tables();
+}  // namespace detail
+
+inline uint32_t joint_index(uint32_t i) {
+  const auto& t = detail::kJointTables.t;
+  return t[0][i & 0xff] ^ t[1][(i >> 8) & 0xff] ^ t[2][(i >> 16) & 0xff] ^ t[3][i >> 24];
+}
+
 }  // namespace nefbm

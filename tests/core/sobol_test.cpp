@@ -1,5 +1,7 @@
 #include "numeric/sobol.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "support/net_check.h"
@@ -63,6 +65,58 @@ TEST(Sobol, ScrambleIsABijectionThatDependsOnItsSeed) {
   int same = 0;
   for (uint32_t v = 0; v < 1000; ++v) same += owen_scramble(v * 2654435761u, 1) == owen_scramble(v * 2654435761u, 2);
   EXPECT_LT(same, 5);
+}
+
+namespace {
+
+// Sobol's pair at the shuffled index of first + k, then at its joint_index
+// (or, for `padded`, at an index shuffled independently), each coordinate
+// scrambled by its own seed.
+std::vector<std::array<uint32_t, 4>> joint_block(uint32_t first, int m, uint32_t seed, bool padded) {
+  std::vector<std::array<uint32_t, 4>> pts;
+  for (uint32_t k = 0; k < (1u << m); ++k) {
+    const uint32_t i = owen_scramble(first + k, seed);
+    const uint32_t j = padded ? owen_scramble(first + k, seed * 5u + 1u) : joint_index(i);
+    pts.push_back({owen_scramble(sobol_dim0(i), seed + 1u), owen_scramble(sobol_dim1(i), seed + 2u),
+                   owen_scramble(sobol_dim0(j), seed + 3u), owen_scramble(sobol_dim1(j), seed + 4u)});
+  }
+  return pts;
+}
+
+}  // namespace
+
+TEST(Sobol, JointIndexIsALinearNestedBijection) {
+  // Bit r of the result depends on bits r and above only, bit r itself
+  // passing through: the top 16 bits map among themselves, whatever the low.
+  std::vector<bool> seen(1u << 16, false);
+  for (uint32_t v = 0; v < (1u << 16); ++v) {
+    const uint32_t t = joint_index(v << 16) >> 16;
+    ASSERT_FALSE(seen[t]) << v;
+    seen[t] = true;
+    EXPECT_EQ(joint_index((v << 16) | 0xbeefu) >> 16, t);
+  }
+  for (uint32_t k = 0; k < 32; ++k) EXPECT_EQ(joint_index(1u << k) >> k, 1u) << k;
+  for (uint32_t a : {3u, 0x12345678u, 0xfedcba98u})
+    for (uint32_t b : {5u, 0x0f0f0f0fu, 0x80000001u}) EXPECT_EQ(joint_index(a ^ b), joint_index(a) ^ joint_index(b));
+  // Neither the identity nor Pascal's matrix (which would swap the pair).
+  int identity = 0, pascal = 0;
+  for (uint32_t v = 0; v < 1024; ++v) identity += joint_index(v) == v, pascal += joint_index(v) == sobol_dim1_mirrored(v);
+  EXPECT_LT(identity, 1024);
+  EXPECT_LT(pascal, 1024);
+}
+
+TEST(Sobol, AJointPairOfPairsIsA4DNetWithTAtMost3) {
+  for (int m = 0; m <= 10; ++m)
+    for (uint32_t k : {0u, 3u})
+      for (uint32_t seed : {1u, 0x9e3779b9u}) {
+        const auto pts = joint_block(k << m, m, seed, false);
+        EXPECT_EQ(test::net_defect(pts, m, std::min(m, 3)), "") << "m " << m << " block " << k << " seed " << seed;
+        std::vector<std::array<uint32_t, 2>> second;
+        for (const auto& p : pts) second.push_back({p[2], p[3]});
+        EXPECT_EQ(test::net_defect(second, m), "") << "m " << m;
+      }
+  // Padded pairs are no such net: the test can fail.
+  EXPECT_NE(test::net_defect(joint_block(0, 10, 1u, true), 10, 3), "");
 }
 
 }  // namespace nefbm
