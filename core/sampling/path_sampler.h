@@ -18,6 +18,19 @@
 // permutation that needs the spp in advance, the shuffle here does not). A
 // pixel's first 2^m samples are then stratified in every 2D pair, and pixels
 // and pairs are decorrelated. Any spp works; powers of two stratify best.
+// Two groups of the first vertex are stratified in 4D as well: the second
+// pair of a group takes the first's shuffled index through joint_index
+// (numeric/sobol.h) instead of a shuffle of its own, so each pair is still a
+// net and the group a (3, m, 4)-net for m up to 13, where padded pairs would
+// pair two nets at random and the 4D part of the integrand converge at the
+// Monte Carlo rate. The groups are dimensions (4 with 1) and (6 with 5),
+// counted from 1. Under next-event estimation (light, mis) these are the
+// point on the light with the camera jitter (a pixel's direct light, where
+// the edge of its surface meets a shadow's or a highlight's) and the
+// material's second pair with its first (one 4D sample of the material).
+// Without it (brdf, cosine) the material's pairs are dimensions 3 and 4, so
+// its second pair is grouped with the camera jitter. Deeper vertices stay
+// padded.
 // Sobol carries 32 bits: the 21 below them come from a hash of (seed, pixel,
 // sample, dimension), so consumers that read u to 2^-53 (an alias map's
 // in-bin fraction) stay exact.
@@ -46,7 +59,7 @@ class PathSampler {
   double get1d() {
     if (kind_ == SamplerKind::independent) return rng_.uniform();
     const uint64_t h = next();
-    return fraction(reverse_bits(laine_karras(shuffled(h), static_cast<uint32_t>(h >> 32))), low_bits(h));
+    return fraction(reverse_bits(laine_karras(index(h), static_cast<uint32_t>(h >> 32))), low_bits(h));
   }
   std::array<double, 2> get2d() {
     if (kind_ == SamplerKind::independent) {
@@ -54,7 +67,7 @@ class PathSampler {
       return {u0, rng_.uniform()};
     }
     const uint64_t h = next();
-    const uint32_t i = shuffled(h);
+    const uint32_t i = index(h);
     const uint32_t y_seed = static_cast<uint32_t>((h * 0xd1342543de82ef95ULL) >> 32);
     const uint64_t low = low_bits(h);
     return {fraction(reverse_bits(laine_karras(i, static_cast<uint32_t>(h >> 32))), low),
@@ -78,11 +91,20 @@ class PathSampler {
   // The next dimension's hash of (seed, pixel, dimension): its low 32 bits
   // shuffle the index, its high ones scramble the first coordinate, a
   // product of it the second.
-  uint64_t next() { return Rng::mix(key_ + kGolden * ++dimension_); }
+  uint64_t next() { return hash(++dimension_); }
+  uint64_t hash(uint64_t dimension) const { return Rng::mix(key_ + kGolden * dimension); }
   // The shuffled index owen_scramble(sample, shuffle). It is also Sobol's
   // dimension 0 mirrored, the word that dimension's scramble acts on, and
   // what dimension 1's superset sum reads (numeric/sobol.h).
   uint32_t shuffled(uint64_t h) const { return reverse_bits(laine_karras(mirrored_sample_, static_cast<uint32_t>(h))); }
+  // The current dimension's index: its own shuffled one, or in the second
+  // pair of a group the first pair's through joint_index (computed afresh, so
+  // it holds whichever dimensions were skipped).
+  uint32_t index(uint64_t h) const {
+    if (dimension_ == kFirstLight) return joint_index(shuffled(hash(kCameraJitter)));
+    if (dimension_ == kFirstMaterial + 1) return joint_index(shuffled(hash(kFirstMaterial)));
+    return shuffled(h);
+  }
   // A hash of (seed, pixel, dimension) and the sample.
   uint64_t low_bits(uint64_t h) const { return Rng::mix(h ^ sample_key_); }
   // 32 high bits from Sobol, 21 low ones the top bits of `low`
@@ -92,6 +114,8 @@ class PathSampler {
   }
 
   static constexpr uint64_t kGolden = 0x9e3779b97f4a7c15ULL;  // keeps a zero seed or pixel from hashing to 0
+  // The groups' dimensions, counted from 1 (see the top of this file).
+  static constexpr uint64_t kCameraJitter = 1, kFirstLight = 4, kFirstMaterial = 5;
 
   SamplerKind kind_;
   Rng rng_;

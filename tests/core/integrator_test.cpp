@@ -136,7 +136,9 @@ TEST(Integrator, FurnaceMatchesTheAlbedoForEveryStrategy) {
 TEST(Integrator, LambertFurnaceIsItsAlbedo) {
   const LambertMaterial lambert({0.5, 0.5, 0.5});
   for (Strategy st : {Strategy::mis, Strategy::brdf, Strategy::light, Strategy::cosine}) {
-    const FurnaceResult r = run_furnace(lambert, st, 16, [](double) { return 0.5; });
+    // 64 spp: at 16 light's mean relative error over the pixels scatters by
+    // 0.6% from seed to seed, which the 1% bound sat too close to.
+    const FurnaceResult r = run_furnace(lambert, st, 64, [](double) { return 0.5; });
     EXPECT_LT(std::fabs(r.rel_bias), 0.01) << strategy_name(st);
   }
 }

@@ -1,5 +1,6 @@
 #include "sampling/path_sampler.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -38,6 +39,26 @@ TEST(PathSampler, EachPairOfAPixelIsANetForEveryPowerOfTwo) {
           for (int i = 0; i < (1 << m); ++i) net[i] = pts[i][p];
           ASSERT_EQ(test::net_defect(net, m), "") << "seed " << seed << " pixel " << pixel << " pair " << p << " m " << m;
         }
+    }
+}
+
+TEST(PathSampler, TheFirstVertexGroupsAre4DNets) {
+  // Pairs 0 and 3 (camera jitter, point on the light) and 4 and 5 (the
+  // material's two pairs), over a pixel's first 2^m samples.
+  const auto joint = [](const auto& pts, int a, int b, int m) {
+    std::vector<std::array<uint32_t, 4>> net;
+    for (int i = 0; i < (1 << m); ++i) net.push_back({pts[i][a][0], pts[i][a][1], pts[i][b][0], pts[i][b][1]});
+    return net;
+  };
+  for (uint64_t pixel : {0ull, 12345ull})
+    for (uint64_t seed : {1ull, 99ull}) {
+      const auto pts = pairs(seed, pixel, 1024);
+      for (int m = 0; m <= 10; ++m) {
+        EXPECT_EQ(test::net_defect(joint(pts, 0, 3, m), m, std::min(m, 3)), "") << "seed " << seed << " m " << m;
+        EXPECT_EQ(test::net_defect(joint(pts, 4, 5, m), m, std::min(m, 3)), "") << "seed " << seed << " m " << m;
+      }
+      // Padded pairs (camera jitter and lens) are not: the test can fail.
+      EXPECT_NE(test::net_defect(joint(pts, 0, 1, 10), 10, 3), "");
     }
 }
 
