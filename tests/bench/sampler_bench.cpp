@@ -4,10 +4,12 @@
 // sobol reference of other seeds, as the convergence report defines it: the
 // mean over pixels and channels of (x - ref)^2 / (ref^2 + 0.01). The
 // reference is the mean of two halves (seeds 2 and 3), whose difference gives
-// its own expected relMSE, printed and subtracted from each level's. Prints a
-// CSV of the levels, then per sampler the fitted slope of relMSE against
-// seconds and, at each sobol level, the equal-time ratio
-// relMSE(independent at sobol's seconds) / relMSE(sobol) (log-log
+// its own expected relMSE, printed and subtracted from each level's (the
+// reference is independent of the measured image, so E[(x - ref)^2] is
+// E[(x - mu)^2] + E[(ref - mu)^2]); a level not above it is left out of the
+// fit and the ratios. Prints a CSV of the levels, then per sampler the fitted
+// slope of relMSE against seconds and, at each sobol level, the equal-time
+// ratio relMSE(independent at sobol's seconds) / relMSE(sobol) (log-log
 // interpolation between independent's levels).
 //
 //   nefbm_sampler_bench SCENE [MAX_DEPTH=5 [REFERENCE_SPP=4096 [WIDTH=as written]]]
@@ -117,16 +119,23 @@ int run(int argc, char** argv) {
       s.seed = 1;
       double seconds = 0.0;
       const double e = relmse(render_means(a, s, &seconds), ref);
-      levels[k].push_back({spp, seconds, std::max(e - ref_error, 1e-300)});
       std::printf("%s,%d,%.4f,%.6g,%.6g\n", sampler_name(kinds[k]), spp, seconds, e, e - ref_error);
+      if (e > ref_error) levels[k].push_back({spp, seconds, e - ref_error});
+      else std::printf("# %s at %d spp: no error above the reference's own, left out of the slope and ratios\n",
+                       sampler_name(kinds[k]), spp);
       std::fflush(stdout);
     }
   for (int k = 0; k < 2; ++k)
-    std::printf("slope of relMSE against seconds, %s: %.3f\n", sampler_name(kinds[k]), slope(levels[k]));
-  for (const Level& l : levels[0])
+    if (levels[k].size() >= 2)
+      std::printf("slope of relMSE against seconds, %s: %.3f\n", sampler_name(kinds[k]), slope(levels[k]));
+  for (const Level& l : levels[0]) {
+    const Level* same = nullptr;
+    for (const Level& o : levels[1])
+      if (o.spp == l.spp) same = &o;
+    if (levels[1].size() < 2 || !same) continue;
     std::printf("%d spp: equal-time ratio relMSE independent / sobol %.2f; equal-spp ratio %.2f; seconds sobol / independent %.3f\n",
-                l.spp, relmse_at(levels[1], l.seconds) / l.relmse,
-                levels[1][&l - levels[0].data()].relmse / l.relmse, l.seconds / levels[1][&l - levels[0].data()].seconds);
+                l.spp, relmse_at(levels[1], l.seconds) / l.relmse, same->relmse / l.relmse, l.seconds / same->seconds);
+  }
   return 0;
 }
 
