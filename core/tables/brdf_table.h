@@ -55,12 +55,21 @@ class BrdfTable {
   // taper. Without it a lobe around the pole is over-counted by about
   // h^2 / (12 sigma^2) of its albedo, sigma its width (0804, s = 0.05: +2.35%
   // at 0 deg at 40x40x80; docs/model.md, section 9); constants stay exact.
+  // Between two centres at or beyond kSecantFromDeg the fraction is linear in
+  // sec(theta) instead, so the model's 1 / cos growth toward the horizon is
+  // interpolated exactly (linear in theta it overshoots: +5% at 88 deg on an
+  // 80-cell axis).
   static constexpr double kPoleBendDeg = 15.0, kPoleBendEndDeg = 35.0;
+  static constexpr double kSecantFromDeg = 85.0;
   static double theta_coord(double theta_deg, int cells) {
     const double d = 90.0 / cells, c = theta_deg / d - 0.5;
     if (!(c > 0.0)) return c;  // also NaN
     const int j = static_cast<int>(c);
     const double lower = (j + 0.5) * d;
+    if (lower >= kSecantFromDeg && j + 1 < cells) {
+      const double sec0 = 1.0 / cos_deg(lower), sec1 = 1.0 / cos_deg(lower + d);
+      return j + (1.0 / cos_deg(theta_deg) - sec0) / (sec1 - sec0);
+    }
     if (lower >= kPoleBendEndDeg) return c;
     const double s = c - j, a = lower <= kPoleBendDeg ? 1.0 : (kPoleBendEndDeg - lower) / (kPoleBendEndDeg - kPoleBendDeg);
     return j + s + a * s * (1.0 - s) / (2.0 * j + 2.0);

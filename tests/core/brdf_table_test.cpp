@@ -1,5 +1,7 @@
 #include "tables/brdf_table.h"
 
+#include <tuple>
+
 #include <gtest/gtest.h>
 
 #include "io/material_file.h"
@@ -32,7 +34,7 @@ TEST(BrdfTable, GridPointsAreModelValuesAtCellCentresAndAzimuthNodes) {
       }
 }
 
-TEST(BrdfTable, ThetaCoordinateIsLinearButForItsBendNearThePole) {
+TEST(BrdfTable, ThetaCoordinateIsLinearButForItsBendNearThePoleAndSecantNearGrazing) {
   for (int n : {1, 4, 40, 80}) {
     const double d = 90.0 / n;
     for (int j = 0; j < n; ++j) EXPECT_NEAR(BrdfTable::theta_coord((j + 0.5) * d, n), j, 1e-12) << n << " " << j;
@@ -41,9 +43,20 @@ TEST(BrdfTable, ThetaCoordinateIsLinearButForItsBendNearThePole) {
     for (double t = 0.01; t <= 90.0; t += 0.01) {
       const double c = BrdfTable::theta_coord(t, n);
       EXPECT_GT(c, prev) << n << " " << t;  // increasing, and continuous:
-      EXPECT_LT(c - prev, 2.0 * 0.01 / d) << n << " " << t;
-      // Linear once the lower centre lies at or beyond the bend's end.
-      if (std::floor(t / d - 0.5) * d + 0.5 * d >= BrdfTable::kPoleBendEndDeg) EXPECT_NEAR(c, t / d - 0.5, 1e-12) << t;
+      // (the secant's slope reaches 2.5 times the linear one at the top of
+      // the last interval of 40 cells)
+      EXPECT_LT(c - prev, 3.0 * 0.01 / d) << n << " " << t;
+      // Linear once the lower centre lies at or beyond the bend's end, and
+      // linear in sec(theta) between two centres beyond kSecantFromDeg.
+      const int j = static_cast<int>(std::floor(t / d - 0.5));
+      const double lower = (j + 0.5) * d;
+      if (lower >= BrdfTable::kSecantFromDeg && j + 1 < n) {
+        const double sec = 1.0 / std::cos(t * kRadPerDeg), sec0 = 1.0 / std::cos(lower * kRadPerDeg),
+                     sec1 = 1.0 / std::cos((lower + d) * kRadPerDeg);
+        EXPECT_NEAR(c, j + (sec - sec0) / (sec1 - sec0), 1e-9) << n << " " << t;
+      } else if (lower >= BrdfTable::kPoleBendEndDeg) {
+        EXPECT_NEAR(c, t / d - 0.5, 1e-12) << n << " " << t;
+      }
       prev = c;
     }
   }
@@ -149,6 +162,23 @@ TEST(BrdfTable, LobesAtNormalIncidenceKeepTheirEnergy) {
                                            {60.0, 0.01}, {80.0, 0.03}, {85.0, 0.05}}) {
       const double model = m.albedo(w, Degrees(theta)).total();
       EXPECT_LT(std::fabs(table_albedo(t, theta) / model - 1.0), tolerance) << file << " at " << theta << " deg";
+    }
+  }
+}
+
+// Near grazing the model grows like 1 / cos theta; linear interpolation in
+// theta overshot it (0221 +22.9% at 88 deg at 40x40x80, 0902 +5.05% at
+// 80x80x160), the secant coordinate follows it.
+TEST(BrdfTable, GrazingRowsFollowTheModelsGrowth) {
+  for (const char* file : {"0221-red-dirt.yaml", "0902-fine-metallic-flake-paint.yaml", "0901-gloss-paint-on-metal.yaml"}) {
+    const Material m = load_material_file(std::string(NEFBM_SOURCE_DIR) + "/configs/materials/" + file).material;
+    const ReferenceWeights w = m.weights_for(default_channels()[1]);
+    for (const auto& [res, at85, at88] : {std::tuple{Resolution{40, 40, 80}, 0.05, 0.05}, {Resolution{80, 80, 160}, 0.02, 0.05}}) {
+      const BrdfTable t = std::move(build_tables(m, {w}, res).front());
+      for (const auto& [theta, tolerance] : {std::pair{85.0, at85}, {88.0, at88}}) {
+        const double model = m.albedo(w, Degrees(theta)).total();
+        EXPECT_LT(std::fabs(table_albedo(t, theta) / model - 1.0), tolerance) << file << " " << res.m << " at " << theta << " deg";
+      }
     }
   }
 }
