@@ -58,9 +58,11 @@ class BrdfTable {
   // Between two centres at or beyond kSecantFromDeg the fraction is linear in
   // sec(theta) instead, so the model's 1 / cos growth toward the horizon is
   // interpolated exactly (linear in theta it overshoots: +5% at 88 deg on an
-  // 80-cell axis).
+  // 80-cell axis). From 80 deg rather than 85 it also holds a broad lobe's
+  // lookup error between 80 and 85 deg, where it was most of l2_rel_85
+  // (1101 0.00673 -> 0.00233 at 40x40x80; docs/model.md, section 9).
   static constexpr double kPoleBendDeg = 15.0, kPoleBendEndDeg = 35.0;
-  static constexpr double kSecantFromDeg = 85.0;
+  static constexpr double kSecantFromDeg = 80.0;
   static double theta_coord(double theta_deg, int cells) {
     const double d = 90.0 / cells, c = theta_deg / d - 0.5;
     if (!(c > 0.0)) return c;  // also NaN

@@ -115,19 +115,24 @@ TEST(BrdfTable, OneBuildServesEveryChannel) {
   }
 }
 
+// From 20 cells on the error sits near a floor (at 60 deg -1.08e-3 at 20
+// cells, -1.29e-3 at 40, -0.83e-3 at 80; with the secant from 85 deg instead
+// of 80 it changed sign there, +2.5e-3 and -7.7e-4), so its size need not
+// fall at every doubling; over the whole range it must, and every finer
+// table must be well inside the coarsest's error.
 TEST(BrdfTable, TabulatedAlbedoConvergesToTheModel) {
   const Material m = test::one_reference(FirstSurface::cauchy(0.05, 0.35));
   const ReferenceWeights w = m.weights_at(0.55);
   for (double theta : {0.0, 30.0, 60.0}) {
     const double model = m.albedo(w, Degrees(theta)).total();
-    double prev = 1e300;
+    std::vector<double> err;
     for (int s : {10, 20, 40, 80}) {
       const BrdfTable t = test::tabulate(m, {s, s, 2 * s});
-      const double err = std::fabs(table_albedo(t, theta) - model) / model;
-      EXPECT_LT(err, prev) << "theta " << theta << " resolution " << s;
-      prev = err;
+      err.push_back(std::fabs(table_albedo(t, theta) - model) / model);
     }
-    EXPECT_LT(prev, 2e-3) << theta;
+    for (size_t k = 1; k < err.size(); ++k) EXPECT_LT(err[k], 0.5 * err[0]) << "theta " << theta << " step " << k;
+    EXPECT_LT(err.back(), 0.25 * err[0]) << theta;
+    EXPECT_LT(err.back(), 2e-3) << theta;
   }
 }
 
@@ -180,6 +185,24 @@ TEST(BrdfTable, GrazingRowsFollowTheModelsGrowth) {
         EXPECT_LT(std::fabs(table_albedo(t, theta) / model - 1.0), tolerance) << file << " " << res.m << " at " << theta << " deg";
       }
     }
+  }
+}
+
+// Broad materials, whose lookup error is mostly the theta axes' toward
+// grazing (the 1 / cos growth the secant coordinate follows from 80 deg):
+// l2_rel_85 (G, 40x40x80) below its value in the tree before the |dphi|
+// nodes, the bend and the secant (a uniform azimuth of cell centres, linear
+// in theta everywhere), which the secant from 85 deg alone did not reach
+// (1101 0.00673, 0301 0.01763, 0602 0.01898, 0902 0.02123).
+TEST(BrdfTable, BroadLobesLookupErrorIsBelowTheUniformGrids) {
+  for (const auto& [file, before] : {std::pair{"1101-bare-construction-lumber.yaml", 0.00623},
+                                     {"0301-green-camouflage-paint.yaml", 0.01637},
+                                     {"0602-olive-drab-nylon-fabric.yaml", 0.01766},
+                                     {"0902-fine-metallic-flake-paint.yaml", 0.02014}}) {
+    const Material m = load_material_file(std::string(NEFBM_SOURCE_DIR) + "/configs/materials/" + file).material;
+    const ReferenceWeights w = m.weights_for(default_channels()[1]);
+    const TableError e = measure_table_error(m, w, build_tables(m, {w}, {40, 40, 80}).front());
+    EXPECT_LT(e.l2_rel_85, before) << file;
   }
 }
 

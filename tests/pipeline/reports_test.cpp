@@ -491,13 +491,13 @@ TEST(Reports, SweepRecommendsAResolutionThatMeetsItsTarget) {
 }
 
 // Resolutions too close for a glossy lobe's error to halve (0901's, from
-// 16x16x32 to 20x20x40): the sweep says that its error does not fall, with
+// 18x18x36 to 20x20x40): the sweep says that its error does not fall, with
 // the errors at both ends.
 TEST(Reports, SweepSaysWhenTheErrorDoesNotFallWithResolution) {
   const Dir d;
   const std::string run = run_job(d, "s", "scenes:\n" + kFurnace + "    spp: 1\n    max_depth: 1\n"
                                           "    for_each_material: [\"0901\"]\n"
-                                          "sweep: {resolution: [16x16x32, 20x20x40]}\nreports: [{kind: sweep}]\n");
+                                          "sweep: {resolution: [18x18x36, 20x20x40]}\nreports: [{kind: sweep}]\n");
   const json summary = json::parse(std::ifstream(run + "/reports/sweep/summary.json"));
   int flat = 0;
   for (const json& f : summary["flags"]) {
@@ -505,7 +505,7 @@ TEST(Reports, SweepSaysWhenTheErrorDoesNotFallWithResolution) {
     if (t.find("the error does not fall with resolution") == std::string::npos) continue;
     ++flat;
     EXPECT_EQ(t.substr(0, 5), "0901 ") << t;
-    EXPECT_NE(t.find(" at 16x16x32, "), std::string::npos) << t;
+    EXPECT_NE(t.find(" at 18x18x36, "), std::string::npos) << t;
     EXPECT_NE(t.find(" at 20x20x40)"), std::string::npos) << t;
   }
   EXPECT_EQ(flat, 3);  // each channel
