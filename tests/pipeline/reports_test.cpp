@@ -19,6 +19,7 @@
 #include "support/run_command.h"
 #include "support/temp_files.h"
 #include "table_cache.h"
+#include "text_format.h"
 #include "tables/table_error.h"
 
 namespace nefbm {
@@ -103,12 +104,6 @@ TEST(Reports, BadReportOptionsAreRefusedWithTheirLine) {
   EXPECT_NE(cap.err.find("max_spp caps target_rel_error"), std::string::npos) << cap.err;
 }
 
-static std::string format_angle_sentence_start(double theta) {
-  char b[64];
-  std::snprintf(b, sizeof b, "At %g deg the model's albedo is ", theta);
-  return b;
-}
-
 TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
   const Dir d;
   const std::string job = d.write(
@@ -175,7 +170,9 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
     const json grazing = json::parse(std::ifstream(run + "/reports/stability/grazing.json"));
     std::set<double> angles;
     for (const json& g : grazing) {
-      const json& ch = *std::find_if(energy.begin(), energy.end(), [&](const json& e) { return e["channel"] == g["channel"]; });
+      const auto found = std::find_if(energy.begin(), energy.end(), [&](const json& e) { return e["channel"] == g["channel"]; });
+      ASSERT_NE(found, energy.end()) << g["channel"];
+      const json& ch = *found;
       EXPECT_EQ(g["material"], "0901");
       EXPECT_EQ(g["resolution"], ch["resolution"]);
       const double th = g["theta_i"].get<double>();
@@ -195,7 +192,7 @@ TEST(Reports, EnergyStabilityAndConvergenceHoldUp) {
     std::string text;
     for (const json& sec : s["sections"]) text += sec["text"].get<std::string>();
     for (double th : angles) {
-      const std::string at = format_angle_sentence_start(th);
+      const std::string at = format("At %g deg the model's albedo is ", th);
       const size_t p = text.find(at);
       ASSERT_NE(p, std::string::npos) << at;
       const std::string sentence = text.substr(p, text.find("that is table error.", p) - p);
