@@ -19,6 +19,15 @@ inline uint32_t reverse_bits(uint32_t v) {
   return __builtin_bswap32(v);
 }
 
+// The same for two words at once: the low word's mirror in the high half,
+// the high word's in the low half (one pass where two would take two).
+inline uint64_t reverse_bits(uint64_t v) {
+  v = ((v >> 1) & 0x5555555555555555ull) | ((v & 0x5555555555555555ull) << 1);
+  v = ((v >> 2) & 0x3333333333333333ull) | ((v & 0x3333333333333333ull) << 2);
+  v = ((v >> 4) & 0x0f0f0f0f0f0f0f0full) | ((v & 0x0f0f0f0f0f0f0f0full) << 4);
+  return __builtin_bswap64(v);
+}
+
 // Dimension 0: van der Corput, the index's bits mirrored about the point.
 inline uint32_t sobol_dim0(uint32_t index) { return reverse_bits(index); }
 

@@ -44,6 +44,8 @@ RenderCounters& RenderCounters::operator+=(const RenderCounters& o) {
 
 namespace {
 
+constexpr double kOneBelow = 1.0 - 0x1.0p-53;  // the largest double below 1
+
 inline double power_heuristic(double a, double b) {
   const double a2 = a * a, b2 = b * b;
   return a2 + b2 > 0.0 ? a2 / (a2 + b2) : 0.0;
@@ -112,14 +114,19 @@ struct PathTracer {
       const Vec3 p = h.p + scene.epsilon() * h.ng;
 
       if (gathers_nee() && !scene.lights().empty()) {
+        // One pair picks the light (u[0] among n, then rescaled to [0, 1)
+        // within the pick, 53 - log2 n bits left) and the point on it.
         const size_t n = scene.lights().size();
-        size_t pick = 0;
-        if (n == 1) sampler.skip1d();
-        else pick = std::min(n - 1, static_cast<size_t>(sampler.get1d() * n));
-        const Light& light = scene.lights()[pick];
         std::array<double, 2> u{0.0, 0.0};
-        if (light.is_delta()) sampler.skip2d();
+        if (n == 1 && scene.lights()[0].is_delta()) sampler.skip2d();
         else u = sampler.get2d();
+        size_t pick = 0;
+        if (n > 1) {
+          const double scaled = u[0] * static_cast<double>(n);
+          pick = std::min(n - 1, static_cast<size_t>(scaled));
+          u[0] = std::min(scaled - static_cast<double>(pick), kOneBelow);
+        }
+        const Light& light = scene.lights()[pick];
         const LightSample ls = light.sample(p, u[0], u[1]);
         const Vec3 wi = frame.to_local(ls.wi);
         if (ls.valid && wi.z > 0.0 && dot(ls.wi, h.ng) > 0.0) {
@@ -143,8 +150,10 @@ struct PathTracer {
       ++energy.vertices;
       energy.arriving += luminance(beta);
       const auto [v0, v1] = sampler.get2d();
-      const auto [v2, v3] = sampler.get2d();
-      const SurfaceSample ss = mat.sample(wo, {v0, v1, v2, v3}, h.texture);
+      std::array<double, 2> v23{0.0, 0.0};
+      if (mat.sample_pairs() == 2) v23 = sampler.get2d();
+      else sampler.skip2d();
+      const SurfaceSample ss = mat.sample(wo, {v0, v1, v23[0], v23[1]}, h.texture);
       if (!ss.valid) break;  // nothing to sample (a zero BRDF): the vertex absorbs
       const Vec3 wi_world = frame.to_world(ss.wi);
       if (!(dot(wi_world, h.ng) > 0.0)) break;  // below the geometric surface: absorbed

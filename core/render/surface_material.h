@@ -38,6 +38,10 @@ class SurfaceMaterial {
   // the alias map's cell (u[1]) share the first pair, a direction inside the
   // cell or the cosine's direction the second (u[0], u[1] for CosineSampled).
   virtual SurfaceSample sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& texture) const = 0;
+  // How many of those pairs sample() reads: 1 (u[0], u[1] only) or 2. The
+  // integrator draws only these, so a cosine-sampled vertex costs the
+  // sampler one pair rather than two.
+  virtual int sample_pairs() const = 0;
   // False when built without importance sampling data (strategies light and
   // cosine need none): such a material is sampled through CosineSampled.
   virtual bool has_sampler() const = 0;
@@ -53,6 +57,7 @@ class CosineSampled final : public SurfaceMaterial {
   Rgb eval(const Vec3& wo, const Vec3& wi, const Rgb& texture) const override { return base_.eval(wo, wi, texture); }
   double pdf(const Vec3& wo, const Vec3& wi) const override;
   SurfaceSample sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& texture) const override;
+  int sample_pairs() const override { return 1; }
   bool has_sampler() const override { return true; }
   Rgb diffuse_albedo(const Vec3& wo, const Rgb& texture) const override { return base_.diffuse_albedo(wo, texture); }
 
@@ -67,6 +72,7 @@ class LambertMaterial final : public SurfaceMaterial {
   Rgb eval(const Vec3& wo, const Vec3& wi, const Rgb& texture) const override;
   double pdf(const Vec3& wo, const Vec3& wi) const override;
   SurfaceSample sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& texture) const override;
+  int sample_pairs() const override { return 1; }
   bool has_sampler() const override { return true; }
   Rgb diffuse_albedo(const Vec3&, const Rgb& texture) const override;
 
@@ -97,6 +103,7 @@ class TabulatedMaterial final : public SurfaceMaterial {
   Rgb eval(const Vec3& wo, const Vec3& wi, const Rgb& texture) const override;
   double pdf(const Vec3& wo, const Vec3& wi) const override;
   SurfaceSample sample(const Vec3& wo, const std::array<double, 4>& u, const Rgb& texture) const override;
+  int sample_pairs() const override { return 2; }
   bool has_sampler() const override { return has_sampler_; }
   Rgb diffuse_albedo(const Vec3& wo, const Rgb& texture) const override;
 

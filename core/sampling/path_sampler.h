@@ -23,14 +23,15 @@
 // (numeric/sobol.h) instead of a shuffle of its own, so each pair is still a
 // net and the group a (3, m, 4)-net for m up to 13, where padded pairs would
 // pair two nets at random and the 4D part of the integrand converge at the
-// Monte Carlo rate. The groups are dimensions (4 with 1) and (6 with 5),
+// Monte Carlo rate. The groups are dimensions (3 with 1) and (5 with 4),
 // counted from 1. Under next-event estimation (light, mis) these are the
-// point on the light with the camera jitter (a pixel's direct light, where
-// the edge of its surface meets a shadow's or a highlight's) and the
-// material's second pair with its first (one 4D sample of the material).
-// Without it (brdf, cosine) the material's pairs are dimensions 3 and 4, so
-// its second pair is grouped with the camera jitter. Deeper vertices stay
-// padded.
+// light's pair with the camera jitter (a pixel's direct light, where the
+// edge of its surface meets a shadow's or a highlight's) and the material's
+// second pair with its first (one 4D sample of the material). Without it
+// (brdf, cosine) the material's pairs are dimensions 3 and 4, so its first
+// pair is grouped with the camera jitter (the direct light such a path finds
+// by hitting a light) and its second with the dimension after it. Deeper
+// vertices stay padded.
 // Sobol carries 32 bits: the 21 below them come from a hash of (seed, pixel,
 // sample, dimension), so consumers that read u to 2^-53 (an alias map's
 // in-bin fraction) stay exact.
@@ -51,9 +52,14 @@ bool parse_sampler(const std::string& text, SamplerKind& out);
 
 class PathSampler {
  public:
+  // Each kind hashes only what it reads.
   PathSampler(SamplerKind kind, uint64_t seed, uint64_t pixel, uint32_t sample)
-      : kind_(kind), rng_(seed, (pixel << 24) ^ sample), key_(Rng::mix(Rng::mix(seed + kGolden) ^ pixel)),
-        sample_key_(Rng::mix(sample + kGolden)), mirrored_sample_(reverse_bits(sample)) {}
+      : kind_(kind), rng_(kind == SamplerKind::independent ? Rng(seed, (pixel << 24) ^ sample) : Rng(0)) {
+    if (kind == SamplerKind::independent) return;
+    key_ = Rng::mix(Rng::mix(seed + kGolden) ^ pixel);
+    sample_key_ = Rng::mix(sample + kGolden);
+    mirrored_sample_ = reverse_bits(sample);
+  }
 
   // Uniform on [0, 1).
   double get1d() {
@@ -70,8 +76,10 @@ class PathSampler {
     const uint32_t i = index(h);
     const uint32_t y_seed = static_cast<uint32_t>((h * 0xd1342543de82ef95ULL) >> 32);
     const uint64_t low = low_bits(h);
-    return {fraction(reverse_bits(laine_karras(i, static_cast<uint32_t>(h >> 32))), low),
-            fraction(reverse_bits(laine_karras(sobol_dim1_mirrored(i), y_seed)), low << 21)};
+    // Both scrambled words mirrored in one pass: x's in the high half.
+    const uint64_t xy = reverse_bits(static_cast<uint64_t>(laine_karras(sobol_dim1_mirrored(i), y_seed)) << 32 |
+                                     laine_karras(i, static_cast<uint32_t>(h >> 32)));
+    return {fraction(static_cast<uint32_t>(xy >> 32), low), fraction(static_cast<uint32_t>(xy), low << 21)};
   }
 
   // A dimension its consumer would not read (a pinhole's lens, a point
@@ -80,11 +88,11 @@ class PathSampler {
   // that of a consumer that reads them.
   void skip1d() {
     if (kind_ == SamplerKind::independent) rng_.next();
-    else ++dimension_;
+    else skip();
   }
   void skip2d() {
     if (kind_ == SamplerKind::independent) rng_.next(), rng_.next();
-    else ++dimension_;
+    else skip();
   }
 
  private:
@@ -98,12 +106,17 @@ class PathSampler {
   // what dimension 1's superset sum reads (numeric/sobol.h).
   uint32_t shuffled(uint64_t h) const { return reverse_bits(laine_karras(mirrored_sample_, static_cast<uint32_t>(h))); }
   // The current dimension's index: its own shuffled one, or in the second
-  // pair of a group the first pair's through joint_index (computed afresh, so
-  // it holds whichever dimensions were skipped).
-  uint32_t index(uint64_t h) const {
-    if (dimension_ == kFirstLight) return joint_index(shuffled(hash(kCameraJitter)));
-    if (dimension_ == kFirstMaterial + 1) return joint_index(shuffled(hash(kFirstMaterial)));
-    return shuffled(h);
+  // pair of a group the first pair's through joint_index. The first pair's
+  // is kept when it is drawn (or skipped) for its second to read.
+  uint32_t index(uint64_t h) {
+    if (dimension_ == kFirstLight || dimension_ == kFirstMaterial + 1) return joint_index(group_first_);
+    const uint32_t i = shuffled(h);
+    if (dimension_ == kCameraJitter || dimension_ == kFirstMaterial) group_first_ = i;
+    return i;
+  }
+  // A skipped dimension that opens a group still leaves its index.
+  void skip() {
+    if (++dimension_ == kCameraJitter || dimension_ == kFirstMaterial) group_first_ = shuffled(hash(dimension_));
   }
   // A hash of (seed, pixel, dimension) and the sample.
   uint64_t low_bits(uint64_t h) const { return Rng::mix(h ^ sample_key_); }
@@ -115,12 +128,13 @@ class PathSampler {
 
   static constexpr uint64_t kGolden = 0x9e3779b97f4a7c15ULL;  // keeps a zero seed or pixel from hashing to 0
   // The groups' dimensions, counted from 1 (see the top of this file).
-  static constexpr uint64_t kCameraJitter = 1, kFirstLight = 4, kFirstMaterial = 5;
+  static constexpr uint64_t kCameraJitter = 1, kFirstLight = 3, kFirstMaterial = 4;
 
   SamplerKind kind_;
   Rng rng_;
-  uint64_t key_, sample_key_;
-  uint32_t mirrored_sample_;
+  uint64_t key_ = 0, sample_key_ = 0;
+  uint32_t mirrored_sample_ = 0;
+  uint32_t group_first_ = 0;  // the shuffled index of the open group's first pair
   uint64_t dimension_ = 0;
 };
 

@@ -43,7 +43,7 @@ TEST(PathSampler, EachPairOfAPixelIsANetForEveryPowerOfTwo) {
 }
 
 TEST(PathSampler, TheFirstVertexGroupsAre4DNets) {
-  // Pairs 0 and 3 (camera jitter, point on the light) and 4 and 5 (the
+  // Pairs 0 and 2 (camera jitter, the light's pair) and 3 and 4 (the
   // material's two pairs), over a pixel's first 2^m samples.
   const auto joint = [](const auto& pts, int a, int b, int m) {
     std::vector<std::array<uint32_t, 4>> net;
@@ -54,8 +54,8 @@ TEST(PathSampler, TheFirstVertexGroupsAre4DNets) {
     for (uint64_t seed : {1ull, 99ull}) {
       const auto pts = pairs(seed, pixel, 1024);
       for (int m = 0; m <= 10; ++m) {
-        EXPECT_EQ(test::net_defect(joint(pts, 0, 3, m), m, std::min(m, 3)), "") << "seed " << seed << " m " << m;
-        EXPECT_EQ(test::net_defect(joint(pts, 4, 5, m), m, std::min(m, 3)), "") << "seed " << seed << " m " << m;
+        EXPECT_EQ(test::net_defect(joint(pts, 0, 2, m), m, std::min(m, 3)), "") << "seed " << seed << " m " << m;
+        EXPECT_EQ(test::net_defect(joint(pts, 3, 4, m), m, std::min(m, 3)), "") << "seed " << seed << " m " << m;
       }
       // Padded pairs (camera jitter and lens) are not: the test can fail.
       EXPECT_NE(test::net_defect(joint(pts, 0, 1, 10), 10, 3), "");
@@ -145,6 +145,19 @@ TEST(PathSampler, SkippingADimensionKeepsTheOthersWhereTheyWere) {
     skipped.skip2d();
     EXPECT_EQ(read.get2d(), skipped.get2d()) << sampler_name(k);
     EXPECT_EQ(read.get1d(), skipped.get1d()) << sampler_name(k);
+  }
+}
+
+// A group's second pair reads its first's index, drawn or skipped: the
+// material's second pair (dimension 5) is the same whether its first
+// (dimension 4) was read or skipped.
+TEST(PathSampler, SkippingAGroupsFirstPairKeepsItsSecond) {
+  for (uint32_t sample : {0u, 3u, 1000u}) {
+    PathSampler read(SamplerKind::sobol, 4, 9, sample), skipped(SamplerKind::sobol, 4, 9, sample);
+    for (int d = 0; d < 3; ++d) read.get2d(), skipped.get2d();
+    read.get2d();
+    skipped.skip2d();
+    EXPECT_EQ(read.get2d(), skipped.get2d()) << sample;
   }
 }
 
