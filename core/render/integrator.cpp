@@ -82,7 +82,8 @@ struct PathTracer {
     return samples_brdf() && m.has_sampler() ? m : cosine;
   }
 
-  Rgb radiance(const CameraRay& ray, PathSampler& sampler, Rgb& first_albedo, Vec3& first_normal, double& first_depth, bool& first_hit) {
+  template <class Sampler>
+  Rgb radiance(const CameraRay& ray, Sampler& sampler, Rgb& first_albedo, Vec3& first_normal, double& first_depth, bool& first_hit) {
     Rgb l{0, 0, 0}, beta{1, 1, 1};
     Vec3 o = ray.origin, d = ray.direction;
     double prev_pdf = 0.0;  // density of the direction d, when it was scattered
@@ -176,9 +177,10 @@ struct PathTracer {
   }
 };
 
-}  // namespace
-
-TileResult render_tile(const RenderScene& scene, const Camera& camera, const RenderSettings& s, const TileRect& rect) {
+// The tile with one sampler's numbers: compiled once for each, so the path
+// tracer calls its sampler directly.
+template <class Sampler>
+TileResult render_tile_with(const RenderScene& scene, const Camera& camera, const RenderSettings& s, const TileRect& rect) {
   TileResult r;
   r.rect = rect;
   r.pixels.resize(static_cast<size_t>(rect.width()) * rect.height());
@@ -189,7 +191,7 @@ TileResult render_tile(const RenderScene& scene, const Camera& camera, const Ren
       PixelStats& px = r.pixels[static_cast<size_t>(y - rect.y0) * rect.width() + (x - rect.x0)];
       const uint64_t pixel = static_cast<uint64_t>(y) * width + x;
       for (int i = s.first_sample; i < s.first_sample + s.spp; ++i) {
-        PathSampler sampler(s.sampler, s.seed, pixel, static_cast<uint32_t>(i));
+        Sampler sampler(s.seed, pixel, static_cast<uint32_t>(i));
         const auto [jx, jy] = sampler.get2d();
         std::array<double, 2> lens{0.0, 0.0};
         if (camera.has_lens()) lens = sampler.get2d();
@@ -214,6 +216,13 @@ TileResult render_tile(const RenderScene& scene, const Camera& camera, const Ren
       }
     }
   return r;
+}
+
+}  // namespace
+
+TileResult render_tile(const RenderScene& scene, const Camera& camera, const RenderSettings& s, const TileRect& rect) {
+  if (s.sampler == SamplerKind::sobol) return render_tile_with<SobolSampler>(scene, camera, s, rect);
+  return render_tile_with<IndependentSampler>(scene, camera, s, rect);
 }
 
 }  // namespace nefbm

@@ -2,8 +2,9 @@
 // Path tracing with next-event estimation and multiple importance sampling
 // (power heuristic), over one RenderScene. A tile is a pure function of
 // (scene, settings, pixel block): the random numbers of a pixel sample come
-// from a PathSampler and depend only on (seed, pixel, sample index), so images are bit-identical whatever
-// the thread count, tile size, tile order or split across processes.
+// from its sampler (sampling/path_sampler.h) and depend only on (seed,
+// pixel, sample index), so images are bit-identical whatever the thread
+// count, tile size, tile order or split across processes.
 
 #include <array>
 #include <cstdint>

@@ -6,16 +6,17 @@
 //
 // Dimensions are handed out in the order the integrator asks for them, one
 // for each get1d() or get2d() call (render/integrator.cpp): the camera's
-// jitter (2D) and lens (2D); then per path vertex the light choice (1D) and
-// the point on the light (2D) when it does next-event estimation, the
-// material's four numbers as two 2D pairs (SurfaceMaterial::sample), and
-// Russian roulette (1D) from the roulette depth on. A deeper vertex never
-// reuses a dimension.
+// jitter (2D) and lens (2D); then per path vertex, when it does next-event
+// estimation, one pair for the light (its first number picks among the
+// scene's lights and is rescaled to the picked one's first coordinate), the
+// material's four numbers as two 2D pairs (SurfaceMaterial::sample; a
+// material that reads one pair skips the second), and Russian roulette (1D)
+// from the roulette depth on. A deeper vertex never reuses a dimension.
 //
-// sobol: each dimension is its own copy of Sobol's first two dimensions,
-// Owen-scrambled and index-shuffled by hashes of (seed, pixel, dimension)
-// (numeric/sobol.h; pbrt-v4's padded Sobol sampler does the same with a
-// permutation that needs the spp in advance, the shuffle here does not). A
+// sobol (SobolSampler): each dimension is its own copy of Sobol's first two
+// dimensions, Owen-scrambled and index-shuffled by hashes of (seed, pixel,
+// dimension) (numeric/sobol.h; pbrt-v4's padded Sobol sampler does the same
+// with a permutation that needs the spp in advance, the shuffle here does not). A
 // pixel's first 2^m samples are then stratified in every 2D pair, and pixels
 // and pairs are decorrelated. Any spp works; powers of two stratify best.
 // Two groups of the first vertex are stratified in 4D as well: the second
@@ -35,7 +36,8 @@
 // Sobol carries 32 bits: the 21 below them come from a hash of (seed, pixel,
 // sample, dimension), so consumers that read u to 2^-53 (an alias map's
 // in-bin fraction) stay exact.
-// independent: SplitMix64 draws, one stream a pixel sample (for comparison).
+// independent (IndependentSampler): SplitMix64 draws, one stream a pixel
+// sample (for comparison).
 
 #include <array>
 #include <cstdint>
@@ -50,28 +52,21 @@ enum class SamplerKind { sobol, independent };
 const char* sampler_name(SamplerKind k);
 bool parse_sampler(const std::string& text, SamplerKind& out);
 
-class PathSampler {
+// Both samplers share one interface: constructed for one (seed, pixel,
+// sample), they hand out the path's numbers in order. The integrator is
+// compiled for each (render/integrator.cpp), so neither pays for the other.
+class SobolSampler {
  public:
-  // Each kind hashes only what it reads.
-  PathSampler(SamplerKind kind, uint64_t seed, uint64_t pixel, uint32_t sample)
-      : kind_(kind), rng_(kind == SamplerKind::independent ? Rng(seed, (pixel << 24) ^ sample) : Rng(0)) {
-    if (kind == SamplerKind::independent) return;
-    key_ = Rng::mix(Rng::mix(seed + kGolden) ^ pixel);
-    sample_key_ = Rng::mix(sample + kGolden);
-    mirrored_sample_ = reverse_bits(sample);
-  }
+  SobolSampler(uint64_t seed, uint64_t pixel, uint32_t sample)
+      : key_(Rng::mix(Rng::mix(seed + kGolden) ^ pixel)), sample_key_(Rng::mix(sample + kGolden)),
+        mirrored_sample_(reverse_bits(sample)) {}
 
   // Uniform on [0, 1).
   double get1d() {
-    if (kind_ == SamplerKind::independent) return rng_.uniform();
     const uint64_t h = next();
     return fraction(reverse_bits(laine_karras(index(h), static_cast<uint32_t>(h >> 32))), low_bits(h));
   }
   std::array<double, 2> get2d() {
-    if (kind_ == SamplerKind::independent) {
-      const double u0 = rng_.uniform();
-      return {u0, rng_.uniform()};
-    }
     const uint64_t h = next();
     const uint32_t i = index(h);
     const uint32_t y_seed = static_cast<uint32_t>((h * 0xd1342543de82ef95ULL) >> 32);
@@ -81,19 +76,11 @@ class PathSampler {
                                      laine_karras(i, static_cast<uint32_t>(h >> 32)));
     return {fraction(static_cast<uint32_t>(xy >> 32), low), fraction(static_cast<uint32_t>(xy), low << 21)};
   }
-
   // A dimension its consumer would not read (a pinhole's lens, a point
-  // light's position, the choice among one light): sobol only moves on to the
-  // next dimension, independent still draws its numbers, so its stream stays
-  // that of a consumer that reads them.
-  void skip1d() {
-    if (kind_ == SamplerKind::independent) rng_.next();
-    else skip();
-  }
-  void skip2d() {
-    if (kind_ == SamplerKind::independent) rng_.next(), rng_.next();
-    else skip();
-  }
+  // light's position, a Lambertian vertex's second pair): the next call gets
+  // the dimension after it.
+  void skip1d() { skip(); }
+  void skip2d() { skip(); }
 
  private:
   // The next dimension's hash of (seed, pixel, dimension): its low 32 bits
@@ -130,12 +117,29 @@ class PathSampler {
   // The groups' dimensions, counted from 1 (see the top of this file).
   static constexpr uint64_t kCameraJitter = 1, kFirstLight = 3, kFirstMaterial = 4;
 
-  SamplerKind kind_;
-  Rng rng_;
-  uint64_t key_ = 0, sample_key_ = 0;
-  uint32_t mirrored_sample_ = 0;
+  uint64_t key_, sample_key_;
+  uint32_t mirrored_sample_;
   uint32_t group_first_ = 0;  // the shuffled index of the open group's first pair
   uint64_t dimension_ = 0;
+};
+
+class IndependentSampler {
+ public:
+  IndependentSampler(uint64_t seed, uint64_t pixel, uint32_t sample) : rng_(seed, (pixel << 24) ^ sample) {}
+
+  // Uniform on [0, 1), 53 random bits.
+  double get1d() { return rng_.uniform(); }
+  std::array<double, 2> get2d() {
+    const double u0 = rng_.uniform();
+    return {u0, rng_.uniform()};
+  }
+  // A skipped dimension still draws its numbers, so the stream stays that
+  // of a consumer that reads them.
+  void skip1d() { rng_.next(); }
+  void skip2d() { rng_.next(), rng_.next(); }
+
+ private:
+  Rng rng_;
 };
 
 }  // namespace nefbm

@@ -17,7 +17,7 @@ constexpr int kPairs = 16;
 std::vector<std::array<std::array<uint32_t, 2>, kPairs>> pairs(uint64_t seed, uint64_t pixel, int n) {
   std::vector<std::array<std::array<uint32_t, 2>, kPairs>> out(n);
   for (int i = 0; i < n; ++i) {
-    PathSampler s(SamplerKind::sobol, seed, pixel, static_cast<uint32_t>(i));
+    SobolSampler s(seed, pixel, static_cast<uint32_t>(i));
     for (int p = 0; p < kPairs; ++p) {
       const auto [u0, u1] = s.get2d();
       EXPECT_TRUE(u0 >= 0.0 && u0 < 1.0 && u1 >= 0.0 && u1 < 1.0);
@@ -89,7 +89,7 @@ TEST(PathSampler, FillsTheLowBitsAndStaysBelowOne) {
   // Beyond Sobol's 32 bits: a number's low 21 bits are not all zero.
   int with_low_bits = 0;
   for (uint32_t i = 0; i < 256; ++i) {
-    PathSampler s(SamplerKind::sobol, 5, 3, i);
+    SobolSampler s(5, 3, i);
     for (int d = 0; d < 4; ++d) {
       const double u = d % 2 ? s.get1d() : s.get2d()[1];
       ASSERT_TRUE(u >= 0.0 && u < 1.0);
@@ -104,7 +104,7 @@ TEST(PathSampler, OneDimensionalNumbersAreStratified) {
   for (int m = 0; m <= 10; ++m) {
     std::vector<int> hits(1u << m, 0);
     for (uint32_t i = 0; i < (1u << m); ++i) {
-      PathSampler s(SamplerKind::sobol, 11, 42, i);
+      SobolSampler s(11, 42, i);
       s.get2d();
       ++hits[static_cast<size_t>(s.get1d() * (1 << m))];
     }
@@ -113,7 +113,7 @@ TEST(PathSampler, OneDimensionalNumbersAreStratified) {
 }
 
 TEST(PathSampler, IndependentIsOneSplitMixStreamAPixelSample) {
-  PathSampler s(SamplerKind::independent, 9, 77, 5);
+  IndependentSampler s(9, 77, 5);
   Rng rng(9, (77ull << 24) ^ 5);
   EXPECT_EQ(s.get1d(), rng.uniform());
   const auto [u0, u1] = s.get2d();
@@ -136,16 +136,20 @@ namespace nefbm {
 
 // A skipped dimension: independent draws its numbers all the same, sobol
 // hands the next call the dimension after it.
+template <class Sampler>
+void expect_skips_keep_the_others() {
+  Sampler read(4, 9, 3), skipped(4, 9, 3);
+  read.get1d();
+  read.get2d();
+  skipped.skip1d();
+  skipped.skip2d();
+  EXPECT_EQ(read.get2d(), skipped.get2d());
+  EXPECT_EQ(read.get1d(), skipped.get1d());
+}
+
 TEST(PathSampler, SkippingADimensionKeepsTheOthersWhereTheyWere) {
-  for (SamplerKind k : {SamplerKind::sobol, SamplerKind::independent}) {
-    PathSampler read(k, 4, 9, 3), skipped(k, 4, 9, 3);
-    read.get1d();
-    read.get2d();
-    skipped.skip1d();
-    skipped.skip2d();
-    EXPECT_EQ(read.get2d(), skipped.get2d()) << sampler_name(k);
-    EXPECT_EQ(read.get1d(), skipped.get1d()) << sampler_name(k);
-  }
+  expect_skips_keep_the_others<SobolSampler>();
+  expect_skips_keep_the_others<IndependentSampler>();
 }
 
 // A group's second pair reads its first's index, drawn or skipped: the
@@ -153,7 +157,7 @@ TEST(PathSampler, SkippingADimensionKeepsTheOthersWhereTheyWere) {
 // (dimension 4) was read or skipped.
 TEST(PathSampler, SkippingAGroupsFirstPairKeepsItsSecond) {
   for (uint32_t sample : {0u, 3u, 1000u}) {
-    PathSampler read(SamplerKind::sobol, 4, 9, sample), skipped(SamplerKind::sobol, 4, 9, sample);
+    SobolSampler read(4, 9, sample), skipped(4, 9, sample);
     for (int d = 0; d < 3; ++d) read.get2d(), skipped.get2d();
     read.get2d();
     skipped.skip2d();
