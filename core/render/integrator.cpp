@@ -82,6 +82,34 @@ struct PathTracer {
     return samples_brdf() && m.has_sampler() ? m : cosine;
   }
 
+  // A vertex's numbers, in the order of their dimensions
+  // (sampling/path_sampler.h).
+  struct VertexNumbers {
+    std::array<double, 2> light{0.0, 0.0};
+    std::array<double, 4> material{0.0, 0.0, 0.0, 0.0};
+    double roulette = 0.0;
+  };
+  // All of them drawn before the first is used: the sampler's hashing, a
+  // chain of dependent multiplies, then overlaps the light sample and the
+  // shadow ray instead of holding up each consumer in turn (sobol's whole
+  // render TODO). A path that ends here draws no material numbers.
+  template <class Sampler>
+  VertexNumbers draw(Sampler& sampler, const SurfaceMaterial& mat, int depth, bool continues) const {
+    VertexNumbers v;
+    if (gathers_nee() && !scene.lights().empty()) {
+      if (scene.lights().size() == 1 && scene.lights()[0].is_delta()) sampler.skip2d();
+      else v.light = sampler.get2d();
+    }
+    if (!continues) return v;
+    const auto [m0, m1] = sampler.get2d();
+    std::array<double, 2> m23{0.0, 0.0};
+    if (mat.sample_pairs() == 2) m23 = sampler.get2d();
+    else sampler.skip2d();
+    v.material = {m0, m1, m23[0], m23[1]};
+    if (depth >= s.roulette_depth) v.roulette = sampler.get1d();
+    return v;
+  }
+
   template <class Sampler>
   Rgb radiance(const CameraRay& ray, Sampler& sampler, Rgb& first_albedo, Vec3& first_normal, double& first_depth, bool& first_hit) {
     Rgb l{0, 0, 0}, beta{1, 1, 1};
@@ -113,14 +141,16 @@ struct PathTracer {
       }
       if (!(wo.z > 0.0)) break;
       const Vec3 p = h.p + scene.epsilon() * h.ng;
+      // Its last ray only looks for emitters, which only strategies that
+      // gather hits need.
+      const bool continues = gathers_hits() || depth < s.max_depth;
+      const VertexNumbers v = draw(sampler, mat, depth, continues);
 
       if (gathers_nee() && !scene.lights().empty()) {
-        // One pair picks the light (u[0] among n, then rescaled to [0, 1)
-        // within the pick, 53 - log2 n bits left) and the point on it.
+        // The light's pair picks the light (u[0] among n, then rescaled to
+        // [0, 1) within the pick, 53 - log2 n bits left) and the point on it.
         const size_t n = scene.lights().size();
-        std::array<double, 2> u{0.0, 0.0};
-        if (n == 1 && scene.lights()[0].is_delta()) sampler.skip2d();
-        else u = sampler.get2d();
+        std::array<double, 2> u = v.light;
         size_t pick = 0;
         if (n > 1) {
           const double scaled = u[0] * static_cast<double>(n);
@@ -144,17 +174,11 @@ struct PathTracer {
           }
         }
       }
-      // Continue the path (its last ray only looks for emitters, which only
-      // strategies that gather hits need).
-      if (!gathers_hits() && depth >= s.max_depth) break;
+      if (!continues) break;
       BounceEnergy& energy = counters.bounces[std::min(depth, kEnergyBounces) - 1];
       ++energy.vertices;
       energy.arriving += luminance(beta);
-      const auto [v0, v1] = sampler.get2d();
-      std::array<double, 2> v23{0.0, 0.0};
-      if (mat.sample_pairs() == 2) v23 = sampler.get2d();
-      else sampler.skip2d();
-      const SurfaceSample ss = mat.sample(wo, {v0, v1, v23[0], v23[1]}, h.texture);
+      const SurfaceSample ss = mat.sample(wo, v.material, h.texture);
       if (!ss.valid) break;  // nothing to sample (a zero BRDF): the vertex absorbs
       const Vec3 wi_world = frame.to_world(ss.wi);
       if (!(dot(wi_world, h.ng) > 0.0)) break;  // below the geometric surface: absorbed
@@ -163,7 +187,7 @@ struct PathTracer {
       energy.sent += luminance(beta);
       if (depth >= s.roulette_depth) {
         const double q = std::min(0.95, std::max({beta[0], beta[1], beta[2]}));
-        if (sampler.get1d() >= q) break;
+        if (v.roulette >= q) break;
         const double inv_q = 1.0 / q;
         for (double& b : beta) b *= inv_q;
       }
