@@ -105,8 +105,9 @@ class SobolSampler {
   void skip() {
     if (++dimension_ == kCameraJitter || dimension_ == kFirstMaterial) group_first_ = shuffled(hash(dimension_));
   }
-  // A hash of (seed, pixel, dimension) and the sample.
-  uint64_t low_bits(uint64_t h) const { return Rng::mix(h ^ sample_key_); }
+  // A hash of (seed, pixel, dimension) and the sample: one multiply is
+  // enough for bits below Sobol's 2^-32.
+  uint64_t low_bits(uint64_t h) const { return (h ^ sample_key_) * 0xd6e8feb86659fd93ULL; }
   // 32 high bits from Sobol, 21 low ones the top bits of `low`
   // (low_bits()): (2^53 - 1) 2^-53 at most.
   static double fraction(uint32_t high, uint64_t low) {
