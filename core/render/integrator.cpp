@@ -214,9 +214,19 @@ TileResult render_tile_with(const RenderScene& scene, const Camera& camera, cons
     for (int x = rect.x0; x < rect.x1; ++x) {
       PixelStats& px = r.pixels[static_cast<size_t>(y - rect.y0) * rect.width() + (x - rect.x0)];
       const uint64_t pixel = static_cast<uint64_t>(y) * width + x;
+      // Each sample's sampler and camera jitter are made before the previous
+      // sample's path is traced: the jitter's hashes then overlap that path
+      // instead of holding up the camera ray.
+      const typename Sampler::Pixel seeds(s.seed, pixel);
+      Sampler next(seeds, static_cast<uint32_t>(s.first_sample));
+      std::array<double, 2> next_jitter = next.get2d();
       for (int i = s.first_sample; i < s.first_sample + s.spp; ++i) {
-        Sampler sampler(s.seed, pixel, static_cast<uint32_t>(i));
-        const auto [jx, jy] = sampler.get2d();
+        Sampler sampler = next;
+        const auto [jx, jy] = next_jitter;
+        if (i + 1 < s.first_sample + s.spp) {
+          next = Sampler(seeds, static_cast<uint32_t>(i + 1));
+          next_jitter = next.get2d();
+        }
         std::array<double, 2> lens{0.0, 0.0};
         if (camera.has_lens()) lens = sampler.get2d();
         else sampler.skip2d();

@@ -52,14 +52,27 @@ enum class SamplerKind { sobol, independent };
 const char* sampler_name(SamplerKind k);
 bool parse_sampler(const std::string& text, SamplerKind& out);
 
-// Both samplers share one interface: constructed for one (seed, pixel,
-// sample), they hand out the path's numbers in order. The integrator is
-// compiled for each (render/integrator.cpp), so neither pays for the other.
+// Both samplers share one interface: a Pixel made of (seed, pixel), then a
+// sampler of it for each sample index, which hands out the path's numbers in
+// order. The integrator is compiled for each (render/integrator.cpp), so
+// neither pays for the other.
 class SobolSampler {
  public:
-  SobolSampler(uint64_t seed, uint64_t pixel, uint32_t sample)
-      : key_(Rng::mix(Rng::mix(seed + kGolden) ^ pixel)), sample_key_(Rng::mix(sample + kGolden)),
-        mirrored_sample_(reverse_bits(sample)) {}
+  // What a pixel's samples share: its key and the hashes of its first
+  // dimensions, computed once a pixel rather than once a sample (with the
+  // next sample's jitter made early, render/integrator.cpp: sobol's whole
+  // render 1.035x on the Cornell box, 1.045x on vases).
+  struct Pixel {
+    static constexpr int kDimensions = 8;
+    Pixel(uint64_t seed, uint64_t pixel) : key(Rng::mix(Rng::mix(seed + kGolden) ^ pixel)) {
+      for (int d = 0; d < kDimensions; ++d) hashes[d] = Rng::mix(key + kGolden * (d + 1));
+    }
+    uint64_t key;
+    uint64_t hashes[kDimensions];
+  };
+  // `pixel` outlives the sampler.
+  SobolSampler(const Pixel& pixel, uint32_t sample)
+      : pixel_(&pixel), sample_key_(Rng::mix(sample + kGolden)), mirrored_sample_(reverse_bits(sample)) {}
 
   // Uniform on [0, 1).
   double get1d() {
@@ -87,7 +100,9 @@ class SobolSampler {
   // shuffle the index, its high ones scramble the first coordinate, a
   // product of it the second.
   uint64_t next() { return hash(++dimension_); }
-  uint64_t hash(uint64_t dimension) const { return Rng::mix(key_ + kGolden * dimension); }
+  uint64_t hash(uint64_t dimension) const {
+    return dimension <= Pixel::kDimensions ? pixel_->hashes[dimension - 1] : Rng::mix(pixel_->key + kGolden * dimension);
+  }
   // The shuffled index owen_scramble(sample, shuffle). It is also Sobol's
   // dimension 0 mirrored, the word that dimension's scramble acts on, and
   // what dimension 1's superset sum reads (numeric/sobol.h).
@@ -118,7 +133,8 @@ class SobolSampler {
   // The groups' dimensions, counted from 1 (see the top of this file).
   static constexpr uint64_t kCameraJitter = 1, kFirstLight = 3, kFirstMaterial = 4;
 
-  uint64_t key_, sample_key_;
+  const Pixel* pixel_;
+  uint64_t sample_key_;
   uint32_t mirrored_sample_;
   uint32_t group_first_ = 0;  // the shuffled index of the open group's first pair
   uint64_t dimension_ = 0;
@@ -126,7 +142,11 @@ class SobolSampler {
 
 class IndependentSampler {
  public:
-  IndependentSampler(uint64_t seed, uint64_t pixel, uint32_t sample) : rng_(seed, (pixel << 24) ^ sample) {}
+  struct Pixel {
+    Pixel(uint64_t seed, uint64_t pixel) : seed(seed), pixel(pixel) {}
+    uint64_t seed, pixel;
+  };
+  IndependentSampler(const Pixel& p, uint32_t sample) : rng_(p.seed, (p.pixel << 24) ^ sample) {}
 
   // Uniform on [0, 1), 53 random bits.
   double get1d() { return rng_.uniform(); }

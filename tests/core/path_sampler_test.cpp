@@ -16,8 +16,9 @@ constexpr int kPairs = 16;
 // The first kPairs 2D pairs of samples [0, n) of one pixel, as 32-bit fractions.
 std::vector<std::array<std::array<uint32_t, 2>, kPairs>> pairs(uint64_t seed, uint64_t pixel, int n) {
   std::vector<std::array<std::array<uint32_t, 2>, kPairs>> out(n);
+  const SobolSampler::Pixel px(seed, pixel);
   for (int i = 0; i < n; ++i) {
-    SobolSampler s(seed, pixel, static_cast<uint32_t>(i));
+    SobolSampler s(px, static_cast<uint32_t>(i));
     for (int p = 0; p < kPairs; ++p) {
       const auto [u0, u1] = s.get2d();
       EXPECT_TRUE(u0 >= 0.0 && u0 < 1.0 && u1 >= 0.0 && u1 < 1.0);
@@ -88,8 +89,9 @@ TEST(PathSampler, PixelsPairsAndSeedsDiffer) {
 TEST(PathSampler, FillsTheLowBitsAndStaysBelowOne) {
   // Beyond Sobol's 32 bits: a number's low 21 bits are not all zero.
   int with_low_bits = 0;
+  const SobolSampler::Pixel px(5, 3);
   for (uint32_t i = 0; i < 256; ++i) {
-    SobolSampler s(5, 3, i);
+    SobolSampler s(px, i);
     for (int d = 0; d < 4; ++d) {
       const double u = d % 2 ? s.get1d() : s.get2d()[1];
       ASSERT_TRUE(u >= 0.0 && u < 1.0);
@@ -103,8 +105,9 @@ TEST(PathSampler, OneDimensionalNumbersAreStratified) {
   // get1d over a pixel's first 2^m samples: one in each interval of 2^-m.
   for (int m = 0; m <= 10; ++m) {
     std::vector<int> hits(1u << m, 0);
+    const SobolSampler::Pixel px(11, 42);
     for (uint32_t i = 0; i < (1u << m); ++i) {
-      SobolSampler s(11, 42, i);
+      SobolSampler s(px, i);
       s.get2d();
       ++hits[static_cast<size_t>(s.get1d() * (1 << m))];
     }
@@ -113,7 +116,7 @@ TEST(PathSampler, OneDimensionalNumbersAreStratified) {
 }
 
 TEST(PathSampler, IndependentIsOneSplitMixStreamAPixelSample) {
-  IndependentSampler s(9, 77, 5);
+  IndependentSampler s({9, 77}, 5);
   Rng rng(9, (77ull << 24) ^ 5);
   EXPECT_EQ(s.get1d(), rng.uniform());
   const auto [u0, u1] = s.get2d();
@@ -138,7 +141,8 @@ namespace nefbm {
 // hands the next call the dimension after it.
 template <class Sampler>
 void expect_skips_keep_the_others() {
-  Sampler read(4, 9, 3), skipped(4, 9, 3);
+  const typename Sampler::Pixel px(4, 9);
+  Sampler read(px, 3), skipped(px, 3);
   read.get1d();
   read.get2d();
   skipped.skip1d();
@@ -156,8 +160,9 @@ TEST(PathSampler, SkippingADimensionKeepsTheOthersWhereTheyWere) {
 // material's second pair (dimension 5) is the same whether its first
 // (dimension 4) was read or skipped.
 TEST(PathSampler, SkippingAGroupsFirstPairKeepsItsSecond) {
+  const SobolSampler::Pixel px(4, 9);
   for (uint32_t sample : {0u, 3u, 1000u}) {
-    SobolSampler read(4, 9, sample), skipped(4, 9, sample);
+    SobolSampler read(px, sample), skipped(px, sample);
     for (int d = 0; d < 3; ++d) read.get2d(), skipped.get2d();
     read.get2d();
     skipped.skip2d();
