@@ -60,15 +60,15 @@ class SobolSampler {
  public:
   // What a pixel's samples share: its key and the hashes of its first
   // dimensions, computed once a pixel rather than once a sample (with the
-  // next sample's jitter made early, render/integrator.cpp: sobol's whole
-  // render 1.035x on the Cornell box, 1.045x on vases).
+  // next sample's jitter made early, render/integrator.cpp: sobol's samples
+  // per second 1.035x on the Cornell box, 1.045x on vases).
   struct Pixel {
     static constexpr int kDimensions = 8;
     Pixel(uint64_t seed, uint64_t pixel) : key(Rng::mix(Rng::mix(seed + kGolden) ^ pixel)) {
-      for (int d = 0; d < kDimensions; ++d) hashes[d] = Rng::mix(key + kGolden * (d + 1));
+      for (uint64_t d = 1; d <= kDimensions; ++d) hashes[d - 1] = dimension_hash(key, d);
     }
     uint64_t key;
-    uint64_t hashes[kDimensions];
+    uint64_t hashes[kDimensions];  // of dimensions 1 to kDimensions
   };
   // `pixel` outlives the sampler.
   SobolSampler(const Pixel& pixel, uint32_t sample)
@@ -101,8 +101,9 @@ class SobolSampler {
   // product of it the second.
   uint64_t next() { return hash(++dimension_); }
   uint64_t hash(uint64_t dimension) const {
-    return dimension <= Pixel::kDimensions ? pixel_->hashes[dimension - 1] : Rng::mix(pixel_->key + kGolden * dimension);
+    return dimension <= Pixel::kDimensions ? pixel_->hashes[dimension - 1] : dimension_hash(pixel_->key, dimension);
   }
+  static uint64_t dimension_hash(uint64_t pixel_key, uint64_t dimension) { return Rng::mix(pixel_key + kGolden * dimension); }
   // The shuffled index owen_scramble(sample, shuffle). It is also Sobol's
   // dimension 0 mirrored, the word that dimension's scramble acts on, and
   // what dimension 1's superset sum reads (numeric/sobol.h).
