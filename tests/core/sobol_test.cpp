@@ -37,6 +37,8 @@ TEST(Sobol, FirstDimensionsAgainstTheirDefinition) {
   EXPECT_EQ(sobol_dim1(3), 0x80000000u ^ 0xc0000000u);  // the columns of set bits xored
   EXPECT_EQ(reverse_bits(0x00000001u), 0x80000000u);
   EXPECT_EQ(reverse_bits(0x12345678u), 0x1e6a2c48u);
+  // Two words at once: each mirrored, and the halves swapped.
+  EXPECT_EQ(reverse_bits(uint64_t{0x12345678u} << 32 | 0x00000001u), uint64_t{0x80000000u} << 32 | 0x1e6a2c48u);
 }
 
 TEST(Sobol, AlignedBlocksAreNetsScrambledOrNot) {
