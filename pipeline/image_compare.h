@@ -1,7 +1,8 @@
 #pragma once
 // Whether two renders of one scene differ beyond their noise, from each
-// image's per-pixel means, per-sample variances and sample counts (the EXR's
-// beauty, variance.* and count.Y layers).
+// image's per-pixel means, variances and sample counts (the EXR's beauty,
+// variance.* and count.Y layers; variance / count is the mean's squared
+// standard error, PixelStats::effective_variance).
 //
 // The verdict (docs/compare.md gives the reasoning and the measured rates):
 // the difference of the two images' means is tested per channel over the
@@ -13,9 +14,8 @@
 // (a deterministic change). Sums over many pixels keep T near Gaussian
 // where per-pixel z-scores from few heavy-tailed samples are not, and a single
 // firefly moves its own pixel's variance as much as its mean, so it cannot
-// carry a block. Per-pixel variances overstate the error of a stratified
-// sampler's mean and of two runs sharing one seed, which only lowers |T|: the
-// test stays conservative there.
+// carry a block. Two runs sharing one seed vary less than their variances
+// say, which only lowers |T|: the test stays conservative there.
 
 #include <string>
 #include <vector>
@@ -31,7 +31,7 @@ inline constexpr int kCompareBlock = 16;  // pixels a side of the smallest block
 struct RenderedImage {
   int width = 0, height = 0;
   std::vector<float> mean;      // 3 a pixel, R G B
-  std::vector<float> variance;  // 3 a pixel: the samples' variance (not the mean's)
+  std::vector<float> variance;  // 3 a pixel: over count, the mean's squared standard error
   std::vector<float> count;     // samples a pixel
 };
 

@@ -47,7 +47,7 @@ struct SceneJob {
   int spp = 16;               // 0 while a time budget has not been turned into spp
   double time_budget_s = 0.0;  // > 0: spp chosen by the run from this budget (time_budget.h)
   // > 0: each tile renders until the relative error of its pixels' means
-  // (render/adaptive.h: from their variance, or under sobol from independent
+  // (render/adaptive.h: from their variance, or under sobol from the
   // replicates) is at most this, or max_spp is reached.
   double target_rel_error = 0.0;
   int max_spp = 4096;

@@ -43,6 +43,9 @@ std::vector<std::pair<std::string, std::string>> exr_header(const ImageProvenanc
   h.emplace_back("nefbm.sampling", strategy_name(s.strategy));
   h.emplace_back("nefbm.brdf_values", brdf_values_name(p.values));
   h.emplace_back("nefbm.sampler", sampler_name(s.sampler));
+  // What the variance layer's estimate of each mean's error comes from.
+  const int replicates = error_replicates(s.sampler);
+  h.emplace_back("nefbm.variance", replicates > 1 ? std::to_string(replicates) + " replicates" : "samples");
   h.emplace_back("nefbm.max_depth", std::to_string(s.max_depth));
   if (!p.table.empty()) h.emplace_back("nefbm.table", p.table);
   h.emplace_back("nefbm.samples", std::to_string(p.counters.samples));
@@ -65,7 +68,7 @@ size_t write_render_outputs(const std::string& exr_path, const std::string& png_
     for (int x = 0; x < w; ++x) {
       const PixelStats& p = film.at(x, y);
       const size_t i = static_cast<size_t>(y) * w + x;
-      const Rgb var = p.variance();
+      const Rgb var = p.effective_variance();
       for (int c = 0; c < 3; ++c) {
         beauty.data[3 * i + c] = to_float(p.mean[c]);
         variance.data[3 * i + c] = to_float(var[c]);

@@ -15,13 +15,13 @@
 namespace nefbm {
 
 // Raised whenever a tile file's layout changes.
-inline constexpr uint32_t kTileFormatVersion = 2;
+inline constexpr uint32_t kTileFormatVersion = 3;
 // Part of every tile's key: raised whenever the renderer's code draws other
 // bits from the same inputs (a sampler's or a light's arithmetic), so that a
 // cache never mixes tiles of two versions in one image (tables and alias maps
 // carry their own format versions). The key also holds the build's identity
 // (build_identity.h), so a code change nobody bumped this for renders anew.
-inline constexpr uint32_t kRenderVersion = 5;
+inline constexpr uint32_t kRenderVersion = 6;
 
 std::string tile_path(const std::string& cache_dir, const Hash128& key);
 // Beside an error-targeted tile group's checkpoint: each tile's convergence

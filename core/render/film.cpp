@@ -29,6 +29,11 @@ void PixelStats::merge(const PixelStats& o) {
   }
   const double n = count, m = o.count, total = n + m;
   if (o.count > 0) {
+    if (replicates >= 2 || o.replicates >= 2) {
+      const Rgb va = mean_variance(), vb = o.mean_variance();
+      for (int c = 0; c < 3; ++c) replicate_variance[c] = (n * n * va[c] + m * m * vb[c]) / (total * total);
+      replicates = std::max({replicates, o.replicates, 2u});
+    }
     for (int c = 0; c < 3; ++c) {
       const double d = o.mean[c] - mean[c];
       mean[c] += d * m / total;
@@ -62,6 +67,18 @@ void PixelStats::add_aux(const Rgb& a, const Vec3& n, double d) {
 Rgb PixelStats::variance() const {
   if (count < 2) return {0, 0, 0};
   return {m2[0] / (count - 1), m2[1] / (count - 1), m2[2] / (count - 1)};
+}
+
+Rgb PixelStats::mean_variance() const {
+  if (count < 2) return {0, 0, 0};
+  if (replicates >= 2) return replicate_variance;
+  const Rgb v = variance();
+  return {v[0] / count, v[1] / count, v[2] / count};
+}
+
+Rgb PixelStats::effective_variance() const {
+  if (count < 2 || replicates < 2) return variance();
+  return {replicate_variance[0] * count, replicate_variance[1] * count, replicate_variance[2] * count};
 }
 
 std::vector<TileRect> make_tiles(int width, int height, int tile) {

@@ -1,7 +1,8 @@
 #pragma once
 // Per-pixel running statistics of radiance samples (Welford: mean, variance,
-// count) plus first-hit auxiliaries (albedo, normal, depth). A non-finite
-// sample is rejected and counted, never accumulated.
+// count), an estimate of the mean's error, and first-hit auxiliaries (albedo,
+// normal, depth). A non-finite sample is rejected and counted, never
+// accumulated.
 
 #include <cstdint>
 #include <vector>
@@ -19,14 +20,29 @@ struct PixelStats {
   Vec3 normal{0, 0, 0};
   double depth = 0.0;  // mean first-hit distance over samples that hit something
   uint32_t hits = 0;
+  // When the samples are `replicates` >= 2 independently scrambled replicates
+  // (render/adaptive.h): the variance of `mean` as their means' spread
+  // estimates it, (W/(sr m^2))^2. Unused below 2.
+  Rgb replicate_variance{0, 0, 0};
+  uint32_t replicates = 0;
 
   // Returns false (and changes nothing) for a non-finite sample.
   bool add(const Rgb& l);
   void add_aux(const Rgb& a, const Vec3& n, double d);
   Rgb variance() const;  // sample variance, 0 with fewer than 2 samples
+  // The estimated variance of `mean`, (W/(sr m^2))^2: the replicates' where
+  // there are, else variance() / count, which is right only for independent
+  // samples (stratified ones converge faster). 0 with fewer than 2 samples.
+  Rgb mean_variance() const;
+  // count x mean_variance(): the variance a sample would have if the samples
+  // were independent with this mean's error, so that it over count is the
+  // mean's variance under every sampler; exactly variance() without
+  // replicates. The EXR's variance layer.
+  Rgb effective_variance() const;
   // Adds another disjoint set of samples of the same pixel (Chan et al.'s
   // pairwise update), as if they had been added one by one. Into a pixel with
-  // no samples yet, `o` is copied exactly.
+  // no samples yet, `o` is copied exactly. Where either carries replicates,
+  // the two means' variances combine as of independent sets.
   void merge(const PixelStats& o);
   // One sample carries more than half of the pixel's luminance: a firefly.
   bool firefly() const;

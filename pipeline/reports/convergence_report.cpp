@@ -170,9 +170,8 @@ ImageReference rendered_reference(const ReportContext& ctx, const SceneInput& in
   r.rgb = means(px);
   double noise = 0.0;
   for (size_t i = 0; i < px.size(); ++i) {
-    const Rgb v = px[i].variance();
-    for (int c = 0; c < 3; ++c)
-      noise += px[i].count > 0 ? v[c] / px[i].count / (px[i].mean[c] * px[i].mean[c] + 0.01) : 0.0;
+    const Rgb v = px[i].mean_variance();  // under sobol from the replicates
+    for (int c = 0; c < 3; ++c) noise += v[c] / (px[i].mean[c] * px[i].mean[c] + 0.01);
   }
   r.noise_relmse = px.empty() ? 0.0 : noise / (3.0 * px.size());
   return r;

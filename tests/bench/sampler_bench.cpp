@@ -10,7 +10,9 @@
 // fit and the ratios. Prints a CSV of the levels, then per sampler the fitted
 // slope of relMSE against seconds and, at each sobol level, the equal-time
 // ratio relMSE(independent at sobol's seconds) / relMSE(sobol) (log-log
-// interpolation between independent's levels).
+// interpolation between independent's levels). Each level also prints the
+// relMSE its pixels' own error estimates predict (PixelStats::mean_variance,
+// the EXR's variance layer over count) and its ratio to the measured one.
 //
 //   nefbm_sampler_bench SCENE [MAX_DEPTH=5 [REFERENCE_SPP=4096 [WIDTH=as written]]]
 
@@ -29,15 +31,30 @@
 namespace nefbm {
 namespace {
 
-std::vector<Rgb> render_means(const AssembledScene& a, const RenderSettings& s, double* seconds) {
+struct Rendered {
+  std::vector<Rgb> means, mean_variances;
+};
+
+Rendered render(const AssembledScene& a, const RenderSettings& s, double* seconds) {
   const Camera camera(a.spec.camera, a.spec.image);
   Film film(a.spec.image.width, a.spec.image.height);
   const auto t0 = std::chrono::steady_clock::now();
   TileRenderer(*a.scene, camera, s).render(film, 32);
   if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::vector<Rgb> m;
-  for (const PixelStats& p : film.pixels()) m.push_back(p.mean);
-  return m;
+  Rendered r;
+  for (const PixelStats& p : film.pixels()) {
+    r.means.push_back(p.mean);
+    r.mean_variances.push_back(p.mean_variance());
+  }
+  return r;
+}
+
+// The relMSE that the pixels' error estimates predict against `ref`.
+double estimated_relmse(const std::vector<Rgb>& mean_variances, const std::vector<Rgb>& ref) {
+  double sum = 0.0;
+  for (size_t i = 0; i < ref.size(); ++i)
+    for (int c = 0; c < 3; ++c) sum += mean_variances[i][c] / (ref[i][c] * ref[i][c] + 0.01);
+  return sum / (3.0 * ref.size());
 }
 
 double relmse(const std::vector<Rgb>& x, const std::vector<Rgb>& ref) {
@@ -99,9 +116,9 @@ int run(int argc, char** argv) {
   s.sampler = SamplerKind::sobol;
   s.spp = reference_spp / 2;
   s.seed = 2;
-  const std::vector<Rgb> half_a = render_means(a, s, nullptr);
+  const std::vector<Rgb> half_a = render(a, s, nullptr).means;
   s.seed = 3;
-  const std::vector<Rgb> half_b = render_means(a, s, nullptr);
+  const std::vector<Rgb> half_b = render(a, s, nullptr).means;
   std::vector<Rgb> ref(half_a.size());
   for (size_t i = 0; i < ref.size(); ++i)
     for (int c = 0; c < 3; ++c) ref[i][c] = 0.5 * (half_a[i][c] + half_b[i][c]);
@@ -109,7 +126,7 @@ int run(int argc, char** argv) {
   const double ref_error = relmse(half_a, half_b) / 4.0;
   std::printf("# %s, %d x %d, max_depth %d, mis; reference: sobol, %d spp (seeds 2 and 3), its own relMSE %.3g\n",
               argv[1], spec.image.width, spec.image.height, max_depth, reference_spp, ref_error);
-  std::printf("sampler,spp,seconds,relmse,relmse_less_reference\n");
+  std::printf("sampler,spp,seconds,relmse,relmse_less_reference,estimated_relmse,estimated_over_measured\n");
   std::vector<Level> levels[2];
   const SamplerKind kinds[2] = {SamplerKind::sobol, SamplerKind::independent};
   for (int k = 0; k < 2; ++k)
@@ -118,8 +135,10 @@ int run(int argc, char** argv) {
       s.spp = spp;
       s.seed = 1;
       double seconds = 0.0;
-      const double e = relmse(render_means(a, s, &seconds), ref);
-      std::printf("%s,%d,%.4f,%.6g,%.6g\n", sampler_name(kinds[k]), spp, seconds, e, e - ref_error);
+      const Rendered r = render(a, s, &seconds);
+      const double e = relmse(r.means, ref), estimated = estimated_relmse(r.mean_variances, ref);
+      std::printf("%s,%d,%.4f,%.6g,%.6g,%.6g,%.3f\n", sampler_name(kinds[k]), spp, seconds, e, e - ref_error, estimated,
+                  estimated / (e - ref_error));
       if (e > ref_error) levels[k].push_back({spp, seconds, e - ref_error});
       else std::printf("# %s at %d spp: no error above the reference's own, left out of the slope and ratios\n",
                        sampler_name(kinds[k]), spp);

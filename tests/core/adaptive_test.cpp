@@ -1,6 +1,8 @@
 #include "render/adaptive.h"
 
+#include <cmath>
 #include <cstring>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -43,43 +45,76 @@ TEST(Adaptive, StopsAtTheTargetAndTheErrorIsWhatItSays) {
   }
 }
 
+// Two renders of a tile at 8192 spp under other seeds: their mean is the
+// reference, and their difference estimates its own error.
+struct TileReference {
+  TileResult a, b;
+};
+
+TileReference reference(const LitSphere& s, const TileRect& rect) {
+  RenderSettings ref;
+  ref.spp = 1 << 13;
+  ref.seed = 77;
+  TileReference r;
+  r.a = render_tile(*s.scene, *s.camera, ref, rect);
+  ref.seed = 78;
+  r.b = render_tile(*s.scene, *s.camera, ref, rect);
+  return r;
+}
+
+// The relative error t's means really have (tile_relative_error's measure),
+// against the reference with the reference's own error taken out.
+double measured_relative_error(const TileResult& t, const TileReference& ref, const std::string& what) {
+  double err2 = 0.0, mean2 = 0.0, ref_err2 = 0.0;
+  for (size_t i = 0; i < t.pixels.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const double a = ref.a.pixels[i].mean[k], b = ref.b.pixels[i].mean[k], d = t.pixels[i].mean[k] - 0.5 * (a + b);
+      err2 += d * d;
+      mean2 += t.pixels[i].mean[k] * t.pixels[i].mean[k];
+      ref_err2 += 0.25 * (a - b) * (a - b);  // E[(a - b)^2] / 4: the error of their mean
+    }
+  EXPECT_LT(ref_err2, 0.1 * err2) << what;  // the reference's own error is small beside the tile's
+  return std::sqrt((err2 - ref_err2) / mean2);
+}
+
 // Under sobol the error is estimated from replicates: against the error the
-// tile's means really have (against a reference of two renders of other
-// seeds, whose own error their difference gives), it is within a factor 1.5,
-// at full depth and with direct light only.
+// tile's means really have, it is within a factor 1.5. (The sphere is convex
+// and alone, so every path is direct light: max_depth changes nothing here.)
 TEST(Adaptive, UnderSobolTheEstimateIsTheMeasuredError) {
   const LitSphere s;
   const TileRect rect{4, 4, 12, 12};
-  for (int depth : {5, 1}) {
-    RenderSettings ref;
-    ref.max_depth = depth;
-    ref.spp = 1 << 13;
-    ref.seed = 77;
-    const TileResult ref_a = render_tile(*s.scene, *s.camera, ref, rect);
-    ref.seed = 78;
-    const TileResult ref_b = render_tile(*s.scene, *s.camera, ref, rect);
-    for (double target : {0.03, 0.01}) {
-      RenderSettings rs;
-      rs.max_depth = depth;
-      TileConvergence c;
-      const TileResult t = render_tile_to_error(*s.scene, *s.camera, rs, rect, target, 1 << 14, c);
-      ASSERT_EQ(c.stopped, "target");
-      ASSERT_LE(c.spp, ref.spp / 16);
-      double err2 = 0.0, mean2 = 0.0, ref_err2 = 0.0;
-      for (size_t i = 0; i < t.pixels.size(); ++i)
-        for (int k = 0; k < 3; ++k) {
-          const double a = ref_a.pixels[i].mean[k], b = ref_b.pixels[i].mean[k], d = t.pixels[i].mean[k] - 0.5 * (a + b);
-          err2 += d * d;
-          mean2 += t.pixels[i].mean[k] * t.pixels[i].mean[k];
-          ref_err2 += 0.25 * (a - b) * (a - b);  // E[(a - b)^2] / 4: the error of their mean
-        }
-      const std::string what = "depth " + std::to_string(depth) + ", target " + std::to_string(target);
-      ASSERT_LT(ref_err2, 0.1 * err2) << what;  // the reference's own error is small beside the tile's
-      const double measured = std::sqrt((err2 - ref_err2) / mean2);
-      EXPECT_LT(c.rel_error, 1.5 * measured) << what << ", spp " << c.spp;
-      EXPECT_GT(c.rel_error, measured / 1.5) << what << ", spp " << c.spp;
-    }
+  const TileReference ref = reference(s, rect);
+  for (double target : {0.03, 0.01}) {
+    TileConvergence c;
+    const TileResult t = render_tile_to_error(*s.scene, *s.camera, RenderSettings{}, rect, target, 1 << 14, c);
+    ASSERT_EQ(c.stopped, "target");
+    ASSERT_LE(c.spp, (1 << 13) / 16);
+    const std::string what = "target " + std::to_string(target);
+    const double measured = measured_relative_error(t, ref, what);
+    EXPECT_LT(c.rel_error, 1.5 * measured) << what << ", spp " << c.spp;
+    EXPECT_GT(c.rel_error, measured / 1.5) << what << ", spp " << c.spp;
   }
+}
+
+// A tile of fixed spp carries the same estimate in its pixels (the EXR's
+// variance layer), within a factor 1.5 of the measured error under both
+// samplers (under sobol the samples' own variance overstates it: 1.68x at
+// 256 spp here).
+TEST(Adaptive, AFixedSppTilesPixelsCarryTheirMeasuredError) {
+  const LitSphere s;
+  const TileRect rect{4, 4, 12, 12};
+  const TileReference ref = reference(s, rect);
+  for (SamplerKind sampler : {SamplerKind::sobol, SamplerKind::independent})
+    for (int spp : {64, 256}) {
+      RenderSettings rs;
+      rs.sampler = sampler;
+      rs.spp = spp;
+      const TileResult t = render_tile_with_error(*s.scene, *s.camera, rs, rect);
+      const std::string what = std::string(sampler_name(sampler)) + ", spp " + std::to_string(spp);
+      const double measured = measured_relative_error(t, ref, what), estimate = tile_relative_error(t);
+      EXPECT_LT(estimate, 1.5 * measured) << what;
+      EXPECT_GT(estimate, measured / 1.5) << what;
+    }
 }
 
 TEST(Adaptive, StopsAtTheCap) {

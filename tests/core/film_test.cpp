@@ -21,6 +21,43 @@ TEST(Film, WelfordMatchesTheTwoPassFormulas) {
   EXPECT_NEAR(p.variance()[1], 4 * var, 1e-13);
 }
 
+// Without replicates the mean's variance is the samples' over n, and the EXR's
+// layer the samples' own; with them the replicates' estimate, n times it in
+// the layer. Merged, two sets' estimates combine as of independent sets.
+TEST(Film, TheMeansVarianceIsTheReplicatesWhereThereAreAny) {
+  PixelStats a;
+  for (double x : {1.0, 2.0, 4.0, 5.0}) a.add({x, x, x});
+  EXPECT_DOUBLE_EQ(a.mean_variance()[0], a.variance()[0] / 4);
+  EXPECT_EQ(a.effective_variance()[0], a.variance()[0]);
+  a.replicates = 2;
+  a.replicate_variance = {0.25, 0.5, 1.0};
+  EXPECT_EQ(a.mean_variance()[1], 0.5);
+  EXPECT_EQ(a.effective_variance()[2], 4.0);
+  PixelStats b;
+  for (double x : {3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0}) b.add({x, x, x});
+  b.replicates = 4;
+  b.replicate_variance = {0.1, 0.1, 0.1};
+  PixelStats ab = a;
+  ab.merge(b);
+  EXPECT_EQ(ab.count, 12u);
+  EXPECT_EQ(ab.replicates, 4u);
+  EXPECT_DOUBLE_EQ(ab.mean_variance()[0], (16 * 0.25 + 64 * 0.1) / 144);
+  EXPECT_DOUBLE_EQ(ab.mean_variance()[2], (16 * 1.0 + 64 * 0.1) / 144);
+  // One side without replicates contributes its samples' variance over n.
+  PixelStats c;
+  for (double x : {0.0, 2.0}) c.add({x, x, x});
+  PixelStats ac = a;
+  ac.merge(c);
+  EXPECT_DOUBLE_EQ(ac.mean_variance()[0], (16 * 0.25 + 4 * (2.0 / 2)) / 36);
+  // Below two samples there is no estimate, whatever the fields say.
+  PixelStats one;
+  one.add({1, 1, 1});
+  one.replicates = 2;
+  one.replicate_variance = {9, 9, 9};
+  EXPECT_EQ(one.mean_variance()[0], 0.0);
+  EXPECT_EQ(one.effective_variance()[0], 0.0);
+}
+
 TEST(Film, NonFiniteSamplesAreRejectedNotAccumulated) {
   PixelStats p;
   p.add({1, 1, 1});

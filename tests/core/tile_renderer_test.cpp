@@ -20,8 +20,10 @@ struct LitLambert : test::LitSphere {
 
 bool same_bits(const PixelStats& a, const PixelStats& b) {
   for (int c = 0; c < 3; ++c)
-    if (a.mean[c] != b.mean[c] || a.m2[c] != b.m2[c] || a.albedo[c] != b.albedo[c]) return false;
-  return a.count == b.count && a.hits == b.hits && a.max_luminance == b.max_luminance && a.depth == b.depth &&
+    if (a.mean[c] != b.mean[c] || a.m2[c] != b.m2[c] || a.albedo[c] != b.albedo[c] ||
+        a.replicate_variance[c] != b.replicate_variance[c])
+      return false;
+  return a.count == b.count && a.replicates == b.replicates && a.hits == b.hits && a.max_luminance == b.max_luminance && a.depth == b.depth &&
          a.normal.x == b.normal.x && a.normal.y == b.normal.y && a.normal.z == b.normal.z;
 }
 
@@ -46,7 +48,7 @@ TEST(TileRenderer, HandsEachTileOnceWithItsIndexAndRenderTilesPixels) {
   });
   for (size_t i = 0; i < tiles.size(); ++i) {
     ASSERT_EQ(seen[i], 1) << i;
-    const TileResult want = render_tile(*l.scene, *l.camera, settings(3), tiles[i]);
+    const TileResult want = render_tile_with_error(*l.scene, *l.camera, settings(3), tiles[i]);
     EXPECT_EQ(got[i].rect.x0, tiles[i].x0);
     EXPECT_EQ(got[i].rect.y1, tiles[i].y1);
     ASSERT_EQ(got[i].pixels.size(), want.pixels.size());
@@ -62,7 +64,7 @@ TEST(TileRenderer, AFreshFilmHoldsExactlyTheTilesPixelsOnAnyThreadCount) {
   Film copied(20, 14);
   RenderCounters want;
   for (const TileRect& r : make_tiles(20, 14, 8)) {
-    const TileResult t = render_tile(*l.scene, *l.camera, settings(3), r);
+    const TileResult t = render_tile_with_error(*l.scene, *l.camera, settings(3), r);
     copied.put(r, t.pixels);
     want += t.counters;
   }

@@ -41,6 +41,7 @@ TEST(ExrHeader, SaysHowTheImageWasMade) {
                                                    {"nefbm.sampling", "brdf"},
                                                    {"nefbm.brdf_values", "table"},
                                                    {"nefbm.sampler", "sobol"},
+                                                   {"nefbm.variance", "4 replicates"},
                                                    {"nefbm.max_depth", "3"},
                                                    {"nefbm.table", "40x40x80"},
                                                    {"nefbm.samples", "1234"},
@@ -61,6 +62,8 @@ TEST(ExrHeader, AJobsImageNamesItsJobAndSaysWhatBiasesIt) {
   EXPECT_EQ(h.count("nefbm.seconds"), 0u);  // a job's images are the same bytes on every run
   p.values = BrdfValues::model;
   EXPECT_EQ(as_map(exr_header(p)).at("nefbm.brdf_values"), "model");
+  p.settings.sampler = SamplerKind::independent;
+  EXPECT_EQ(as_map(exr_header(p)).at("nefbm.variance"), "samples");
 }
 
 TEST(ExrHeader, AnUnclampedRenderOutsideAJobSaysNeither) {
