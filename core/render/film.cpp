@@ -69,6 +69,26 @@ Rgb PixelStats::variance() const {
   return {m2[0] / (count - 1), m2[1] / (count - 1), m2[2] / (count - 1)};
 }
 
+void PixelStats::set_replicate_variance(const ReplicateSum* r, size_t n) {
+  Rgb mean_of_means{0, 0, 0};
+  uint32_t k = 0;
+  for (size_t i = 0; i < n; ++i)
+    if (r[i].count > 0) {
+      ++k;
+      for (int c = 0; c < 3; ++c) mean_of_means[c] += r[i].sum[c] / r[i].count;
+    }
+  replicates = k >= 2 ? k : 0;
+  replicate_variance = {0, 0, 0};
+  if (k < 2) return;
+  for (int c = 0; c < 3; ++c) mean_of_means[c] /= k;
+  for (size_t i = 0; i < n; ++i)
+    if (r[i].count > 0)
+      for (int c = 0; c < 3; ++c) {
+        const double d = r[i].sum[c] / r[i].count - mean_of_means[c];
+        replicate_variance[c] += d * d / (k * (k - 1.0));
+      }
+}
+
 Rgb PixelStats::mean_variance() const {
   if (count < 2) return {0, 0, 0};
   if (replicates >= 2) return replicate_variance;

@@ -11,6 +11,13 @@
 
 namespace nefbm {
 
+// One replicate's samples of a pixel (render/integrator.h): their sum,
+// W/(sr m^2), and how many.
+struct ReplicateSum {
+  Rgb sum{0, 0, 0};
+  uint32_t count = 0;
+};
+
 struct PixelStats {
   Rgb mean{0, 0, 0};
   Rgb m2{0, 0, 0};  // sum of squared deviations (Welford)
@@ -21,7 +28,7 @@ struct PixelStats {
   double depth = 0.0;  // mean first-hit distance over samples that hit something
   uint32_t hits = 0;
   // When the samples are `replicates` >= 2 independently scrambled replicates
-  // (render/adaptive.h): the variance of `mean` as their means' spread
+  // (render/integrator.h): the variance of `mean` as their means' spread
   // estimates it, (W/(sr m^2))^2. Unused below 2.
   Rgb replicate_variance{0, 0, 0};
   uint32_t replicates = 0;
@@ -44,6 +51,10 @@ struct PixelStats {
   // no samples yet, `o` is copied exactly. Where either carries replicates,
   // the two means' variances combine as of independent sets.
   void merge(const PixelStats& o);
+  // Sets replicate_variance from the n replicates' means: the spread
+  // sum (m_i - m)^2 / (k (k - 1)) over the k of them that have samples (no
+  // estimate below 2).
+  void set_replicate_variance(const ReplicateSum* r, size_t n);
   // One sample carries more than half of the pixel's luminance: a firefly.
   bool firefly() const;
 };

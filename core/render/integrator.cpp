@@ -202,30 +202,39 @@ struct PathTracer {
   }
 };
 
-// The tile with one sampler's numbers: compiled once for each, so the path
-// tracer calls its sampler directly.
-template <class Sampler>
+// The tile with one sampler's numbers, its pixels' samples R replicates:
+// compiled once for each sampler, so the path tracer calls it directly.
+template <class Sampler, int R>
 TileResult render_tile_with(const RenderScene& scene, const Camera& camera, const RenderSettings& s, const TileRect& rect) {
   TileResult r;
   r.rect = rect;
-  r.pixels.resize(static_cast<size_t>(rect.width()) * rect.height());
+  const size_t pixels = static_cast<size_t>(rect.width()) * rect.height();
+  r.pixels.resize(pixels);
+  if (R > 1) r.replicates.resize(R * pixels);
+  std::array<uint64_t, R> replicate_seeds;
+  for (int i = 0; i < R; ++i) replicate_seeds[i] = R == 1 ? s.seed : replicate_seed(s.seed, i);
   PathTracer pt{scene, s, r.counters};
   const int width = scene.spec().image.width;
   for (int y = rect.y0; y < rect.y1; ++y)
     for (int x = rect.x0; x < rect.x1; ++x) {
-      PixelStats& px = r.pixels[static_cast<size_t>(y - rect.y0) * rect.width() + (x - rect.x0)];
+      const size_t index = static_cast<size_t>(y - rect.y0) * rect.width() + (x - rect.x0);
+      PixelStats& px = r.pixels[index];
+      ReplicateSum* replicates = R > 1 ? &r.replicates[R * index] : nullptr;
       const uint64_t pixel = static_cast<uint64_t>(y) * width + x;
+      std::array<typename Sampler::Pixel, R> seeds;
+      for (int i = 0; i < R; ++i) seeds[i] = typename Sampler::Pixel(replicate_seeds[i], pixel);
+      // Sample j: replicate j mod R's sample j / R.
+      const auto sampler_of = [&](int j) { return Sampler(seeds[j % R], static_cast<uint32_t>(j / R)); };
       // Each sample's sampler and camera jitter are made before the previous
       // sample's path is traced: the jitter's hashes then overlap that path
       // instead of holding up the camera ray.
-      const typename Sampler::Pixel seeds(s.seed, pixel);
-      Sampler next(seeds, static_cast<uint32_t>(s.first_sample));
+      Sampler next = sampler_of(s.first_sample);
       std::array<double, 2> next_jitter = next.get2d();
       for (int i = s.first_sample; i < s.first_sample + s.spp; ++i) {
         Sampler sampler = next;
         const auto [jx, jy] = next_jitter;
         if (i + 1 < s.first_sample + s.spp) {
-          next = Sampler(seeds, static_cast<uint32_t>(i + 1));
+          next = sampler_of(i + 1);
           next_jitter = next.get2d();
         }
         std::array<double, 2> lens{0.0, 0.0};
@@ -245,19 +254,34 @@ TileResult render_tile_with(const RenderScene& scene, const Camera& camera, cons
           y = s.clamp_luminance;
           ++r.counters.clamped;
         }
-        if (!px.add(l)) ++r.counters.nonfinite;
-        else r.counters.max_luminance = std::max(r.counters.max_luminance, y);
+        if (!px.add(l)) {
+          ++r.counters.nonfinite;
+        } else {
+          r.counters.max_luminance = std::max(r.counters.max_luminance, y);
+          if (R > 1) {
+            ReplicateSum& rep = replicates[i % R];
+            for (int c = 0; c < 3; ++c) rep.sum[c] += l[c];
+            ++rep.count;
+          }
+        }
         if (hit) px.add_aux(albedo, normal, depth);
       }
+      if (R > 1) px.set_replicate_variance(replicates, R);
     }
   return r;
 }
 
 }  // namespace
 
+int error_replicates(SamplerKind k) { return k == SamplerKind::sobol ? kErrorReplicates : 1; }
+
+uint64_t replicate_seed(uint64_t seed, int replicate) {
+  return Rng::mix(seed ^ Rng::mix(0x5e9a7c1d3b2f4e61ULL + static_cast<uint64_t>(replicate)));
+}
+
 TileResult render_tile(const RenderScene& scene, const Camera& camera, const RenderSettings& s, const TileRect& rect) {
-  if (s.sampler == SamplerKind::sobol) return render_tile_with<SobolSampler>(scene, camera, s, rect);
-  return render_tile_with<IndependentSampler>(scene, camera, s, rect);
+  if (s.sampler == SamplerKind::sobol) return render_tile_with<SobolSampler, kErrorReplicates>(scene, camera, s, rect);
+  return render_tile_with<IndependentSampler, 1>(scene, camera, s, rect);
 }
 
 }  // namespace nefbm

@@ -5,6 +5,18 @@
 // from its sampler (sampling/path_sampler.h) and depend only on (seed,
 // pixel, sample index), so images are bit-identical whatever the thread
 // count, tile size, tile order or split across processes.
+//
+// Error estimates. A pixel's sample variance over n is its mean's error only
+// for independent samples: a stratified (sobol) estimator's error is smaller,
+// often many times, and falls faster than 1/sqrt(n). So under sobol a pixel's
+// samples are kErrorReplicates replicates, each its own independently
+// scrambled sequence (seed replicate_seed(seed, i)): sample j is replicate
+// j mod r's sample j / r, so a render continued from first_sample is the one
+// made at once. The pixel holds all their samples, and the spread of the
+// replicates' means estimates its mean's error
+// (PixelStats::replicate_variance). The estimate costs the image a little of
+// its stratification: r nets of n / r points instead of one of n, at an error
+// falling as n^-a r^(a - 1) times the squared error at equal spp.
 
 #include <array>
 #include <cstdint>
@@ -68,9 +80,19 @@ struct RenderCounters {
   uint64_t rays() const { return camera_rays + extension_rays + shadow_rays; }
 };
 
+inline constexpr int kErrorReplicates = 4;
+// How many replicates a pixel's samples are under sampler k: kErrorReplicates
+// under sobol, 1 (the samples themselves) under independent.
+int error_replicates(SamplerKind k);
+// Replicate i's seed under a job's seed.
+uint64_t replicate_seed(uint64_t seed, int replicate);
+
 struct TileResult {
   TileRect rect;
   std::vector<PixelStats> pixels;  // rect.width() x rect.height(), row-major
+  // Under sobol each pixel's replicates, kErrorReplicates a pixel in pixel
+  // order, for a later render of more samples to add to; empty otherwise.
+  std::vector<ReplicateSum> replicates;
   RenderCounters counters;
 };
 

@@ -17,7 +17,7 @@ RenderedTile TileRenderer::render_one(size_t index, const TileRect& rect) const 
     t.result = render_tile_to_error(scene_, camera_, settings_, rect, target_->rel_error, target_->max_spp, c);
     t.convergence = std::move(c);
   } else {
-    t.result = render_tile_with_error(scene_, camera_, settings_, rect);
+    t.result = render_tile(scene_, camera_, settings_, rect);
   }
   return t;
 }

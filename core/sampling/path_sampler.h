@@ -64,6 +64,7 @@ class SobolSampler {
   // per second 1.035x on the Cornell box, 1.045x on vases).
   struct Pixel {
     static constexpr int kDimensions = 8;
+    Pixel() = default;
     Pixel(uint64_t seed, uint64_t pixel) : key(Rng::mix(Rng::mix(seed + kGolden) ^ pixel)) {
       for (uint64_t d = 1; d <= kDimensions; ++d) hashes[d - 1] = dimension_hash(key, d);
     }
@@ -144,6 +145,7 @@ class SobolSampler {
 class IndependentSampler {
  public:
   struct Pixel {
+    Pixel() = default;
     Pixel(uint64_t seed, uint64_t pixel) : seed(seed), pixel(pixel) {}
     uint64_t seed, pixel;
   };

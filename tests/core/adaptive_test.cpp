@@ -109,7 +109,7 @@ TEST(Adaptive, AFixedSppTilesPixelsCarryTheirMeasuredError) {
       RenderSettings rs;
       rs.sampler = sampler;
       rs.spp = spp;
-      const TileResult t = render_tile_with_error(*s.scene, *s.camera, rs, rect);
+      const TileResult t = render_tile(*s.scene, *s.camera, rs, rect);
       const std::string what = std::string(sampler_name(sampler)) + ", spp " + std::to_string(spp);
       const double measured = measured_relative_error(t, ref, what), estimate = tile_relative_error(t);
       EXPECT_LT(estimate, 1.5 * measured) << what;
@@ -126,14 +126,42 @@ TEST(Adaptive, StopsAtTheCap) {
   EXPECT_GT(c.rel_error, 1e-6);
 }
 
-TEST(Adaptive, ErrorFallsLikeOneOverRootSpp) {
+// The estimate falls like 1/sqrt(spp) under independent; under sobol it sees
+// the stratification and falls faster (here about as spp^-0.65).
+TEST(Adaptive, TheEstimateFallsAsTheSamplersErrorDoes) {
   const LitSphere s;
+  double ratio[2];
+  for (SamplerKind k : {SamplerKind::independent, SamplerKind::sobol}) {
+    RenderSettings rs;
+    rs.sampler = k;
+    rs.spp = 64;
+    const double e64 = tile_relative_error(render_tile(*s.scene, *s.camera, rs, {0, 0, 16, 16}));
+    rs.spp = 1024;
+    const double e1024 = tile_relative_error(render_tile(*s.scene, *s.camera, rs, {0, 0, 16, 16}));
+    ratio[k == SamplerKind::sobol] = e64 / e1024;
+  }
+  EXPECT_NEAR(ratio[0], 4.0, 1.0);
+  EXPECT_GT(ratio[1], 5.0);
+}
+
+// Rounds add to each replicate's samples (sample j stays replicate j mod 4's),
+// so a tile rendered in two rounds has the estimate of one rendered at once.
+TEST(Adaptive, RoundsGiveTheEstimateOfOneRender) {
+  const LitSphere s;
+  const TileRect rect{0, 0, 8, 8};
+  TileConvergence c;
+  const TileResult rounds = render_tile_to_error(*s.scene, *s.camera, RenderSettings{}, rect, 1e-9, 40, c);
+  ASSERT_EQ(c.spp, 40);  // 16, 16 and 8
   RenderSettings rs;
-  rs.spp = 64;
-  const double e64 = tile_relative_error(render_tile(*s.scene, *s.camera, rs, {0, 0, 16, 16}));
-  rs.spp = 1024;
-  const double e1024 = tile_relative_error(render_tile(*s.scene, *s.camera, rs, {0, 0, 16, 16}));
-  EXPECT_NEAR(e64 / e1024, 4.0, 1.0);
+  rs.spp = 40;
+  const TileResult once = render_tile(*s.scene, *s.camera, rs, rect);
+  EXPECT_NEAR(c.rel_error, tile_relative_error(once), 1e-12 * c.rel_error);
+  for (size_t p = 0; p < once.pixels.size(); ++p) {
+    ASSERT_EQ(rounds.pixels[p].replicates, 4u);
+    for (int k = 0; k < 3; ++k)
+      ASSERT_NEAR(rounds.pixels[p].replicate_variance[k], once.pixels[p].replicate_variance[k],
+                  1e-9 * once.pixels[p].replicate_variance[k]);
+  }
 }
 
 TEST(Adaptive, IsDeterministic) {

@@ -48,7 +48,7 @@ TEST(TileRenderer, HandsEachTileOnceWithItsIndexAndRenderTilesPixels) {
   });
   for (size_t i = 0; i < tiles.size(); ++i) {
     ASSERT_EQ(seen[i], 1) << i;
-    const TileResult want = render_tile_with_error(*l.scene, *l.camera, settings(3), tiles[i]);
+    const TileResult want = render_tile(*l.scene, *l.camera, settings(3), tiles[i]);
     EXPECT_EQ(got[i].rect.x0, tiles[i].x0);
     EXPECT_EQ(got[i].rect.y1, tiles[i].y1);
     ASSERT_EQ(got[i].pixels.size(), want.pixels.size());
@@ -64,7 +64,7 @@ TEST(TileRenderer, AFreshFilmHoldsExactlyTheTilesPixelsOnAnyThreadCount) {
   Film copied(20, 14);
   RenderCounters want;
   for (const TileRect& r : make_tiles(20, 14, 8)) {
-    const TileResult t = render_tile_with_error(*l.scene, *l.camera, settings(3), r);
+    const TileResult t = render_tile(*l.scene, *l.camera, settings(3), r);
     copied.put(r, t.pixels);
     want += t.counters;
   }
