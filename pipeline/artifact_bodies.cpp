@@ -67,6 +67,7 @@ RenderSettings render_settings(const RunContext& run, int scene_index, int point
   RenderSettings s;
   s.strategy = sj.sampling;
   s.sampler = sj.sampler;
+  s.variance = sj.variance;
   s.spp = pt.spp > 0 ? pt.spp : sj.spp;
   s.max_depth = sj.max_depth;
   s.seed = run.job->seed;
@@ -237,6 +238,7 @@ void ImageMerger::operator()(const Artifact& a, const Artifact::Merge& m, Artifa
   fields["sampling"] = strategy_name(about.settings.strategy);
   fields["brdf_values"] = brdf_values_name(about.values);
   fields["sampler"] = sampler_name(about.settings.sampler);
+  fields["error_replicates"] = error_replicates(about.settings);
   write_render_stats(stats, film, total, saturated, fields);
   rec.outputs = {out, preview, stats};
   rec.status = ArtifactStatus::done;

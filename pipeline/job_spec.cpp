@@ -16,7 +16,7 @@ namespace {
 
 const std::vector<std::string> kRootKeys{"job", "seed", "materials", "scenes", "sweep", "reports", "compare_to"};
 const std::vector<std::string> kMaterialKeys{"id", "all", "file", "resolution"};
-const std::vector<std::string> kSceneKeys{"scene", "name", "spp", "time_budget_s", "target_rel_error", "max_spp", "sampling", "sampler",
+const std::vector<std::string> kSceneKeys{"scene", "name", "spp", "time_budget_s", "target_rel_error", "max_spp", "sampling", "sampler", "variance",
                                           "brdf_values", "max_depth", "tile", "reference", "clamp", "for_each_material"};
 const std::vector<std::string> kSweepKeys{"resolution", "spp"};
 const std::vector<std::string> kChannels{"R", "G", "B"};
@@ -178,6 +178,17 @@ std::vector<SceneJob> scenes_of(const YamlField& f, const std::string& job_dir, 
       if (auto like = resembles(v->text(), {"sobol", "independent"})) hint = "; did you mean '" + *like + "'?";
       v->fail("one of sobol, independent, got '" + v->text() + "'" + hint);
     }
+  if (const auto v = f.find("variance")) {
+    if (!parse_variance_source(v->text(), s.variance)) {
+      std::string hint;
+      if (auto like = resembles(v->text(), {"replicates", "samples"})) hint = "; did you mean '" + *like + "'?";
+      v->fail("one of replicates, samples, got '" + v->text() + "'" + hint);
+    }
+    if (s.sampler == SamplerKind::independent && s.variance == VarianceSource::replicates)
+      v->fail("replicates are for sampler: sobol; independent samples' own variance is already their mean's error");
+    if (s.sampler == SamplerKind::sobol && s.variance == VarianceSource::samples && s.target_rel_error > 0.0)
+      v->fail("target_rel_error under sobol needs variance: replicates (the samples' variance overstates the error)");
+  }
   if (const auto v = f.find("max_depth")) s.max_depth = v->integer(1, kMaxPathDepth);
   if (const auto v = f.find("tile")) s.tile = v->integer(1, kMaxTile);
   if (const auto v = f.find("clamp")) {
@@ -390,6 +401,13 @@ JobSpec load_job_spec(const std::string& path, const std::string& catalog_dir) {
 bool convergence_covers(const ReportSpec& r, const SceneJob& sj) {
   if (r.scenes.empty()) return sj.material_override.empty();
   return std::find(r.scenes.begin(), r.scenes.end(), sj.name) != r.scenes.end();
+}
+
+int error_replicates(const SceneJob& sj) {
+  RenderSettings s;
+  s.sampler = sj.sampler;
+  s.variance = sj.variance;
+  return error_replicates(s);
 }
 
 }  // namespace nefbm

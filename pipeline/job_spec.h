@@ -55,6 +55,8 @@ struct SceneJob {
   Strategy sampling = Strategy::mis;
   BrdfValues values = BrdfValues::table;  // brdf_values: where tabulated materials' BRDF values come from
   SamplerKind sampler = SamplerKind::sobol;  // where a path's numbers come from (sampling/path_sampler.h)
+  // Under sobol, where the pixels' error estimates come from (render/integrator.h).
+  VarianceSource variance = VarianceSource::replicates;
   int max_depth = 5;
   int tile = 32;
   std::optional<int> reference_spp;
@@ -63,6 +65,8 @@ struct SceneJob {
   // with every tabulated object's material replaced by that one.
   std::string material_override;  // catalog id, or "" for the scene as written
 };
+// How many replicates its pixels' samples are (render/integrator.h).
+int error_replicates(const SceneJob& sj);
 
 // A report the job asks for. Options not given keep their defaults; each
 // kind reads only its own options (the loader refuses the others).

@@ -211,7 +211,7 @@ class Builder {
       th.add(std::string_view("tile")).add(static_cast<uint64_t>(kRenderVersion)).add(build_identity());
       th.add(plan_.nodes[bvh_id].key.lo).add(plan_.nodes[bvh_id].key.hi);
       th.add(static_cast<uint64_t>(spp)).add(static_cast<uint64_t>(sj.sampling)).add(static_cast<uint64_t>(sj.max_depth));
-      th.add(static_cast<uint64_t>(sj.sampler));
+      th.add(static_cast<uint64_t>(sj.sampler)).add(static_cast<uint64_t>(error_replicates(sj)));
       th.add(job_.seed).add(sj.target_rel_error).add(static_cast<uint64_t>(sj.max_spp)).add(sj.clamp_luminance);
       for (const TileRect& r : groups[t])
         for (int v : {r.x0, r.y0, r.x1, r.y1}) th.add(static_cast<uint64_t>(v));

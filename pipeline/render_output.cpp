@@ -44,7 +44,7 @@ std::vector<std::pair<std::string, std::string>> exr_header(const ImageProvenanc
   h.emplace_back("nefbm.brdf_values", brdf_values_name(p.values));
   h.emplace_back("nefbm.sampler", sampler_name(s.sampler));
   // What the variance layer's estimate of each mean's error comes from.
-  const int replicates = error_replicates(s.sampler);
+  const int replicates = error_replicates(s);
   h.emplace_back("nefbm.variance", replicates > 1 ? std::to_string(replicates) + " replicates" : "samples");
   h.emplace_back("nefbm.max_depth", std::to_string(s.max_depth));
   if (!p.table.empty()) h.emplace_back("nefbm.table", p.table);

@@ -25,7 +25,8 @@ struct ImageProvenance {
   std::string job;          // nefbm.job; "" outside a job (left out)
   std::string scene_file;   // nefbm.scene
   std::string materials;    // nefbm.materials (materials_header)
-  // nefbm.spp, nefbm.seed, nefbm.sampling, nefbm.max_depth, and nefbm.clamp
+  // nefbm.spp, nefbm.seed, nefbm.sampling, nefbm.sampler, nefbm.variance
+  // ("4 replicates" or "samples"), nefbm.max_depth, and nefbm.clamp
   // (W/(sr m^2)) only for a clamped, hence biased, image.
   RenderSettings settings;
   std::optional<ErrorTarget> target;  // error-targeted: nefbm.spp is "adaptive, at most <max_spp>"

@@ -236,7 +236,11 @@ void write_manifest(const JobSpec& job, const Plan& plan, const RunReport& r, co
                                 {"inputs", a.deps}, {"seconds", rec.seconds}, {"status", status_name(rec.status)},
                                 {"outputs", rec.outputs}};
     if (!rec.error.empty()) e["error"] = rec.error;
-    if (const auto* m = std::get_if<Artifact::Merge>(&a.payload)) e["sampler"] = sampler_name(job.scenes[m->scene_index].sampler);
+    if (const auto* m = std::get_if<Artifact::Merge>(&a.payload)) {
+      const SceneJob& sj = job.scenes[m->scene_index];
+      e["sampler"] = sampler_name(sj.sampler);
+      e["error_replicates"] = error_replicates(sj);
+    }
     j["artifacts"].push_back(e);
   }
   add_run_inputs(j, job, plan, r, o.results_root + "/cache");

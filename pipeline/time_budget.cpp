@@ -34,6 +34,7 @@ double seconds_per_spp(const SceneJob& sj, const BudgetOptions& o, const JobSpec
   RenderSettings s;
   s.strategy = sj.sampling;
   s.sampler = sj.sampler;
+  s.variance = sj.variance;
   s.spp = 1;
   s.max_depth = sj.max_depth;
   s.seed = job.seed;

@@ -26,6 +26,17 @@ bool parse_strategy(const std::string& t, Strategy& out) {
   return false;
 }
 
+const char* variance_source_name(VarianceSource v) { return v == VarianceSource::replicates ? "replicates" : "samples"; }
+
+bool parse_variance_source(const std::string& t, VarianceSource& out) {
+  for (VarianceSource v : {VarianceSource::replicates, VarianceSource::samples})
+    if (t == variance_source_name(v)) {
+      out = v;
+      return true;
+    }
+  return false;
+}
+
 RenderCounters& RenderCounters::operator+=(const RenderCounters& o) {
   samples += o.samples;
   camera_rays += o.camera_rays;
@@ -273,15 +284,18 @@ TileResult render_tile_with(const RenderScene& scene, const Camera& camera, cons
 
 }  // namespace
 
-int error_replicates(SamplerKind k) { return k == SamplerKind::sobol ? kErrorReplicates : 1; }
+int error_replicates(const RenderSettings& s) {
+  return s.sampler == SamplerKind::sobol && s.variance == VarianceSource::replicates ? kErrorReplicates : 1;
+}
 
 uint64_t replicate_seed(uint64_t seed, int replicate) {
   return Rng::mix(seed ^ Rng::mix(0x5e9a7c1d3b2f4e61ULL + static_cast<uint64_t>(replicate)));
 }
 
 TileResult render_tile(const RenderScene& scene, const Camera& camera, const RenderSettings& s, const TileRect& rect) {
-  if (s.sampler == SamplerKind::sobol) return render_tile_with<SobolSampler, kErrorReplicates>(scene, camera, s, rect);
-  return render_tile_with<IndependentSampler, 1>(scene, camera, s, rect);
+  if (s.sampler == SamplerKind::independent) return render_tile_with<IndependentSampler, 1>(scene, camera, s, rect);
+  if (error_replicates(s) == 1) return render_tile_with<SobolSampler, 1>(scene, camera, s, rect);
+  return render_tile_with<SobolSampler, kErrorReplicates>(scene, camera, s, rect);
 }
 
 }  // namespace nefbm

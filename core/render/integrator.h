@@ -9,7 +9,8 @@
 // Error estimates. A pixel's sample variance over n is its mean's error only
 // for independent samples: a stratified (sobol) estimator's error is smaller,
 // often many times, and falls faster than 1/sqrt(n). So under sobol a pixel's
-// samples are kErrorReplicates replicates, each its own independently
+// samples are (unless RenderSettings::variance says otherwise)
+// kErrorReplicates replicates, each its own independently
 // scrambled sequence (seed replicate_seed(seed, i)): sample j is replicate
 // j mod r's sample j / r, so a render continued from first_sample is the one
 // made at once. The pixel holds all their samples, and the spread of the
@@ -39,9 +40,18 @@ const char* strategy_name(Strategy s);
 bool parse_strategy(const std::string& text, Strategy& out);
 inline bool needs_alias_maps(Strategy s) { return s == Strategy::mis || s == Strategy::brdf; }
 
+// Where a sobol pixel's error estimate comes from (below): replicates (the
+// default), or its samples' variance, which overstates a stratified mean's
+// error but leaves the pixel one stratified sequence, the least error at
+// equal spp. Independent samples' own variance is already right.
+enum class VarianceSource { replicates, samples };
+const char* variance_source_name(VarianceSource v);
+bool parse_variance_source(const std::string& text, VarianceSource& out);
+
 struct RenderSettings {
   Strategy strategy = Strategy::mis;
   SamplerKind sampler = SamplerKind::sobol;
+  VarianceSource variance = VarianceSource::replicates;  // read under sobol only
   int spp = 16;
   int first_sample = 0;  // renders sample indices [first_sample, first_sample + spp) of every pixel
   // Path length as Embree's tutorial counts it: 1 is the camera ray plus
@@ -81,9 +91,9 @@ struct RenderCounters {
 };
 
 inline constexpr int kErrorReplicates = 4;
-// How many replicates a pixel's samples are under sampler k: kErrorReplicates
-// under sobol, 1 (the samples themselves) under independent.
-int error_replicates(SamplerKind k);
+// How many replicates a pixel's samples are: kErrorReplicates under sobol with
+// variance from replicates, else 1 (the samples themselves).
+int error_replicates(const RenderSettings& s);
 // Replicate i's seed under a job's seed.
 uint64_t replicate_seed(uint64_t seed, int replicate);
 

@@ -25,7 +25,7 @@ namespace nefbm::cli {
 namespace {
 
 struct RenderOptions {
-  std::string scene, out, sampling = "mis", sampler = "sobol", table = "40x40x80", values = "table";
+  std::string scene, out, sampling = "mis", sampler = "sobol", variance, table = "40x40x80", values = "table";
   int spp = 16, max_depth = 5, threads = 0, tile = 32;
   uint64_t seed = 1;
   bool json = false;
@@ -47,6 +47,14 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   SamplerKind sampler;
   if (!parse_sampler(o.sampler, sampler))
     throw InputError({"<command line>", 0, 0}, "--sampler", "one of sobol, independent; got '" + o.sampler + "'");
+  VarianceSource variance = VarianceSource::replicates;
+  if (!o.variance.empty()) {
+    if (!parse_variance_source(o.variance, variance))
+      throw InputError({"<command line>", 0, 0}, "--variance", "one of replicates, samples; got '" + o.variance + "'");
+    if (sampler == SamplerKind::independent && variance == VarianceSource::replicates)
+      throw InputError({"<command line>", 0, 0}, "--variance",
+                       "replicates are for --sampler sobol; independent samples' own variance is already their mean's error");
+  }
   if (o.spp < 1 || o.spp > kMaxSpp)
     throw InputError({"<command line>", 0, 0}, "--spp", "must lie in [1, " + std::to_string(kMaxSpp) + "], as in a job spec");
   if (o.max_depth < 1 || o.max_depth > kMaxPathDepth)
@@ -79,6 +87,7 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
   RenderSettings s;
   s.strategy = strategy;
   s.sampler = sampler;
+  s.variance = variance;
   s.spp = o.spp;
   s.max_depth = o.max_depth;
   s.seed = o.seed;
@@ -104,6 +113,7 @@ void run(const RenderOptions& o, const GlobalOptions& g) {
                               {"render_seconds", render_s},
                               {"table_seconds", a.table_seconds},
                               {"sampler", sampler_name(sampler)},
+                              {"error_replicates", error_replicates(s)},
                               {"samples", total.samples},
                               {"camera_rays", total.camera_rays},
                               {"extension_rays", total.extension_rays},
@@ -134,6 +144,9 @@ void add_render_command(CLI::App& app, const std::shared_ptr<GlobalOptions>& glo
   cmd->add_option("--spp", o->spp, "Samples per pixel, 1 to " + std::to_string(kMaxSpp))->required();
   cmd->add_option("--sampling", o->sampling, "mis, brdf, light or cosine")->capture_default_str();
   cmd->add_option("--sampler", o->sampler, "sobol or independent: where a path's random numbers come from")->capture_default_str();
+  cmd->add_option("--variance", o->variance,
+                  "Under sobol: replicates (the default: 4 replicates a pixel, error estimates that hold) or samples "
+                  "(one stratified sequence a pixel: less error, the variance layer overstates it)");
   cmd->add_option("--max-depth", o->max_depth,
                   "Path length, 1 to " + std::to_string(kMaxPathDepth) + " (1: camera ray and direct light)")
       ->capture_default_str();

@@ -98,8 +98,8 @@ TEST(Adaptive, UnderSobolTheEstimateIsTheMeasuredError) {
 
 // A tile of fixed spp carries the same estimate in its pixels (the EXR's
 // variance layer), within a factor 1.5 of the measured error under both
-// samplers (under sobol the samples' own variance overstates it: 1.68x at
-// 256 spp here).
+// samplers. With variance: samples a sobol pixel is one sequence and its
+// samples' variance overstates the error (1.68 times at 256 spp here).
 TEST(Adaptive, AFixedSppTilesPixelsCarryTheirMeasuredError) {
   const LitSphere s;
   const TileRect rect{4, 4, 12, 12};
@@ -115,6 +115,13 @@ TEST(Adaptive, AFixedSppTilesPixelsCarryTheirMeasuredError) {
       EXPECT_LT(estimate, 1.5 * measured) << what;
       EXPECT_GT(estimate, measured / 1.5) << what;
     }
+  RenderSettings single;
+  single.variance = VarianceSource::samples;
+  single.spp = 256;
+  const TileResult t = render_tile(*s.scene, *s.camera, single, rect);
+  EXPECT_TRUE(t.replicates.empty());
+  for (const PixelStats& p : t.pixels) ASSERT_EQ(p.replicates, 0u);
+  EXPECT_GT(tile_relative_error(t), 1.2 * measured_relative_error(t, ref, "one sequence"));
 }
 
 TEST(Adaptive, StopsAtTheCap) {

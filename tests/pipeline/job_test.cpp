@@ -111,6 +111,12 @@ TEST(Job, EveryKindOfMistakeIsRefusedWithItsPlace) {
       {"unknown brdf_values", head + "    spp: 1\n    brdf_values: modle\n",
        ":5:18: scenes[0].brdf_values: one of table, model, got 'modle'; did you mean 'model'?"},
       {"unknown sampler", head + "    spp: 1\n    sampler: sobl\n", ":5:14: scenes[0].sampler: one of sobol, independent, got 'sobl'; did you mean 'sobol'?"},
+      {"unknown variance", head + "    spp: 1\n    variance: replicate\n",
+       ":5:15: scenes[0].variance: one of replicates, samples, got 'replicate'; did you mean 'replicates'?"},
+      {"replicates under independent", head + "    spp: 1\n    sampler: independent\n    variance: replicates\n",
+       ":6:15: scenes[0].variance: replicates are for sampler: sobol"},
+      {"a target without replicates", head + "    target_rel_error: 0.1\n    variance: samples\n",
+       ":5:15: scenes[0].variance: target_rel_error under sobol needs variance: replicates"},
       {"unknown report", head + "    spp: 1\nreports: [enrgy]\n", "did you mean 'energy'"},
       {"compare_to a path", head + "    spp: 1\ncompare_to: ../other\n", ":5:13: compare_to: must be previous (the newest earlier finished run of this job) or a run id"},
       {"compare_to latest", head + "    spp: 1\ncompare_to: latest\n", ":5:13: compare_to: must be previous"},
@@ -220,16 +226,22 @@ TEST(Job, RerunComputesNothingAndImagesMatch) {
   EXPECT_TRUE(std::filesystem::is_symlink(root + "/small/latest"));
 }
 
+// And so is where the variance comes from (sobol's replicates or its samples).
 TEST(Job, TheSamplerIsInTheTileKeyTheManifestAndTheImage) {
   JobDir d;
   const std::string scene = "job: s\nscenes:\n  - scene: " + kRoot + "/configs/scenes/furnace.yaml\n    spp: 4\n";
-  const std::string sobol = d.write("sobol.yaml", scene), independent = d.write("independent.yaml", scene + "    sampler: independent\n");
+  const std::string sobol = d.write("sobol.yaml", scene), independent = d.write("independent.yaml", scene + "    sampler: independent\n"),
+                    single = d.write("single.yaml", scene + "    variance: samples\n");
   const std::string root = d.path + "/results";
   ASSERT_EQ(run_nefbm("--results " + root + " run " + sobol + " --run-id a").status, 0);
   const auto second = run_nefbm("--results " + root + " run " + independent + " --run-id b");
   ASSERT_EQ(second.status, 0) << second.err;
-  for (const char* run : {"a", "b"}) {
-    const bool ind = std::string(run) == "b";
+  const auto third = run_nefbm("--results " + root + " run " + single + " --run-id c");
+  ASSERT_EQ(third.status, 0) << third.err;
+  for (const char* run : {"a", "b", "c"}) {
+    const bool ind = std::string(run) == "b", replicated = std::string(run) == "a";
+    EXPECT_EQ(read_exr_attribute(root + "/s/" + run + "/furnace/image.exr", "nefbm.variance"),
+              replicated ? "4 replicates" : "samples");
     int tiles = 0, images = 0;
     const json m = manifest(root + "/s/" + run);
     for (const json& a : m["artifacts"]) {
@@ -240,6 +252,7 @@ TEST(Job, TheSamplerIsInTheTileKeyTheManifestAndTheImage) {
       if (a["kind"] == "merge") {
         ++images;
         EXPECT_EQ(a["sampler"], ind ? "independent" : "sobol") << run;
+        EXPECT_EQ(a["error_replicates"], replicated ? 4 : 1) << run;
       }
     }
     EXPECT_GT(tiles, 0);
@@ -247,6 +260,7 @@ TEST(Job, TheSamplerIsInTheTileKeyTheManifestAndTheImage) {
     EXPECT_EQ(read_exr_attribute(root + "/s/" + run + "/furnace/image.exr", "nefbm.sampler"), ind ? "independent" : "sobol");
   }
   EXPECT_NE(read_exr_rgb(root + "/s/a/furnace/image.exr").rgb, read_exr_rgb(root + "/s/b/furnace/image.exr").rgb);
+  EXPECT_NE(read_exr_rgb(root + "/s/a/furnace/image.exr").rgb, read_exr_rgb(root + "/s/c/furnace/image.exr").rgb);
 }
 
 TEST(Job, ResumesAfterKillNineWithTheSameImage) {

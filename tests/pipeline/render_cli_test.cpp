@@ -99,6 +99,13 @@ TEST(RenderCli, ThreadsAndTilesDoNotChangeABit) {
   const Image i = read_exr_rgb(d.path + "/i1.exr");
   EXPECT_EQ(i.rgb, read_exr_rgb(d.path + "/i2.exr").rgb);
   EXPECT_NE(a.rgb, i.rgb);
+  // Sobol with the samples' variance: one sequence a pixel, its own image.
+  EXPECT_EQ(json::parse(render(d, "r.exr", ""))["error_replicates"], 4);
+  EXPECT_EQ(read_exr_attribute(d.path + "/r.exr", "nefbm.variance"), "4 replicates");
+  const json v = json::parse(render(d, "v.exr", "--variance samples"));
+  EXPECT_EQ(v["error_replicates"], 1);
+  EXPECT_EQ(read_exr_attribute(d.path + "/v.exr", "nefbm.variance"), "samples");
+  EXPECT_NE(a.rgb, read_exr_rgb(d.path + "/v.exr").rgb);
 }
 
 TEST(RenderCli, BadScenesAndOptionsAreExitTwo) {
@@ -115,6 +122,13 @@ TEST(RenderCli, BadScenesAndOptionsAreExitTwo) {
   EXPECT_EQ(sampler.status, 2);
   EXPECT_NE(sampler.err.find("--sampler: one of sobol, independent; got 'halton'"), std::string::npos) << sampler.err;
   EXPECT_EQ(run_nefbm("render " + kFurnace + " --spp 0 --out " + d.path + "/x.exr").status, 2);
+  const auto variance = run_nefbm("render " + kFurnace + " --spp 1 --variance replicate --out " + d.path + "/x.exr");
+  EXPECT_EQ(variance.status, 2);
+  EXPECT_NE(variance.err.find("--variance: one of replicates, samples; got 'replicate'"), std::string::npos) << variance.err;
+  const auto independent =
+      run_nefbm("render " + kFurnace + " --spp 1 --sampler independent --variance replicates --out " + d.path + "/x.exr");
+  EXPECT_EQ(independent.status, 2);
+  EXPECT_NE(independent.err.find("--variance: replicates are for --sampler sobol"), std::string::npos) << independent.err;
   // The job spec's limits: 2^24 spp, tiles of 4096 pixels.
   EXPECT_EQ(run_nefbm("render " + kFurnace + " --spp 16777217 --out " + d.path + "/x.exr").status, 2);
   EXPECT_EQ(run_nefbm("render " + kFurnace + " --spp 1 --tile 4097 --out " + d.path + "/x.exr").status, 2);
