@@ -199,6 +199,7 @@ Curve measure(const ReportContext& ctx, const SceneInput& in, Strategy st, Sampl
   RenderSettings s;
   s.strategy = st;
   s.sampler = sk;
+  s.variance = in.job->variance;  // sobol as the scene renders it: with replicates or as one sequence
   s.max_depth = in.job->max_depth;
   s.seed = ctx.job->seed;
   double seconds = 0.0;
