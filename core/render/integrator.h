@@ -10,14 +10,14 @@
 // for independent samples: a stratified (sobol) estimator's error is smaller,
 // often many times, and falls faster than 1/sqrt(n). So under sobol a pixel's
 // samples are (unless RenderSettings::variance says otherwise)
-// kErrorReplicates replicates, each its own independently
-// scrambled sequence (seed replicate_seed(seed, i)): sample j is replicate
-// j mod r's sample j / r, so a render continued from first_sample is the one
-// made at once. The pixel holds all their samples, and the spread of the
-// replicates' means estimates its mean's error
-// (PixelStats::replicate_variance). The estimate costs the image a little of
-// its stratification: r nets of n / r points instead of one of n, at an error
-// falling as n^-a r^(a - 1) times the squared error at equal spp.
+// kErrorReplicates replicates, each its own independently scrambled sequence
+// (seed replicate_seed(seed, i)): sample j is replicate j mod r's sample
+// j / r, so a render continued from first_sample is the one made at once. The
+// pixel holds all their samples, and the spread of the replicates' means
+// estimates its mean's error (PixelStats::replicate_variance). The estimate
+// costs the image some of its stratification, r sequences of n / r samples
+// instead of one of n: where the squared error falls as n^-a, r^(a - 1) times
+// it at equal spp (jobs/README.md has the measured cost).
 
 #include <array>
 #include <cstdint>
@@ -100,8 +100,9 @@ uint64_t replicate_seed(uint64_t seed, int replicate);
 struct TileResult {
   TileRect rect;
   std::vector<PixelStats> pixels;  // rect.width() x rect.height(), row-major
-  // Under sobol each pixel's replicates, kErrorReplicates a pixel in pixel
-  // order, for a later render of more samples to add to; empty otherwise.
+  // With replicates (error_replicates > 1) each pixel's, kErrorReplicates a
+  // pixel in pixel order, for a later render of more samples to add to;
+  // empty otherwise.
   std::vector<ReplicateSum> replicates;
   RenderCounters counters;
 };
