@@ -2,7 +2,7 @@
 // Whether two renders of one scene differ beyond their noise, from each
 // image's per-pixel means, variances and sample counts (the EXR's beauty,
 // variance.* and count.Y layers; variance / count is the mean's squared
-// standard error, PixelStats::effective_variance).
+// standard error, PixelStats::variance).
 //
 // The verdict (docs/compare.md gives the reasoning and the measured rates):
 // the difference of the two images' means is tested per channel over the

@@ -68,7 +68,7 @@ size_t write_render_outputs(const std::string& exr_path, const std::string& png_
     for (int x = 0; x < w; ++x) {
       const PixelStats& p = film.at(x, y);
       const size_t i = static_cast<size_t>(y) * w + x;
-      const Rgb var = p.effective_variance();
+      const Rgb var = p.variance();
       for (int c = 0; c < 3; ++c) {
         beauty.data[3 * i + c] = to_float(p.mean[c]);
         variance.data[3 * i + c] = to_float(var[c]);

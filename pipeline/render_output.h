@@ -1,6 +1,6 @@
 #pragma once
 // A finished film as files: the EXR (beauty R, G, B plus variance
-// (PixelStats::effective_variance), albedo, normal, depth and count layers,
+// (PixelStats::variance), albedo, normal, depth and count layers,
 // with metadata) and a tone-mapped PNG
 // preview. Both written atomically.
 

@@ -58,7 +58,6 @@ void put_tile(std::string& out, const TileResult& t) {
     for (double v : p.albedo) put(out, v);
     for (double v : {p.normal.x, p.normal.y, p.normal.z, p.depth}) put(out, v);
     put(out, p.hits);
-    for (double v : p.replicate_variance) put(out, v);
     put(out, p.replicates);
   }
 }
@@ -93,7 +92,6 @@ std::optional<TileResult> get_tile(const std::string& in, size_t& pos, const Til
     for (double& v : p.albedo) ok = ok && get(in, pos, v);
     for (double* v : {&p.normal.x, &p.normal.y, &p.normal.z, &p.depth}) ok = ok && get(in, pos, *v);
     ok = ok && get(in, pos, p.hits);
-    for (double& v : p.replicate_variance) ok = ok && get(in, pos, v);
     ok = ok && get(in, pos, p.replicates);
     if (!ok) {
       if (problem) *problem = "truncated pixels";

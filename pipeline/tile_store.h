@@ -15,7 +15,7 @@
 namespace nefbm {
 
 // Raised whenever a tile file's layout changes.
-inline constexpr uint32_t kTileFormatVersion = 3;
+inline constexpr uint32_t kTileFormatVersion = 4;
 // Part of every tile's key: raised whenever the renderer's code draws other
 // bits from the same inputs (a sampler's or a light's arithmetic), so that a
 // cache never mixes tiles of two versions in one image (tables and alias maps

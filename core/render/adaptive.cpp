@@ -22,7 +22,7 @@ TileConvergence tile_convergence(const TileResult& t) {
   TileConvergence c;
   double n = 0.0;
   for (const PixelStats& p : t.pixels) {
-    const Rgb v = p.effective_variance();
+    const Rgb v = p.variance();
     for (int k = 0; k < 3; ++k) {
       c.mean[k] += p.mean[k];
       c.variance[k] += v[k];

@@ -16,7 +16,7 @@ namespace nefbm {
 struct TileConvergence {
   int spp = 0;            // samples a pixel reached
   Rgb mean{0, 0, 0};      // the tile's mean radiance, W/(sr m^2)
-  Rgb variance{0, 0, 0};  // the mean over its pixels of PixelStats::effective_variance
+  Rgb variance{0, 0, 0};  // the mean over its pixels of PixelStats::variance (the EXR layer's)
   double rel_error = 0.0;  // tile_relative_error
   std::string stopped;    // "target", "cap" or "zero_variance" (every sample alike: error 0)
 };

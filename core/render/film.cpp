@@ -29,11 +29,7 @@ void PixelStats::merge(const PixelStats& o) {
   }
   const double n = count, m = o.count, total = n + m;
   if (o.count > 0) {
-    if (replicates >= 2 || o.replicates >= 2) {
-      const Rgb va = mean_variance(), vb = o.mean_variance();
-      for (int c = 0; c < 3; ++c) replicate_variance[c] = (n * n * va[c] + m * m * vb[c]) / (total * total);
-      replicates = std::max({replicates, o.replicates, 2u});
-    }
+    replicates = std::max(replicates, o.replicates);
     for (int c = 0; c < 3; ++c) {
       const double d = o.mean[c] - mean[c];
       mean[c] += d * m / total;
@@ -77,28 +73,27 @@ void PixelStats::set_replicate_variance(const ReplicateSum* r, size_t n) {
       ++k;
       for (int c = 0; c < 3; ++c) mean_of_means[c] += r[i].sum[c] / r[i].count;
     }
-  replicates = k >= 2 ? k : 0;
-  replicate_variance = {0, 0, 0};
-  if (k < 2) return;
+  if (k < 2) {
+    replicates = 0;
+    return;
+  }
+  replicates = k;
   for (int c = 0; c < 3; ++c) mean_of_means[c] /= k;
+  Rgb spread{0, 0, 0};
   for (size_t i = 0; i < n; ++i)
     if (r[i].count > 0)
       for (int c = 0; c < 3; ++c) {
         const double d = r[i].sum[c] / r[i].count - mean_of_means[c];
-        replicate_variance[c] += d * d / (k * (k - 1.0));
+        spread[c] += d * d;
       }
+  const double scale = static_cast<double>(count) * (count - 1.0) / (k * (k - 1.0));
+  for (int c = 0; c < 3; ++c) m2[c] = spread[c] * scale;
 }
 
 Rgb PixelStats::mean_variance() const {
   if (count < 2) return {0, 0, 0};
-  if (replicates >= 2) return replicate_variance;
   const Rgb v = variance();
   return {v[0] / count, v[1] / count, v[2] / count};
-}
-
-Rgb PixelStats::effective_variance() const {
-  if (count < 2 || replicates < 2) return variance();
-  return {replicate_variance[0] * count, replicate_variance[1] * count, replicate_variance[2] * count};
 }
 
 std::vector<TileRect> make_tiles(int width, int height, int tile) {

@@ -18,46 +18,48 @@ struct ReplicateSum {
   uint32_t count = 0;
 };
 
+// 128 bytes, two cache lines: 32 more cost independent renders 2% on the
+// Cornell box (a padded PixelStats, 7 rounds), hence the estimate in m2.
 struct PixelStats {
   Rgb mean{0, 0, 0};
-  Rgb m2{0, 0, 0};  // sum of squared deviations (Welford)
+  // The sum of squared deviations (Welford). When the samples are
+  // `replicates` >= 2 independently scrambled replicates
+  // (render/integrator.h), set_replicate_variance makes it count (count - 1)
+  // times their estimate of the mean's variance, so that variance() / count
+  // is that estimate.
+  Rgb m2{0, 0, 0};
   uint32_t count = 0;
+  uint32_t replicates = 0;
   double max_luminance = 0.0;  // the pixel's largest accepted sample, W/(sr m^2)
   Rgb albedo{0, 0, 0};
   Vec3 normal{0, 0, 0};
   double depth = 0.0;  // mean first-hit distance over samples that hit something
   uint32_t hits = 0;
-  // When the samples are `replicates` >= 2 independently scrambled replicates
-  // (render/integrator.h): the variance of `mean` as their means' spread
-  // estimates it, (W/(sr m^2))^2. Unused below 2.
-  Rgb replicate_variance{0, 0, 0};
-  uint32_t replicates = 0;
 
   // Returns false (and changes nothing) for a non-finite sample.
   bool add(const Rgb& l);
   void add_aux(const Rgb& a, const Vec3& n, double d);
-  Rgb variance() const;  // sample variance, 0 with fewer than 2 samples
-  // The estimated variance of `mean`, (W/(sr m^2))^2: the replicates' where
-  // there are, else variance() / count, which is right only for independent
-  // samples (stratified ones converge faster). 0 with fewer than 2 samples.
+  // m2 / (count - 1), 0 with fewer than 2 samples: the samples' variance, or
+  // with replicates the variance independent samples with this mean's error
+  // would have. The EXR's variance layer.
+  Rgb variance() const;
+  // variance() / count: the estimated variance of `mean`, (W/(sr m^2))^2;
+  // without replicates right only for independent samples (stratified ones
+  // converge faster). 0 with fewer than 2 samples.
   Rgb mean_variance() const;
-  // count x mean_variance(): the variance a sample would have if the samples
-  // were independent with this mean's error, so that it over count is the
-  // mean's variance under every sampler; exactly variance() without
-  // replicates. The EXR's variance layer.
-  Rgb effective_variance() const;
   // Adds another disjoint set of samples of the same pixel (Chan et al.'s
   // pairwise update), as if they had been added one by one. Into a pixel with
-  // no samples yet, `o` is copied exactly. Where either carries replicates,
-  // the two means' variances combine as of independent sets.
+  // no samples yet, `o` is copied exactly. With replicates the result is the
+  // update's approximation until set_replicate_variance sets it again.
   void merge(const PixelStats& o);
-  // Sets replicate_variance from the n replicates' means: the spread
-  // sum (m_i - m)^2 / (k (k - 1)) over the k of them that have samples (no
-  // estimate below 2).
+  // Sets m2 from the n replicates' means: count (count - 1) times the spread
+  // sum (m_i - m)^2 / (k (k - 1)) over the k of them that have samples.
+  // Below 2 there is no estimate and m2 stays the samples'.
   void set_replicate_variance(const ReplicateSum* r, size_t n);
   // One sample carries more than half of the pixel's luminance: a firefly.
   bool firefly() const;
 };
+static_assert(sizeof(PixelStats) == 128, "two cache lines (above)");
 
 // A rectangle of pixels [x0, x1) x [y0, y1).
 struct TileRect {

@@ -14,7 +14,7 @@
 // (seed replicate_seed(seed, i)): sample j is replicate j mod r's sample
 // j / r, so a render continued from first_sample is the one made at once. The
 // pixel holds all their samples, and the spread of the replicates' means
-// estimates its mean's error (PixelStats::replicate_variance). The estimate
+// estimates its mean's error (PixelStats::set_replicate_variance). The estimate
 // costs the image some of its stratification, r sequences of n / r samples
 // instead of one of n: where the squared error falls as n^-a, r^(a - 1) times
 // it at equal spp (jobs/README.md has the measured cost).

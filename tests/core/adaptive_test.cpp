@@ -166,8 +166,8 @@ TEST(Adaptive, RoundsGiveTheEstimateOfOneRender) {
   for (size_t p = 0; p < once.pixels.size(); ++p) {
     ASSERT_EQ(rounds.pixels[p].replicates, 4u);
     for (int k = 0; k < 3; ++k)
-      ASSERT_NEAR(rounds.pixels[p].replicate_variance[k], once.pixels[p].replicate_variance[k],
-                  1e-9 * once.pixels[p].replicate_variance[k]);
+      ASSERT_NEAR(rounds.pixels[p].mean_variance()[k], once.pixels[p].mean_variance()[k],
+                  1e-9 * once.pixels[p].mean_variance()[k]);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "render/film.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -21,41 +22,32 @@ TEST(Film, WelfordMatchesTheTwoPassFormulas) {
   EXPECT_NEAR(p.variance()[1], 4 * var, 1e-13);
 }
 
-// Without replicates the mean's variance is the samples' over n, and the EXR's
-// layer the samples' own; with them the replicates' estimate, n times it in
-// the layer. Merged, two sets' estimates combine as of independent sets.
+// Without replicates the mean's variance is the samples' over n. With them
+// it is the spread of the replicates' means over k (k - 1), and variance() is
+// n times that: the EXR's layer, the same over n under every sampler.
 TEST(Film, TheMeansVarianceIsTheReplicatesWhereThereAreAny) {
-  PixelStats a;
-  for (double x : {1.0, 2.0, 4.0, 5.0}) a.add({x, x, x});
-  EXPECT_DOUBLE_EQ(a.mean_variance()[0], a.variance()[0] / 4);
-  EXPECT_EQ(a.effective_variance()[0], a.variance()[0]);
-  a.replicates = 2;
-  a.replicate_variance = {0.25, 0.5, 1.0};
-  EXPECT_EQ(a.mean_variance()[1], 0.5);
-  EXPECT_EQ(a.effective_variance()[2], 4.0);
-  PixelStats b;
-  for (double x : {3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0}) b.add({x, x, x});
-  b.replicates = 4;
-  b.replicate_variance = {0.1, 0.1, 0.1};
-  PixelStats ab = a;
-  ab.merge(b);
-  EXPECT_EQ(ab.count, 12u);
-  EXPECT_EQ(ab.replicates, 4u);
-  EXPECT_DOUBLE_EQ(ab.mean_variance()[0], (16 * 0.25 + 64 * 0.1) / 144);
-  EXPECT_DOUBLE_EQ(ab.mean_variance()[2], (16 * 1.0 + 64 * 0.1) / 144);
-  // One side without replicates contributes its samples' variance over n.
-  PixelStats c;
-  for (double x : {0.0, 2.0}) c.add({x, x, x});
-  PixelStats ac = a;
-  ac.merge(c);
-  EXPECT_DOUBLE_EQ(ac.mean_variance()[0], (16 * 0.25 + 4 * (2.0 / 2)) / 36);
-  // Below two samples there is no estimate, whatever the fields say.
-  PixelStats one;
-  one.add({1, 1, 1});
-  one.replicates = 2;
-  one.replicate_variance = {9, 9, 9};
-  EXPECT_EQ(one.mean_variance()[0], 0.0);
-  EXPECT_EQ(one.effective_variance()[0], 0.0);
+  PixelStats p;
+  const std::vector<double> xs{1.0, 2.0, 4.0, 5.0, 2.0, 6.0};
+  for (double x : xs) p.add({x, 2 * x, x});
+  EXPECT_DOUBLE_EQ(p.mean_variance()[0], p.variance()[0] / 6);
+  // Replicates {1, 2, 4} (mean 7/3), {5} and {2, 6} (mean 4), and one empty.
+  const std::array<ReplicateSum, 4> r{{{{7, 14, 7}, 3}, {{5, 10, 5}, 1}, {{8, 16, 8}, 2}, {{0, 0, 0}, 0}}};
+  p.set_replicate_variance(r.data(), r.size());
+  EXPECT_EQ(p.replicates, 3u);
+  const double m = (7.0 / 3 + 5 + 4) / 3;
+  const double want = ((7.0 / 3 - m) * (7.0 / 3 - m) + (5 - m) * (5 - m) + (4 - m) * (4 - m)) / (3 * 2);
+  EXPECT_NEAR(p.mean_variance()[0], want, 1e-14);
+  EXPECT_NEAR(p.mean_variance()[1], 4 * want, 1e-13);
+  EXPECT_NEAR(p.variance()[2], 6 * want, 1e-13);
+  EXPECT_NEAR(p.mean[0], 20.0 / 6, 1e-15);  // the mean is all the samples'
+  // One replicate with samples is no estimate: the samples' variance stays.
+  PixelStats q;
+  for (double x : xs) q.add({x, x, x});
+  const Rgb samples = q.variance();
+  const std::array<ReplicateSum, 2> one{{{{20, 20, 20}, 6}, {{0, 0, 0}, 0}}};
+  q.set_replicate_variance(one.data(), one.size());
+  EXPECT_EQ(q.replicates, 0u);
+  EXPECT_EQ(q.variance()[0], samples[0]);
 }
 
 TEST(Film, NonFiniteSamplesAreRejectedNotAccumulated) {

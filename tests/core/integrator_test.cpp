@@ -227,6 +227,9 @@ TEST(Integrator, SampleRangesMergeToTheWholeRender) {
   const RenderScene scene(spec, {t.surface}, {nullptr}, nullptr);
   const Camera cam(spec.camera, spec.image);
   RenderSettings s;
+  // One sequence a pixel, so m2 is the samples' (with replicates it is their
+  // estimate, remade from the replicates' sums: Adaptive.RoundsGiveTheEstimateOfOneRender).
+  s.variance = VarianceSource::samples;
   s.spp = 12;
   const TileResult whole = render_tile(scene, cam, s, {0, 0, 10, 10});
   s.spp = 5;

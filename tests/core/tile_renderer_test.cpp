@@ -20,9 +20,7 @@ struct LitLambert : test::LitSphere {
 
 bool same_bits(const PixelStats& a, const PixelStats& b) {
   for (int c = 0; c < 3; ++c)
-    if (a.mean[c] != b.mean[c] || a.m2[c] != b.m2[c] || a.albedo[c] != b.albedo[c] ||
-        a.replicate_variance[c] != b.replicate_variance[c])
-      return false;
+    if (a.mean[c] != b.mean[c] || a.m2[c] != b.m2[c] || a.albedo[c] != b.albedo[c]) return false;
   return a.count == b.count && a.replicates == b.replicates && a.hits == b.hits && a.max_luminance == b.max_luminance && a.depth == b.depth &&
          a.normal.x == b.normal.x && a.normal.y == b.normal.y && a.normal.z == b.normal.z;
 }
