@@ -7,7 +7,6 @@
 // threads, tile order or shards.
 
 #include <string>
-#include <vector>
 
 #include "render/integrator.h"
 
