@@ -12,7 +12,7 @@
 namespace nefbm {
 
 // The bits of each byte mirrored, then the bytes' order reversed.
-inline uint32_t reverse_bits(uint32_t v) {
+constexpr uint32_t reverse_bits(uint32_t v) {
   v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
   v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
   v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
@@ -37,7 +37,7 @@ inline uint32_t sobol_dim0(uint32_t index) { return reverse_bits(index); }
 // digit r (bit 31 - r) is the parity of the index's bits k with C(k, r) odd,
 // that is k a superset of r's bits. sobol_dim1_mirrored gives those parities
 // at bit r, by the five butterfly steps of a superset sum over GF(2).
-inline uint32_t sobol_dim1_mirrored(uint32_t index) {
+constexpr uint32_t sobol_dim1_mirrored(uint32_t index) {
   index ^= (index >> 1) & 0x55555555u;
   index ^= (index >> 2) & 0x33333333u;
   index ^= (index >> 4) & 0x0f0f0f0fu;
@@ -65,6 +65,24 @@ inline uint32_t laine_karras(uint32_t mirrored, uint32_t seed) {
 }
 inline uint32_t owen_scramble(uint32_t v, uint32_t seed) { return reverse_bits(laine_karras(reverse_bits(v), seed)); }
 
+// A linear map of 32-bit words over GF(2) as four tables, its value at each
+// byte value in each byte position: the map of a word is the xor of its four
+// bytes' entries (four loads where a chain of shifts and masks would be
+// longer). Built from the map's columns, column(b) the image of bit b.
+struct LinearMap {
+  template <class Column>
+  constexpr explicit LinearMap(Column column) {
+    for (int byte = 0; byte < 4; ++byte)
+      for (uint32_t v = 0; v < 256; ++v)
+        for (int k = 0; k < 8; ++k)
+          if (v >> k & 1) t[byte][v] ^= column(8 * byte + k);
+  }
+  constexpr uint32_t operator()(uint32_t i) const {
+    return t[0][i & 0xff] ^ t[1][(i >> 8) & 0xff] ^ t[2][(i >> 16) & 0xff] ^ t[3][i >> 24];
+  }
+  uint32_t t[4][256] = {};
+};
+
 // A linear nested bijection of sample indices, for two 2D pairs that are one
 // 4D integral (the camera jitter and the first light point; a material's two
 // pairs: sampling/path_sampler.h). Bit r of joint_index(i) is bit r of i
@@ -84,28 +102,18 @@ namespace detail {
 inline constexpr uint32_t kJointColumns[22] = {
     0x1,    0x2,    0x5,    0xb,    0x10,    0x21,    0x43,     0xfe,     0x101,    0x31f,    0x6a8,
     0x955,  0x15c6, 0x3add, 0x7a5a, 0x8ec8, 0x19dd5, 0x2ea3e, 0x7e260, 0xc4765, 0x17f948, 0x3ffa57};
-struct ByteTables {
-  uint32_t t[4][256];
-};
-// T of each byte value at each byte position: T is linear, so T(i) is the
-// xor of its four bytes' entries.
-constexpr ByteTables joint_tables() {
-  ByteTables b{};
-  for (int byte = 0; byte < 4; ++byte)
-    for (uint32_t v = 0; v < 256; ++v)
-      for (int k = 0; k < 8; ++k)
-        if (v >> k & 1) {
-          const int bit = 8 * byte + k;
-          b.t[byte][v] ^= bit < 22 ? kJointColumns[bit] : 1u << bit;
-        }
-  return b;
-}
-inline constexpr ByteTables kJointTables = joint_tables();
+constexpr uint32_t joint_column(int bit) { return bit < 22 ? kJointColumns[bit] : 1u << bit; }
 }  // namespace detail
 
-inline uint32_t joint_index(uint32_t i) {
-  const auto& t = detail::kJointTables.t;
-  return t[0][i & 0xff] ^ t[1][(i >> 8) & 0xff] ^ t[2][(i >> 16) & 0xff] ^ t[3][i >> 24];
-}
+inline constexpr LinearMap kJointIndex(detail::joint_column);
+inline uint32_t joint_index(uint32_t i) { return kJointIndex(i); }
+
+// Sobol's dimension 1, mirrored (sobol_dim1_mirrored), at an index given as
+// the word a padded pair has to hand: the index mirrored (what the index
+// shuffle makes, sampling/path_sampler.h), or a group's first index that
+// joint_index maps to it. Both maps are linear, so a table each gives the
+// word at once instead of after the index's own mirror or joint_index.
+inline constexpr LinearMap kSobolDim1OfMirroredIndex([](int bit) { return sobol_dim1_mirrored(1u << (31 - bit)); });
+inline constexpr LinearMap kSobolDim1OfJointIndex([](int bit) { return sobol_dim1_mirrored(kJointIndex(1u << bit)); });
 
 }  // namespace nefbm

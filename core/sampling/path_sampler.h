@@ -78,16 +78,16 @@ class SobolSampler {
   // Uniform on [0, 1).
   double get1d() {
     const uint64_t h = next();
-    return fraction(reverse_bits(laine_karras(index(h), static_cast<uint32_t>(h >> 32))), low_bits(h));
+    return fraction(reverse_bits(laine_karras(index(h).index, static_cast<uint32_t>(h >> 32))), low_bits(h));
   }
   std::array<double, 2> get2d() {
     const uint64_t h = next();
-    const uint32_t i = index(h);
+    const Index i = index(h);
     const uint32_t y_seed = static_cast<uint32_t>((h * 0xd1342543de82ef95ULL) >> 32);
     const uint64_t low = low_bits(h);
     // Both scrambled words mirrored in one pass: x's in the high half.
-    const uint64_t xy = reverse_bits(static_cast<uint64_t>(laine_karras(sobol_dim1_mirrored(i), y_seed)) << 32 |
-                                     laine_karras(i, static_cast<uint32_t>(h >> 32)));
+    const uint64_t xy = reverse_bits(static_cast<uint64_t>(laine_karras(i.dim1_mirrored, y_seed)) << 32 |
+                                     laine_karras(i.index, static_cast<uint32_t>(h >> 32)));
     return {fraction(static_cast<uint32_t>(xy >> 32), low), fraction(static_cast<uint32_t>(xy), low << 21)};
   }
   // A dimension its consumer would not read (a pinhole's lens, a point
@@ -105,17 +105,25 @@ class SobolSampler {
     return dimension <= Pixel::kDimensions ? pixel_->hashes[dimension - 1] : dimension_hash(pixel_->key, dimension);
   }
   static uint64_t dimension_hash(uint64_t pixel_key, uint64_t dimension) { return Rng::mix(pixel_key + kGolden * dimension); }
-  // The shuffled index owen_scramble(sample, shuffle). It is also Sobol's
-  // dimension 0 mirrored, the word that dimension's scramble acts on, and
-  // what dimension 1's superset sum reads (numeric/sobol.h).
-  uint32_t shuffled(uint64_t h) const { return reverse_bits(laine_karras(mirrored_sample_, static_cast<uint32_t>(h))); }
-  // The current dimension's index: its own shuffled one, or in the second
-  // pair of a group the first pair's through joint_index. The first pair's
-  // is kept when it is drawn (or skipped) for its second to read.
-  uint32_t index(uint64_t h) {
-    if (dimension_ == kFirstLight || dimension_ == kFirstMaterial + 1) return joint_index(group_first_);
-    const uint32_t i = shuffled(h);
-    if (dimension_ == kCameraJitter || dimension_ == kFirstMaterial) group_first_ = i;
+  // The shuffled index owen_scramble(sample, shuffle), mirrored: Sobol's
+  // dimension 0 at the index, the word that dimension's scramble acts on.
+  uint32_t shuffled_mirrored(uint64_t h) const { return laine_karras(mirrored_sample_, static_cast<uint32_t>(h)); }
+  uint32_t shuffled(uint64_t h) const { return reverse_bits(shuffled_mirrored(h)); }
+  // The current dimension's index, its own shuffled one or in the second
+  // pair of a group the first pair's through joint_index, and Sobol's
+  // dimension 1 at it, mirrored (the word its scramble acts on), each from
+  // the word to hand by a table (numeric/sobol.h: sobol's samples per second
+  // ... on the Cornell box, ... on vases). The first pair's index is kept when
+  // it is drawn (or skipped) for its second to read.
+  struct Index {
+    uint32_t index, dim1_mirrored;
+  };
+  Index index(uint64_t h) {
+    if (dimension_ == kFirstLight || dimension_ == kFirstMaterial + 1)
+      return {joint_index(group_first_), kSobolDim1OfJointIndex(group_first_)};
+    const uint32_t m = shuffled_mirrored(h);
+    const Index i{reverse_bits(m), kSobolDim1OfMirroredIndex(m)};
+    if (dimension_ == kCameraJitter || dimension_ == kFirstMaterial) group_first_ = i.index;
     return i;
   }
   // A skipped dimension that opens a group still leaves its index.

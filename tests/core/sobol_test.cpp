@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "numeric/random.h"
 #include "support/net_check.h"
 
 namespace nefbm {
@@ -105,6 +106,25 @@ TEST(Sobol, JointIndexIsALinearNestedBijection) {
   for (uint32_t v = 0; v < 1024; ++v) identity += joint_index(v) == v, pascal += joint_index(v) == sobol_dim1_mirrored(v);
   EXPECT_LT(identity, 1024);
   EXPECT_LT(pascal, 1024);
+}
+
+TEST(Sobol, TheTabulatedLinearMapsAreTheMapsTheyTabulate) {
+  // joint_index against its columns xored bit by bit, and Sobol's dimension
+  // 1 at a mirrored or a joint index against the shifts and masks.
+  const auto joint_by_bits = [](uint32_t v) {
+    uint32_t r = 0;
+    for (int b = 0; b < 32; ++b)
+      if (v >> b & 1) r ^= detail::joint_column(b);
+    return r;
+  };
+  Rng rng(17);
+  for (int n = 0; n < 20000; ++n) {
+    const uint32_t v = n < 32 ? 1u << n : static_cast<uint32_t>(rng.next());
+    ASSERT_EQ(joint_index(v), joint_by_bits(v)) << std::hex << v;
+    ASSERT_EQ(kSobolDim1OfMirroredIndex(v), sobol_dim1_mirrored(reverse_bits(v))) << std::hex << v;
+    ASSERT_EQ(kSobolDim1OfJointIndex(v), sobol_dim1_mirrored(joint_index(v))) << std::hex << v;
+  }
+  EXPECT_EQ(joint_index(0), 0u);
 }
 
 TEST(Sobol, AJointPairOfPairsIsA4DNetWithTAtMost3) {
