@@ -68,7 +68,9 @@ inline uint32_t owen_scramble(uint32_t v, uint32_t seed) { return reverse_bits(l
 // A linear map of 32-bit words over GF(2) as four tables, its value at each
 // byte value in each byte position: the map of a word is the xor of its four
 // bytes' entries (four loads where a chain of shifts and masks would be
-// longer). Built from the map's columns, column(b) the image of bit b.
+// longer). Built from the map's columns, column(b) the image of bit b; an
+// image may be wider than 32 bits (Word), two maps of one word side by side.
+template <class Word>
 struct LinearMap {
   template <class Column>
   constexpr explicit LinearMap(Column column) {
@@ -77,10 +79,10 @@ struct LinearMap {
         for (int k = 0; k < 8; ++k)
           if (v >> k & 1) t[byte][v] ^= column(8 * byte + k);
   }
-  constexpr uint32_t operator()(uint32_t i) const {
+  constexpr Word operator()(uint32_t i) const {
     return t[0][i & 0xff] ^ t[1][(i >> 8) & 0xff] ^ t[2][(i >> 16) & 0xff] ^ t[3][i >> 24];
   }
-  uint32_t t[4][256] = {};
+  Word t[4][256] = {};
 };
 
 // A linear nested bijection of sample indices, for two 2D pairs that are one
@@ -105,15 +107,20 @@ inline constexpr uint32_t kJointColumns[22] = {
 constexpr uint32_t joint_column(int bit) { return bit < 22 ? kJointColumns[bit] : 1u << bit; }
 }  // namespace detail
 
-inline constexpr LinearMap kJointIndex(detail::joint_column);
-inline uint32_t joint_index(uint32_t i) { return kJointIndex(i); }
 
-// Sobol's dimension 1, mirrored (sobol_dim1_mirrored), at an index given as
-// the word a padded pair has to hand: the index mirrored (what the index
-// shuffle makes, sampling/path_sampler.h), or a group's first index that
-// joint_index maps to it. Both maps are linear, so a table each gives the
-// word at once instead of after the index's own mirror or joint_index.
-inline constexpr LinearMap kSobolDim1OfMirroredIndex([](int bit) { return sobol_dim1_mirrored(1u << (31 - bit)); });
-inline constexpr LinearMap kSobolDim1OfJointIndex([](int bit) { return sobol_dim1_mirrored(kJointIndex(1u << bit)); });
+// The two words a pair's scrambles act on at an index: Sobol's dimension 1
+// mirrored in the high half, the index itself (dimension 0 mirrored) in the
+// low. A padded pair's shuffle makes its index mirrored, and a group's
+// second pair has the first's index to map by joint_index: the pair's words
+// are a linear map of either, so a table each gives them at once rather
+// than after the index's mirror or joint_index and dimension 1's shifts
+// (sampling/path_sampler.h).
+constexpr uint64_t sobol_pair_mirrored(uint32_t index) {
+  return static_cast<uint64_t>(sobol_dim1_mirrored(index)) << 32 | index;
+}
+inline constexpr LinearMap<uint64_t> kSobolPairAtMirroredIndex([](int bit) { return sobol_pair_mirrored(1u << (31 - bit)); });
+inline constexpr LinearMap<uint64_t> kSobolPairAtJointIndex([](int bit) { return sobol_pair_mirrored(detail::joint_column(bit)); });
+
+inline uint32_t joint_index(uint32_t i) { return static_cast<uint32_t>(kSobolPairAtJointIndex(i)); }
 
 }  // namespace nefbm

@@ -78,16 +78,17 @@ class SobolSampler {
   // Uniform on [0, 1).
   double get1d() {
     const uint64_t h = next();
-    return fraction(reverse_bits(laine_karras(index(h).index, static_cast<uint32_t>(h >> 32))), low_bits(h));
+    const uint32_t x = static_cast<uint32_t>(pair_words(h));
+    return fraction(reverse_bits(laine_karras(x, static_cast<uint32_t>(h >> 32))), low_bits(h));
   }
   std::array<double, 2> get2d() {
     const uint64_t h = next();
-    const Index i = index(h);
+    const uint64_t words = pair_words(h);
     const uint32_t y_seed = static_cast<uint32_t>((h * 0xd1342543de82ef95ULL) >> 32);
     const uint64_t low = low_bits(h);
     // Both scrambled words mirrored in one pass: x's in the high half.
-    const uint64_t xy = reverse_bits(static_cast<uint64_t>(laine_karras(i.dim1_mirrored, y_seed)) << 32 |
-                                     laine_karras(i.index, static_cast<uint32_t>(h >> 32)));
+    const uint64_t xy = reverse_bits(static_cast<uint64_t>(laine_karras(static_cast<uint32_t>(words >> 32), y_seed)) << 32 |
+                                     laine_karras(static_cast<uint32_t>(words), static_cast<uint32_t>(h >> 32)));
     return {fraction(static_cast<uint32_t>(xy >> 32), low), fraction(static_cast<uint32_t>(xy), low << 21)};
   }
   // A dimension its consumer would not read (a pinhole's lens, a point
@@ -105,26 +106,21 @@ class SobolSampler {
     return dimension <= Pixel::kDimensions ? pixel_->hashes[dimension - 1] : dimension_hash(pixel_->key, dimension);
   }
   static uint64_t dimension_hash(uint64_t pixel_key, uint64_t dimension) { return Rng::mix(pixel_key + kGolden * dimension); }
-  // The shuffled index owen_scramble(sample, shuffle), mirrored: Sobol's
-  // dimension 0 at the index, the word that dimension's scramble acts on.
+  // The shuffled index owen_scramble(sample, shuffle), mirrored.
   uint32_t shuffled_mirrored(uint64_t h) const { return laine_karras(mirrored_sample_, static_cast<uint32_t>(h)); }
   uint32_t shuffled(uint64_t h) const { return reverse_bits(shuffled_mirrored(h)); }
-  // The current dimension's index, its own shuffled one or in the second
-  // pair of a group the first pair's through joint_index, and Sobol's
-  // dimension 1 at it, mirrored (the word its scramble acts on), each from
-  // the word to hand by a table (numeric/sobol.h: sobol's samples per second
-  // 1.009x on the Cornell box, 1.020x on vases). The first pair's index is
-  // kept when it is drawn (or skipped) for its second to read.
-  struct Index {
-    uint32_t index, dim1_mirrored;
-  };
-  Index index(uint64_t h) {
-    if (dimension_ == kFirstLight || dimension_ == kFirstMaterial + 1)
-      return {joint_index(group_first_), kSobolDim1OfJointIndex(group_first_)};
-    const uint32_t m = shuffled_mirrored(h);
-    const Index i{reverse_bits(m), kSobolDim1OfMirroredIndex(m)};
-    if (dimension_ == kCameraJitter || dimension_ == kFirstMaterial) group_first_ = i.index;
-    return i;
+  // The words the current dimension's scrambles act on (sobol_pair_mirrored,
+  // numeric/sobol.h) at its index: its own shuffled one, or in the second
+  // pair of a group the first pair's through joint_index, each by a table
+  // from the word to hand (sobol's samples per second 1.009x on the Cornell
+  // box and 1.020x on vases for dimension 1's table, then 1.018x and 1.007x
+  // for the index's in the same loads). The first pair's index is kept when
+  // it is drawn (or skipped) for its second to read.
+  uint64_t pair_words(uint64_t h) {
+    if (dimension_ == kFirstLight || dimension_ == kFirstMaterial + 1) return kSobolPairAtJointIndex(group_first_);
+    const uint64_t words = kSobolPairAtMirroredIndex(shuffled_mirrored(h));
+    if (dimension_ == kCameraJitter || dimension_ == kFirstMaterial) group_first_ = static_cast<uint32_t>(words);
+    return words;
   }
   // A skipped dimension that opens a group still leaves its index.
   void skip() {

@@ -109,8 +109,8 @@ TEST(Sobol, JointIndexIsALinearNestedBijection) {
 }
 
 TEST(Sobol, TheTabulatedLinearMapsAreTheMapsTheyTabulate) {
-  // joint_index against its columns xored bit by bit, and Sobol's dimension
-  // 1 at a mirrored or a joint index against the shifts and masks.
+  // joint_index against its columns xored bit by bit, and a pair's words at
+  // a mirrored or a joint index against the mirror and the shifts.
   const auto joint_by_bits = [](uint32_t v) {
     uint32_t r = 0;
     for (int b = 0; b < 32; ++b)
@@ -121,8 +121,9 @@ TEST(Sobol, TheTabulatedLinearMapsAreTheMapsTheyTabulate) {
   for (int n = 0; n < 20000; ++n) {
     const uint32_t v = n < 32 ? 1u << n : static_cast<uint32_t>(rng.next());
     ASSERT_EQ(joint_index(v), joint_by_bits(v)) << std::hex << v;
-    ASSERT_EQ(kSobolDim1OfMirroredIndex(v), sobol_dim1_mirrored(reverse_bits(v))) << std::hex << v;
-    ASSERT_EQ(kSobolDim1OfJointIndex(v), sobol_dim1_mirrored(joint_index(v))) << std::hex << v;
+    ASSERT_EQ(sobol_pair_mirrored(v), static_cast<uint64_t>(sobol_dim1_mirrored(v)) << 32 | v);
+    ASSERT_EQ(kSobolPairAtMirroredIndex(v), sobol_pair_mirrored(reverse_bits(v))) << std::hex << v;
+    ASSERT_EQ(kSobolPairAtJointIndex(v), sobol_pair_mirrored(joint_index(v))) << std::hex << v;
   }
   EXPECT_EQ(joint_index(0), 0u);
 }
