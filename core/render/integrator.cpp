@@ -213,16 +213,19 @@ struct PathTracer {
   }
 };
 
-// The tile with one sampler's numbers, its pixels' samples R replicates:
-// compiled once for each sampler, so the path tracer calls it directly.
-template <class Sampler, int R>
+// The tile with one sampler's numbers, its pixels' samples R replicates
+// (error_replicates). Compiled once for each sampler, and only once, so that
+// the path tracer is inlined into it: a second copy for R = 1 kept sobol's
+// out of line (sobol's samples per second 1.004x Cornell, 1.010x vases).
+template <class Sampler>
 TileResult render_tile_with(const RenderScene& scene, const Camera& camera, const RenderSettings& s, const TileRect& rect) {
+  const int R = error_replicates(s);
   TileResult r;
   r.rect = rect;
   const size_t pixels = static_cast<size_t>(rect.width()) * rect.height();
   r.pixels.resize(pixels);
   if (R > 1) r.replicates.resize(R * pixels);
-  std::array<uint64_t, R> replicate_seeds;
+  std::array<uint64_t, kErrorReplicates> replicate_seeds;
   for (int i = 0; i < R; ++i) replicate_seeds[i] = R == 1 ? s.seed : replicate_seed(s.seed, i);
   PathTracer pt{scene, s, r.counters};
   const int width = scene.spec().image.width;
@@ -232,7 +235,7 @@ TileResult render_tile_with(const RenderScene& scene, const Camera& camera, cons
       PixelStats& px = r.pixels[index];
       ReplicateSum* replicates = R > 1 ? &r.replicates[R * index] : nullptr;
       const uint64_t pixel = static_cast<uint64_t>(y) * width + x;
-      std::array<typename Sampler::Pixel, R> seeds;
+      std::array<typename Sampler::Pixel, kErrorReplicates> seeds;
       for (int i = 0; i < R; ++i) seeds[i] = typename Sampler::Pixel(replicate_seeds[i], pixel);
       // Sample j: replicate j mod R's sample j / R.
       const auto sampler_of = [&](int j) { return Sampler(seeds[j % R], static_cast<uint32_t>(j / R)); };
@@ -293,9 +296,8 @@ uint64_t replicate_seed(uint64_t seed, int replicate) {
 }
 
 TileResult render_tile(const RenderScene& scene, const Camera& camera, const RenderSettings& s, const TileRect& rect) {
-  if (s.sampler == SamplerKind::independent) return render_tile_with<IndependentSampler, 1>(scene, camera, s, rect);
-  if (error_replicates(s) == 1) return render_tile_with<SobolSampler, 1>(scene, camera, s, rect);
-  return render_tile_with<SobolSampler, kErrorReplicates>(scene, camera, s, rect);
+  if (s.sampler == SamplerKind::independent) return render_tile_with<IndependentSampler>(scene, camera, s, rect);
+  return render_tile_with<SobolSampler>(scene, camera, s, rect);
 }
 
 }  // namespace nefbm
