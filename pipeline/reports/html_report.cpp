@@ -536,7 +536,7 @@ std::string history_section(const fs::path& dir, Page& page) {
   if (rows.empty()) return "";
   const std::string id = page.anchor("history");
   page.contents(1, id, "History");
-  Series seconds{"seconds", {}, {}, Marks::line_points}, changes{"changes", {}, {}, Marks::points};
+  Series seconds{.name = "seconds", .marks = Marks::line_points}, changes{.name = "changes", .marks = Marks::points};
   for (size_t i = 0; i < rows.size(); ++i) {
     seconds.x.push_back(static_cast<double>(i + 1));
     seconds.y.push_back(rows[i].seconds);

@@ -66,7 +66,10 @@ std::vector<RingError> ring_errors(const ModelValued& m, Strategy strategy, cons
   for (int k = 0; k <= 160; ++k) albedo.push_back(m.material->albedo(m.weights, Degrees(0.5 * k)).total());
   const double node[3] = {0.5 - 0.5 * std::sqrt(0.6), 0.5, 0.5 + 0.5 * std::sqrt(0.6)};
   const double weight[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
-  std::vector<double> rendered(rings.size(), 0.0), expected(rings.size(), 0.0), variance(rings.size(), 0.0);
+  struct RingSums {
+    double rendered = 0.0, expected = 0.0, variance = 0.0;  // of the ring's pixels' means, expectations, mean variances
+  };
+  std::vector<RingSums> sums(rings.size());
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       // The view angle at the pixel's centre places it in a ring; its expected
@@ -90,14 +93,13 @@ std::vector<RingError> ring_errors(const ModelValued& m, Strategy strategy, cons
       for (size_t r = 0; r < rings.size(); ++r) {
         if (std::fabs(theta_mid - rings[r]) > 5.0) continue;
         const PixelStats& p = t.pixels[y * size + x];
-        rendered[r] += p.mean[1];
-        variance[r] += p.variance()[1] / p.count;
-        expected[r] += want;
+        sums[r].rendered += p.mean[1];
+        sums[r].variance += p.mean_variance()[1];
+        sums[r].expected += want;
       }
     }
   std::vector<RingError> err;
-  for (size_t r = 0; r < rings.size(); ++r)
-    err.push_back({rendered[r] / expected[r] - 1.0, std::sqrt(variance[r]) / expected[r]});
+  for (const RingSums& ring : sums) err.push_back({ring.rendered / ring.expected - 1.0, std::sqrt(ring.variance) / ring.expected});
   return err;
 }
 
