@@ -107,7 +107,6 @@ inline constexpr uint32_t kJointColumns[22] = {
 constexpr uint32_t joint_column(int bit) { return bit < 22 ? kJointColumns[bit] : 1u << bit; }
 }  // namespace detail
 
-
 // The two words a pair's scrambles act on at an index: Sobol's dimension 1
 // mirrored in the high half, the index itself (dimension 0 mirrored) in the
 // low. A padded pair's shuffle makes its index mirrored, and a group's

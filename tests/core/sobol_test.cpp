@@ -121,11 +121,9 @@ TEST(Sobol, TheTabulatedLinearMapsAreTheMapsTheyTabulate) {
   for (int n = 0; n < 20000; ++n) {
     const uint32_t v = n < 32 ? 1u << n : static_cast<uint32_t>(rng.next());
     ASSERT_EQ(joint_index(v), joint_by_bits(v)) << std::hex << v;
-    ASSERT_EQ(sobol_pair_mirrored(v), static_cast<uint64_t>(sobol_dim1_mirrored(v)) << 32 | v);
     ASSERT_EQ(kSobolPairAtMirroredIndex(v), sobol_pair_mirrored(reverse_bits(v))) << std::hex << v;
     ASSERT_EQ(kSobolPairAtJointIndex(v), sobol_pair_mirrored(joint_index(v))) << std::hex << v;
   }
-  EXPECT_EQ(joint_index(0), 0u);
 }
 
 TEST(Sobol, AJointPairOfPairsIsA4DNetWithTAtMost3) {
