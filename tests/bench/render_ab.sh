@@ -2,7 +2,9 @@
 # Two nefbm binaries rendering the same scene side by side: samples per second
 # of the render loop (render --json's samples_per_s, after the tables and the
 # BVH), in ABBA order so that a drift of the machine's speed falls on both.
-# Prints each binary's median and the median of the per-round ratios B / A.
+# Prints each binary's median, the median of the per-round ratios B / A and
+# an interval for it. Run a binary against itself to see the noise floor
+# (vases, 16 spp, 15 rounds: 0.989 to 1.013 on a 2-core machine).
 #
 #   tests/bench/render_ab.sh OLD_NEFBM NEW_NEFBM [SCENE [SPP [ROUNDS [SAMPLING]]]]
 #   defaults: configs/scenes/vases.yaml, 16 spp, 5 rounds, mis; 2 threads, 40x40x80 tables
@@ -30,4 +32,13 @@ median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 
 echo "scene $(basename "$scene"), $spp spp, $sampling, $rounds rounds"
 echo "A samples/s: median $(median "${ra[@]}")  (${ra[*]})"
 echo "B samples/s: median $(median "${rb[@]}")  (${rb[*]})"
+# A distribution-free interval for the median ratio: the order statistics of
+# ranks r and n + 1 - r, r = floor((n - 1.96 sqrt(n)) / 2) (at least 1), hold
+# the median with about 95% probability whatever the noise's distribution.
+interval() {
+  printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END {
+    r = int((NR - 1.96 * sqrt(NR)) / 2); if (r < 1) r = 1
+    printf "%s to %s (ranks %d and %d of %d)", v[r], v[NR + 1 - r], r, NR + 1 - r, NR }'
+}
 echo "ratio B / A: median $(median "${ratios[@]}")  (${ratios[*]})"
+echo "ratio B / A: about 95% interval for the median $(interval "${ratios[@]}")"
