@@ -4,7 +4,7 @@
 # BVH), in ABBA order so that a drift of the machine's speed falls on both.
 # Prints each binary's median, the median of the per-round ratios B / A and
 # an interval for it. Run a binary against itself to see the noise floor
-# (vases, 16 spp, 15 rounds: 0.989 to 1.013 on a 2-core machine).
+# (vases, 16 spp, 15 rounds: 0.990 to 1.010 on a 2-core machine).
 #
 #   tests/bench/render_ab.sh OLD_NEFBM NEW_NEFBM [SCENE [SPP [ROUNDS [SAMPLING]]]]
 #   defaults: configs/scenes/vases.yaml, 16 spp, 5 rounds, mis; 2 threads, 40x40x80 tables
@@ -33,12 +33,19 @@ echo "scene $(basename "$scene"), $spp spp, $sampling, $rounds rounds"
 echo "A samples/s: median $(median "${ra[@]}")  (${ra[*]})"
 echo "B samples/s: median $(median "${rb[@]}")  (${rb[*]})"
 # A distribution-free interval for the median ratio: the order statistics of
-# ranks r and n + 1 - r, r = floor((n - 1.96 sqrt(n)) / 2) (at least 1), hold
-# the median with about 95% probability whatever the noise's distribution.
+# ranks r and n + 1 - r hold the median with probability 1 - 2 P(X < r), X
+# binomial (n, 1/2), whatever the noise's distribution; r is the largest rank
+# (at least 1) that keeps that at 95% or more (below 6 rounds none does:
+# the printed coverage says what it is).
 interval() {
   printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END {
-    r = int((NR - 1.96 * sqrt(NR)) / 2); if (r < 1) r = 1
-    printf "%s to %s (ranks %d and %d of %d)", v[r], v[NR + 1 - r], r, NR + 1 - r, NR }'
+    n = NR; r = 1; p = 0.5 ^ n; below = p  # below: P(X < r); p: P(X = r - 1)
+    while (r + 1 <= (n + 1) / 2) {
+      p *= (n - r + 1) / r
+      if (2 * (below + p) > 0.05) break
+      below += p; r++
+    }
+    printf "%s to %s (ranks %d and %d of %d, %.1f%%)", v[r], v[n + 1 - r], r, n + 1 - r, n, 100 * (1 - 2 * below) }'
 }
 echo "ratio B / A: median $(median "${ratios[@]}")  (${ratios[*]})"
-echo "ratio B / A: about 95% interval for the median $(interval "${ratios[@]}")"
+echo "ratio B / A: interval for the median $(interval "${ratios[@]}")"
