@@ -21,7 +21,7 @@ inline constexpr uint32_t kTileFormatVersion = 4;
 // cache never mixes tiles of two versions in one image (tables and alias maps
 // carry their own format versions). The key also holds the build's identity
 // (build_identity.h), so a code change nobody bumped this for renders anew.
-inline constexpr uint32_t kRenderVersion = 6;
+inline constexpr uint32_t kRenderVersion = 7;
 
 std::string tile_path(const std::string& cache_dir, const Hash128& key);
 // Beside an error-targeted tile group's checkpoint: each tile's convergence

@@ -22,10 +22,15 @@ constexpr uint32_t reverse_bits(uint32_t v) {
 // Both words of v mirrored in one pass: the low word's mirror in the high
 // half, the high word's in the low half (a sampler pair's x and y; with the
 // kept group index, sobol's samples per second 1.027x Cornell, 1.025x vases).
+// Each step swaps neighbouring bits, pairs, then nibbles by one mask (a
+// delta swap: t marks where the two sides differ), then the bytes reverse.
 inline uint64_t reverse_bits(uint64_t v) {
-  v = ((v >> 1) & 0x5555555555555555ull) | ((v & 0x5555555555555555ull) << 1);
-  v = ((v >> 2) & 0x3333333333333333ull) | ((v & 0x3333333333333333ull) << 2);
-  v = ((v >> 4) & 0x0f0f0f0f0f0f0f0full) | ((v & 0x0f0f0f0f0f0f0f0full) << 4);
+  uint64_t t = (v ^ (v >> 1)) & 0x5555555555555555ull;
+  v ^= t | (t << 1);
+  t = (v ^ (v >> 2)) & 0x3333333333333333ull;
+  v ^= t | (t << 2);
+  t = (v ^ (v >> 4)) & 0x0f0f0f0f0f0f0f0full;
+  v ^= t | (t << 4);
   return __builtin_bswap64(v);
 }
 

@@ -1,6 +1,7 @@
 #include "render/integrator.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "render/frame.h"
@@ -113,7 +114,9 @@ struct PathTracer {
       else v.light = sampler.get2d();
     }
     if (!continues) return v;
-    const auto [m0, m1] = sampler.get2d();
+    // Only the material's first pair reads its numbers finer than 2^-32
+    // (sampling/path_sampler.h).
+    const auto [m0, m1] = sampler.get2d_fine();
     std::array<double, 2> m23{0.0, 0.0};
     if (mat.sample_pairs() == 2) m23 = sampler.get2d();
     else sampler.skip2d();
@@ -160,7 +163,8 @@ struct PathTracer {
 
       if (gathers_nee() && !scene.lights().empty()) {
         // The light's pair picks the light (u[0] among n, then rescaled to
-        // [0, 1) within the pick, 53 - log2 n bits left) and the point on it.
+        // [0, 1) within the pick: under sobol 32 - log2 n bits left, under
+        // independent 53 - log2 n) and the point on it.
         const size_t n = scene.lights().size();
         std::array<double, 2> u = v.light;
         size_t pick = 0;
@@ -220,6 +224,10 @@ struct PathTracer {
 template <class Sampler>
 TileResult render_tile_with(const RenderScene& scene, const Camera& camera, const RenderSettings& s, const TileRect& rect) {
   const int R = error_replicates(s);
+  // R is 1 or kErrorReplicates, a power of two: a sample's replicate and its
+  // index there are a mask and a shift of the sample's index.
+  static_assert(std::has_single_bit(static_cast<unsigned>(kErrorReplicates)));
+  const unsigned replicate_mask = R - 1, replicate_shift = std::countr_zero(static_cast<unsigned>(R));
   TileResult r;
   r.rect = rect;
   const size_t pixels = static_cast<size_t>(rect.width()) * rect.height();
@@ -238,7 +246,7 @@ TileResult render_tile_with(const RenderScene& scene, const Camera& camera, cons
       std::array<typename Sampler::Pixel, kErrorReplicates> seeds;
       for (int i = 0; i < R; ++i) seeds[i] = typename Sampler::Pixel(replicate_seeds[i], pixel);
       // Sample j: replicate j mod R's sample j / R.
-      const auto sampler_of = [&](int j) { return Sampler(seeds[j % R], static_cast<uint32_t>(j / R)); };
+      const auto sampler_of = [&](unsigned j) { return Sampler(seeds[j & replicate_mask], j >> replicate_shift); };
       // Each sample's sampler and camera jitter are made before the previous
       // sample's path is traced: the jitter's hashes then overlap that path
       // instead of holding up the camera ray.
@@ -273,7 +281,7 @@ TileResult render_tile_with(const RenderScene& scene, const Camera& camera, cons
         } else {
           r.counters.max_luminance = std::max(r.counters.max_luminance, y);
           if (R > 1) {
-            ReplicateSum& rep = replicates[i % R];
+            ReplicateSum& rep = replicates[i & replicate_mask];
             for (int c = 0; c < 3; ++c) rep.sum[c] += l[c];
             ++rep.count;
           }

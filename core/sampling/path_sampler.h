@@ -33,9 +33,11 @@
 // pair is grouped with the camera jitter (the direct light such a path finds
 // by hitting a light) and its second with the dimension after it. Deeper
 // vertices stay padded.
-// Sobol carries 32 bits: the 21 below them come from a hash of (seed, pixel,
-// sample, dimension), so consumers that read u to 2^-53 (an alias map's
-// in-bin fraction) stay exact.
+// Sobol carries 32 bits, and get1d and get2d give just those. get2d_fine is
+// for the one consumer that reads u finer, a material's first pair (its
+// first number is rescaled for each choice it makes, its second gives an
+// alias map's in-bin fraction): it fills the 21 bits below Sobol's from a
+// hash of (seed, pixel, sample, dimension), so those stay exact.
 // independent (IndependentSampler): SplitMix64 draws, one stream a pixel
 // sample (for comparison).
 
@@ -75,20 +77,28 @@ class SobolSampler {
   SobolSampler(const Pixel& pixel, uint32_t sample)
       : pixel_(&pixel), sample_key_(Rng::mix(sample + kGolden)), mirrored_sample_(reverse_bits(sample)) {}
 
-  // Uniform on [0, 1).
+  // Uniform on [0, 1) in steps of 2^-32: Sobol's own bits.
   double get1d() {
     const uint64_t h = next();
     const uint32_t x = static_cast<uint32_t>(pair_words(h));
-    return fraction(reverse_bits(laine_karras(x, static_cast<uint32_t>(h >> 32))), low_bits(h));
+    return unit(reverse_bits(laine_karras(x, static_cast<uint32_t>(h >> 32))));
   }
   std::array<double, 2> get2d() {
+    const uint64_t xy = scrambled_pair(next());
+    return {unit(static_cast<uint32_t>(xy >> 32)), unit(static_cast<uint32_t>(xy))};
+  }
+  // Uniform on [0, 1) to 2^-53, for a consumer that reads u finer than 2^-32
+  // (a material's first pair: an alias map's in-bin fraction, a number
+  // rescaled for each choice it makes). Sobol's 32 bits, and the 21 below
+  // them from a hash of (seed, pixel, sample, dimension). Filling them only
+  // here, with the replicates' split by mask and shift
+  // (render/integrator.cpp) and the mirror's delta swaps (numeric/sobol.h):
+  // sobol's samples per second 1.010x on vases, and against independent's
+  // 0.945x to 0.955x on vases, 0.960x to 0.965x on the Cornell box.
+  std::array<double, 2> get2d_fine() {
     const uint64_t h = next();
-    const uint64_t words = pair_words(h);
-    const uint32_t y_seed = static_cast<uint32_t>((h * 0xd1342543de82ef95ULL) >> 32);
+    const uint64_t xy = scrambled_pair(h);
     const uint64_t low = low_bits(h);
-    // Both scrambled words mirrored in one pass: x's in the high half.
-    const uint64_t xy = reverse_bits(static_cast<uint64_t>(laine_karras(static_cast<uint32_t>(words >> 32), y_seed)) << 32 |
-                                     laine_karras(static_cast<uint32_t>(words), static_cast<uint32_t>(h >> 32)));
     return {fraction(static_cast<uint32_t>(xy >> 32), low), fraction(static_cast<uint32_t>(xy), low << 21)};
   }
   // A dimension its consumer would not read (a pinhole's lens, a point
@@ -126,6 +136,15 @@ class SobolSampler {
   void skip() {
     if (++dimension_ == kCameraJitter || dimension_ == kFirstMaterial) group_first_ = shuffled(hash(dimension_));
   }
+  // The current pair's two words Owen-scrambled, then both mirrored in one
+  // pass: x in the high half, y in the low.
+  uint64_t scrambled_pair(uint64_t h) {
+    const uint64_t words = pair_words(h);
+    const uint32_t y_seed = static_cast<uint32_t>((h * 0xd1342543de82ef95ULL) >> 32);
+    return reverse_bits(static_cast<uint64_t>(laine_karras(static_cast<uint32_t>(words >> 32), y_seed)) << 32 |
+                        laine_karras(static_cast<uint32_t>(words), static_cast<uint32_t>(h >> 32)));
+  }
+  static double unit(uint32_t bits) { return static_cast<double>(bits) * 0x1.0p-32; }
   // A hash of (seed, pixel, dimension) and the sample: one multiply is
   // enough for bits below Sobol's 2^-32.
   uint64_t low_bits(uint64_t h) const { return (h ^ sample_key_) * 0xd6e8feb86659fd93ULL; }
@@ -161,6 +180,7 @@ class IndependentSampler {
     const double u0 = rng_.uniform();
     return {u0, rng_.uniform()};
   }
+  std::array<double, 2> get2d_fine() { return get2d(); }  // every number here has 53 bits
   // A skipped dimension still draws its numbers, so the stream stays that
   // of a consumer that reads them.
   void skip1d() { rng_.next(); }

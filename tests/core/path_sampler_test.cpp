@@ -86,19 +86,25 @@ TEST(PathSampler, PixelsPairsAndSeedsDiffer) {
   EXPECT_LT(std::fabs(r), 0.1);
 }
 
-TEST(PathSampler, FillsTheLowBitsAndStaysBelowOne) {
-  // Beyond Sobol's 32 bits: a number's low 21 bits are not all zero.
+TEST(PathSampler, FineNumbersFillTheBitsBelowSobolsAndStayBelowOne) {
+  // get1d and get2d give Sobol's 32 bits; get2d_fine the same 32 bits of the
+  // same dimension, and below them 21 more that are not all zero.
   int with_low_bits = 0;
   const SobolSampler::Pixel px(5, 3);
   for (uint32_t i = 0; i < 256; ++i) {
-    SobolSampler s(px, i);
+    SobolSampler coarse(px, i), fine(px, i);
     for (int d = 0; d < 4; ++d) {
-      const double u = d % 2 ? s.get1d() : s.get2d()[1];
-      ASSERT_TRUE(u >= 0.0 && u < 1.0);
-      with_low_bits += std::ldexp(u, 32) != std::floor(std::ldexp(u, 32));
+      const std::array<double, 2> c = d % 2 ? std::array<double, 2>{coarse.get1d(), 0.0} : coarse.get2d();
+      const std::array<double, 2> f = fine.get2d_fine();
+      for (int k = 0; k < (d % 2 ? 1 : 2); ++k) {
+        ASSERT_TRUE(f[k] >= 0.0 && f[k] < 1.0);
+        ASSERT_EQ(std::ldexp(c[k], 32), std::floor(std::ldexp(c[k], 32))) << "a coarse number off the 2^-32 grid";
+        ASSERT_EQ(std::floor(std::ldexp(f[k], 32)), std::ldexp(c[k], 32)) << "sample " << i << " dimension " << d;
+        with_low_bits += std::ldexp(f[k], 32) != std::floor(std::ldexp(f[k], 32));
+      }
     }
   }
-  EXPECT_GT(with_low_bits, 1000);
+  EXPECT_GT(with_low_bits, 1400);  // of 1536
 }
 
 TEST(PathSampler, OneDimensionalNumbersAreStratified) {

@@ -42,6 +42,17 @@ TEST(Sobol, FirstDimensionsAgainstTheirDefinition) {
   EXPECT_EQ(reverse_bits(uint64_t{0x12345678u} << 32 | 0x00000001u), uint64_t{0x80000000u} << 32 | 0x1e6a2c48u);
 }
 
+TEST(Sobol, MirrorsAgainstABitByBitMirror) {
+  Rng rng(3);
+  for (int n = 0; n < 1000; ++n) {
+    const uint64_t v = rng.next();
+    uint64_t mirrored = 0;
+    for (int b = 0; b < 64; ++b) mirrored |= (v >> b & 1) << (63 - b);
+    ASSERT_EQ(reverse_bits(v), mirrored) << std::hex << v;
+    ASSERT_EQ(reverse_bits(static_cast<uint32_t>(v)), mirrored >> 32) << std::hex << v;
+  }
+}
+
 TEST(Sobol, AlignedBlocksAreNetsScrambledOrNot) {
   for (int m = 0; m <= 10; ++m)
     for (uint32_t k : {0u, 1u, 5u}) {
