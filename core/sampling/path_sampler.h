@@ -93,8 +93,9 @@ class SobolSampler {
   // them from a hash of (seed, pixel, sample, dimension). Filling them only
   // here, with the replicates' split by mask and shift
   // (render/integrator.cpp) and the mirror's delta swaps (numeric/sobol.h):
-  // sobol's samples per second 1.010x on vases, and against independent's
-  // 0.945x to 0.955x on vases, 0.960x to 0.965x on the Cornell box.
+  // sobol's samples per second 1.010x on vases; against independent's, from
+  // 0.945x to 0.953x on vases (45 rounds) and from 0.960x to 0.964x on the
+  // Cornell box.
   std::array<double, 2> get2d_fine() {
     const uint64_t h = next();
     const uint64_t xy = scrambled_pair(h);
