@@ -23,7 +23,9 @@ constexpr uint32_t reverse_bits(uint32_t v) {
 // half, the high word's in the low half (a sampler pair's x and y; with the
 // kept group index, sobol's samples per second 1.027x Cornell, 1.025x vases).
 // Each step swaps neighbouring bits, pairs, then nibbles by one mask (a
-// delta swap: t marks where the two sides differ), then the bytes reverse.
+// delta swap: t marks where the two sides differ), then the bytes reverse;
+// two masks a step before (measured only together with the replicates' mask
+// and SobolSampler::get2d_fine: sobol's samples per second 1.010x on vases).
 inline uint64_t reverse_bits(uint64_t v) {
   uint64_t t = (v ^ (v >> 1)) & 0x5555555555555555ull;
   v ^= t | (t << 1);

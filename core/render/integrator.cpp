@@ -225,7 +225,9 @@ template <class Sampler>
 TileResult render_tile_with(const RenderScene& scene, const Camera& camera, const RenderSettings& s, const TileRect& rect) {
   const int R = error_replicates(s);
   // R is 1 or kErrorReplicates, a power of two: a sample's replicate and its
-  // index there are a mask and a shift of the sample's index.
+  // index there are a mask and a shift of the sample's index, not a division
+  // (measured only together with SobolSampler::get2d_fine's split and the
+  // mirror's delta swaps: sobol's samples per second 1.010x on vases).
   static_assert(std::has_single_bit(static_cast<unsigned>(kErrorReplicates)));
   const unsigned replicate_mask = R - 1, replicate_shift = std::countr_zero(static_cast<unsigned>(R));
   TileResult r;

@@ -95,7 +95,7 @@ class SobolSampler {
   // (render/integrator.cpp) and the mirror's delta swaps (numeric/sobol.h):
   // sobol's samples per second 1.010x on vases; against independent's, from
   // 0.945x to 0.953x on vases (45 rounds) and from 0.960x to 0.964x on the
-  // Cornell box.
+  // Cornell box (24 rounds).
   std::array<double, 2> get2d_fine() {
     const uint64_t h = next();
     const uint64_t xy = scrambled_pair(h);
